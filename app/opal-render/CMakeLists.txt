@@ -1,0 +1,5 @@
+add_executable(opal-render main.cpp RenderOptions.cpp RenderOptions.h FrameStats.cpp FrameStats.h)
+target_link_libraries(opal-render PRIVATE opal::core Qt6::Gui)
+target_compile_definitions(opal-render PRIVATE OPAL_VERSION="${PROJECT_VERSION}")
+opal_set_warnings(opal-render)
+install(TARGETS opal-render RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,133 @@
+#include "RenderOptions.h"
+
+#include <QCommandLineParser>
+
+#include <cmath>
+
+namespace opal::render_cli {
+
+namespace {
+
+Result<glm::dvec3> parseVector(const QString& name, const QString& text) {
+    const QStringList parts = text.split(',');
+    if (parts.size() != 3) return makeError("--" + name.toStdString() + " needs X,Y,Z (three numbers), got \"" + text.toStdString() + "\"");
+    glm::dvec3 v;
+    for (int i = 0; i < 3; ++i) {
+        bool ok = false;
+        v[i] = parts[i].trimmed().toDouble(&ok);
+        if (!ok || !std::isfinite(v[i]))
+            return makeError("--" + name.toStdString() + ": \"" + parts[i].toStdString() + "\" is not a number");
+    }
+    return v;
+}
+
+Result<double> parseNumber(const QString& name, const QString& text) {
+    bool ok = false;
+    const double value = text.toDouble(&ok);
+    if (!ok || !std::isfinite(value)) return makeError("--" + name.toStdString() + ": \"" + text.toStdString() + "\" is not a number");
+    return value;
+}
+
+void addOptions(QCommandLineParser& parser) {
+    parser.setApplicationDescription(
+        "Renders tooth scans headless with Opal's pipeline, for batch work and for checking.\n"
+        "Coordinates are the scan's own, in millimetres. With no SCAN, renders the bundled sample.");
+    parser.addPositionalArgument("SCAN", "Scan files (STL, PLY, OBJ, OFF); every connected part becomes a tooth.", "[SCAN...]");
+    parser.addOption({{"o", "output"}, "Image to write: .png, .jpg, .tif (display-referred, 8-bit) or .exr (scene-linear float, before the display transform). Default: opal-render.png.", "FILE"});
+    parser.addOption({"size", "Image size, default 1280x720.", "WxH"});
+    parser.addOption({"env", "Environment map (equirectangular .exr or .hdr). Default: the bundled studio map.", "FILE"});
+    parser.addOption({"env-rotate", "Turn the environment about +Y by DEG degrees.", "DEG"});
+    parser.addOption({"exposure", "Exposure in stops (scene-linear radiance is scaled by 2^EV).", "EV"});
+    parser.addOption({"view", "Standard view: front, occlusal, buccal, lingual, mesial, distal. Default: front.", "NAME"});
+    parser.addOption({"eye", "Camera position (overrides --view).", "X,Y,Z"});
+    parser.addOption({"target", "Point the camera looks at (overrides --view).", "X,Y,Z"});
+    parser.addOption({"up", "Camera up direction.", "X,Y,Z"});
+    parser.addOption({"fov", "Vertical field of view in degrees, default 30.", "DEG"});
+    parser.addOption({"alpha", "Write an alpha channel: the coverage of the teeth (transparent background)."});
+    parser.addOption({"frames", "Render N timed frames after one untimed warm-up frame, default 1.", "N"});
+    parser.addOption({"stats", "Write timings as JSON: GL renderer, triangles, per-pass and per-frame min/median/max ms.", "FILE.json"});
+    parser.addOption({"list-plugins", "List the plugins found, loaded and failed (with the reason), and exit."});
+    parser.addOption({"print-graph", "Print the render graph: the passes in order, with what each reads and writes."});
+    parser.addHelpOption();
+    parser.addVersionOption();
+}
+
+}  // namespace
+
+std::string renderHelpText() {
+    QCommandLineParser parser;
+    addOptions(parser);
+    return parser.helpText().toStdString() +
+           "\nEnvironment variables:\n"
+           "  OPAL_PLUGIN_PATH   more plugin directories (':'-separated)\n"
+           "  OPAL_SHADER_PATH   a directory whose GLSL files override the built-in ones\n"
+           "  OPAL_DATA_DIR      Opal's data (samples, environment maps) instead of ../share/opal\n"
+           "\nExit status: 0 on success, 1 on any error (the message says what failed), 2 on bad arguments.\n";
+}
+
+Result<ParseOutcome> parseRenderOptions(const QStringList& arguments) {
+    QCommandLineParser parser;
+    addOptions(parser);
+    QStringList with_program = arguments;
+    with_program.prepend("opal-render");
+    if (!parser.parse(with_program)) return makeError(parser.errorText().toStdString());
+    ParseOutcome outcome;
+    outcome.show_help = parser.isSet("help");
+    outcome.show_version = parser.isSet("version");
+    RenderOptions& o = outcome.options;
+    for (const QString& scan : parser.positionalArguments()) o.scans.emplace_back(scan.toStdString());
+    if (parser.isSet("output")) o.output = parser.value("output").toStdString();
+    if (parser.isSet("size")) {
+        const QStringList parts = parser.value("size").toLower().split('x');
+        bool ok_w = false, ok_h = false;
+        if (parts.size() == 2) {
+            o.width = parts[0].toInt(&ok_w);
+            o.height = parts[1].toInt(&ok_h);
+        }
+        if (!ok_w || !ok_h || o.width < 1 || o.height < 1 || o.width > 16384 || o.height > 16384)
+            return makeError("--size needs WxH with each side from 1 to 16384, got \"" + parser.value("size").toStdString() + "\"");
+    }
+    if (parser.isSet("env")) o.environment = parser.value("env").toStdString();
+    if (parser.isSet("env-rotate")) {
+        auto v = parseNumber("env-rotate", parser.value("env-rotate"));
+        if (!v) return makeError(v.error());
+        o.env_rotate_degrees = *v;
+    }
+    if (parser.isSet("exposure")) {
+        auto v = parseNumber("exposure", parser.value("exposure"));
+        if (!v) return makeError(v.error());
+        o.exposure_stops = *v;
+    }
+    if (parser.isSet("view")) {
+        const auto view = standardViewFromString(parser.value("view").toStdString());
+        if (!view) return makeError("--view: \"" + parser.value("view").toStdString() + "\" is not one of front, occlusal, buccal, lingual, mesial, distal");
+        o.view = *view;
+    }
+    for (const char* name : {"eye", "target", "up"}) {
+        if (!parser.isSet(name)) continue;
+        auto v = parseVector(name, parser.value(name));
+        if (!v) return makeError(v.error());
+        const std::string key = name;
+        if (key == "eye") o.camera.eye = *v, o.camera.has_eye = true;
+        if (key == "target") o.camera.target = *v, o.camera.has_target = true;
+        if (key == "up") o.camera.up = *v, o.camera.has_up = true;
+    }
+    if (parser.isSet("fov")) {
+        auto v = parseNumber("fov", parser.value("fov"));
+        if (!v) return makeError(v.error());
+        if (*v <= 0.0 || *v >= 179.0) return makeError("--fov must lie between 0 and 179 degrees");
+        o.fov_degrees = *v;
+    }
+    o.alpha = parser.isSet("alpha");
+    if (parser.isSet("frames")) {
+        bool ok = false;
+        o.frames = parser.value("frames").toInt(&ok);
+        if (!ok || o.frames < 1) return makeError("--frames needs a positive whole number");
+    }
+    if (parser.isSet("stats")) o.stats = parser.value("stats").toStdString();
+    o.list_plugins = parser.isSet("list-plugins");
+    o.print_graph = parser.isSet("print-graph");
+    return outcome;
+}
+
+}  // namespace opal::render_cli

@@ -1,0 +1,48 @@
+#pragma once
+// The command line of opal-render, parsed into values with every error spelled out.
+
+#include "opal/scene/Scene.h"
+#include "opal/util/Result.h"
+
+#include <QStringList>
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace opal::render_cli {
+
+struct ExplicitCamera {
+    glm::dvec3 eye{0.0}, target{0.0}, up{0.0, 1.0, 0.0};
+    bool has_eye = false, has_target = false, has_up = false;
+};
+
+struct RenderOptions {
+    std::vector<std::filesystem::path> scans;   // empty: the bundled sample
+    std::filesystem::path output = "opal-render.png";
+    int width = 1280, height = 720;
+    std::optional<std::filesystem::path> environment;
+    double env_rotate_degrees = 0.0;
+    double exposure_stops = 0.0;
+    StandardView view = StandardView::Front;
+    ExplicitCamera camera;
+    std::optional<double> fov_degrees;
+    bool alpha = false;
+    int frames = 1;
+    std::optional<std::filesystem::path> stats;
+    bool list_plugins = false;
+    bool print_graph = false;
+};
+
+// Parses the arguments (without the program name). "--help" and "--version" are handled by the
+// caller through the returned help text.
+struct ParseOutcome {
+    RenderOptions options;
+    bool show_help = false;
+    bool show_version = false;
+};
+Result<ParseOutcome> parseRenderOptions(const QStringList& arguments);
+std::string renderHelpText();
+
+}  // namespace opal::render_cli

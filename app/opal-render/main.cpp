@@ -1,0 +1,160 @@
+// opal-render: the headless batch renderer, on the same plugins and pipeline as the GUI.
+
+#include "FrameStats.h"
+#include "RenderOptions.h"
+
+#include "opal/app/SceneLoading.h"
+#include "opal/io/Image.h"
+#include "opal/render/OffscreenContext.h"
+#include "opal/render/PipelineFactory.h"
+#include "opal/util/Paths.h"
+
+#include <QGuiApplication>
+#include <QOpenGLFunctions_4_5_Core>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+
+using namespace opal;
+using namespace opal::render_cli;
+
+namespace {
+
+int fail(const std::string& message) {
+    std::cerr << "opal-render: " << message << "\n";
+    return 1;
+}
+
+double msSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+void placeCamera(const RenderOptions& options, Scene& scene) {
+    const double aspect = static_cast<double>(options.width) / options.height;
+    if (options.fov_degrees) scene.camera.setFovYDegrees(*options.fov_degrees);
+    applyStandardView(scene, options.view, aspect, scene.camera);
+    const ExplicitCamera& c = options.camera;
+    if (c.has_eye || c.has_target || c.has_up) {
+        const glm::dvec3 eye = c.has_eye ? c.eye : scene.camera.eye();
+        const glm::dvec3 target = c.has_target ? c.target : scene.camera.target();
+        const glm::dvec3 up = c.has_up ? c.up : scene.camera.up();
+        scene.camera.lookAt(eye, target, up);
+        scene.camera.setClipRangeFor(scene.bounds());
+    }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    QStringList arguments;
+    for (int i = 1; i < argc; ++i) arguments << QString::fromLocal8Bit(argv[i]);
+    auto parsed = parseRenderOptions(arguments);
+    if (!parsed) {
+        std::cerr << "opal-render: " << parsed.error() << "\nTry 'opal-render --help'.\n";
+        return 2;
+    }
+    if (parsed->show_help) {
+        std::cout << renderHelpText();
+        return 0;
+    }
+    if (parsed->show_version) {
+        std::cout << "opal-render " << OPAL_VERSION << "\n";
+        return 0;
+    }
+    const RenderOptions& options = parsed->options;
+
+    PluginRegistry plugins;
+    plugins.discover(pluginSearchPath());
+    if (options.list_plugins) {
+        std::cout << plugins.report();
+        return 0;
+    }
+
+    const auto import_start = std::chrono::steady_clock::now();
+    Scene scene;
+    const std::vector<std::filesystem::path> scans =
+        options.scans.empty() ? std::vector<std::filesystem::path>{bundledSampleScan()} : options.scans;
+    auto imported = importScans(plugins, scans, scene.teeth);
+    if (!imported) return fail(imported.error());
+    const double import_ms = msSince(import_start);
+    for (const ImportSummary& summary : *imported)
+        std::cerr << summary.file.string() << ": " << summary.format << ", " << summary.cleanup.summary() << " ("
+                  << summary.read_ms << " ms read, " << summary.cleanup_ms << " ms clean-up)\n";
+
+    const auto environment_start = std::chrono::steady_clock::now();
+    auto environment = loadEnvironment(plugins, options.environment.value_or(bundledEnvironment()));
+    if (!environment) return fail(environment.error());
+    scene.environment = std::move(environment).value();
+    scene.environment.rotation_degrees = options.env_rotate_degrees;
+    scene.environment.exposure_stops = options.exposure_stops;
+    const double environment_ms = msSince(environment_start);
+    placeCamera(options, scene);
+
+    // Qt's platform plugin needs a display; say how to get one rather than letting Qt abort.
+    if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY") && !std::getenv("QT_QPA_PLATFORM"))
+        return fail("no display to create an OpenGL context on: run it under 'xvfb-run -a opal-render ...'");
+    setDefaultSurfaceFormat();
+    QGuiApplication app(argc, argv);
+    auto context = OffscreenContext::create();
+    if (!context) return fail(context.error());
+    QOpenGLFunctions_4_5_Core& gl = (*context)->gl();
+
+    const auto pipeline_start = std::chrono::steady_clock::now();
+    auto renderer = createRenderer(gl, plugins);
+    if (!renderer) return fail(renderer.error());
+    const double pipeline_ms = msSince(pipeline_start);
+    if (options.print_graph) std::cout << (*renderer)->describeGraph();
+
+    FrameSettings settings;
+    settings.transparent_background = options.alpha;
+    RunStats stats;
+    stats.gl_renderer = openGlRendererString();
+    stats.teeth = scene.teeth.size();
+    stats.triangles = scene.triangleCount();
+    stats.width = options.width;
+    stats.height = options.height;
+    stats.setup_ms = {{"import", import_ms}, {"environment", environment_ms}, {"pipeline", pipeline_ms}};
+    // One frame first, not counted: it compiles the shaders' machine code and uploads the scene,
+    // and some drivers (llvmpipe) report nonsense for the first timer queries.
+    const auto first_start = std::chrono::steady_clock::now();
+    if (auto first = (*renderer)->render(scene, options.width, options.height, settings); !first)
+        return fail(first.error());
+    gl.glFinish();
+    stats.setup_ms.emplace_back("first_frame", msSince(first_start));
+    for (int frame = 0; frame < options.frames; ++frame) {
+        const auto frame_start = std::chrono::steady_clock::now();
+        auto timing = (*renderer)->render(scene, options.width, options.height, settings);
+        if (!timing) return fail(timing.error());
+        gl.glFinish();
+        stats.frame_wall_ms.push_back(msSince(frame_start));
+        stats.frame_gpu_ms.push_back(timing->gpu_ms);
+        for (const PassTiming& pass : timing->passes) {
+            if (frame == 0) stats.pass_order.push_back(pass.pass);
+            stats.pass_gpu_ms[pass.pass].push_back(pass.gpu_ms);
+        }
+    }
+
+    const bool scene_linear = isFloatImageFormat(options.output);
+    auto image = (*renderer)->read(scene_linear ? radiance_output : display_output);
+    if (!image) return fail(image.error());
+    if (!options.alpha) {
+        image->channels = 3;
+        std::vector<float> rgb;
+        rgb.reserve(image->pixels.size() / 4 * 3);
+        for (std::size_t i = 0; i < image->pixels.size(); i += 4) rgb.insert(rgb.end(), &image->pixels[i], &image->pixels[i + 3]);
+        image->pixels = std::move(rgb);
+    }
+    if (const Status written = writeImage(options.output, *image); !written) return fail(written.error());
+    if (options.stats)
+        if (const Status written = writeStatsJson(*options.stats, stats); !written) return fail(written.error());
+
+    const Summary frame = summarise(stats.frame_wall_ms);
+    std::cout << options.output.string() << "\n";
+    std::cerr << scene.teeth.size() << " teeth, " << stats.triangles << " triangles, " << options.width << "x"
+              << options.height << ", " << options.frames << " frames: median " << frame.median_ms << " ms ("
+              << stats.gl_renderer << ")\n";
+    (*renderer)->release();
+    return 0;
+}

@@ -1,0 +1,44 @@
+# libopal-core: the scene, the mesh, the plugin host and the render framework. No widgets.
+add_library(opal-core SHARED
+  src/util/Paths.cpp
+  src/io/FileChecks.cpp
+  src/io/Image.cpp
+  src/mesh/MeshGeometry.cpp
+  src/mesh/MeshCleanup.cpp
+  src/scene/ToothKind.cpp
+  src/scene/Material.cpp
+  src/scene/Tooth.cpp
+  src/scene/Camera.cpp
+  src/scene/Environment.cpp
+  src/scene/Scene.cpp
+  src/plugin/PluginKind.cpp
+  src/plugin/PluginInterfaces.cpp
+  src/plugin/PluginRegistry.cpp
+  src/render/RenderGraph.cpp
+  src/render/ShaderLibrary.cpp
+  src/render/GpuScene.cpp
+  src/render/FrameResources.cpp
+  src/render/RenderPass.cpp
+  src/render/DisplayPass.cpp
+  src/render/Renderer.cpp
+  src/render/PipelineFactory.cpp
+  src/render/OffscreenContext.cpp
+  src/app/SceneLoading.cpp
+  # Headers with Q_DECLARE_INTERFACE, listed so that moc sees them.
+  include/opal/plugin/ScanImporter.h
+  include/opal/plugin/DentineBuilder.h
+  include/opal/plugin/RenderPassPlugin.h
+  include/opal/plugin/EnvironmentLoader.h
+  include/opal/plugin/DisplayTransform.h
+)
+add_library(opal::core ALIAS opal-core)
+set_target_properties(opal-core PROPERTIES OUTPUT_NAME opal-core VERSION ${PROJECT_VERSION} SOVERSION 0)
+target_include_directories(opal-core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(opal-core
+  PUBLIC Qt6::Core Qt6::Gui Qt6::OpenGL OpenMeshCore glm::glm
+  PRIVATE PkgConfig::OIIO opal-shaders)
+target_compile_definitions(opal-core PUBLIC GLM_FORCE_CTOR_INIT _USE_MATH_DEFINES)
+opal_set_warnings(opal-core)
+install(TARGETS opal-core LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

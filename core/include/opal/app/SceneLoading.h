@@ -1,0 +1,38 @@
+#pragma once
+// Building a scene from files through the plugins: what `opal` and `opal-render` both do.
+// A failure leaves the scene that was passed in untouched.
+
+#include "opal/plugin/PluginRegistry.h"
+#include "opal/plugin/ScanImporter.h"
+#include "opal/scene/Scene.h"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace opal {
+
+struct ImportSummary {
+    std::filesystem::path file;
+    std::string format;
+    std::size_t teeth = 0;
+    std::size_t triangles = 0;
+    double read_ms = 0.0;
+    double cleanup_ms = 0.0;
+    CleanupReport cleanup;
+};
+
+// Imports every file; each connected component becomes a tooth. The tooth type and jaw are
+// guessed from the file name. Either all files import and `teeth` gets them, or nothing changes.
+Result<std::vector<ImportSummary>> importScans(const PluginRegistry& plugins,
+                                               const std::vector<std::filesystem::path>& files,
+                                               std::vector<Tooth>& teeth, const ImportOptions& options = {});
+
+// Loads an environment map and computes its irradiance.
+Result<Environment> loadEnvironment(const PluginRegistry& plugins, const std::filesystem::path& file);
+
+// The bundled sample scan and environment, under dataDirectory().
+std::filesystem::path bundledSampleScan();
+std::filesystem::path bundledEnvironment();
+
+}  // namespace opal

@@ -1,0 +1,24 @@
+#pragma once
+// Assembles a Renderer from the loaded plugins: one pass from every render-pass plugin and the
+// first display transform (or the one named).
+
+#include "opal/plugin/PluginRegistry.h"
+#include "opal/render/Renderer.h"
+
+#include <memory>
+
+namespace opal {
+
+struct PipelineChoice {
+    std::string display = "sRGB";
+    std::string view = "Standard";
+};
+
+Result<std::unique_ptr<Renderer>> createRenderer(QOpenGLFunctions_4_5_Core& gl, const PluginRegistry& plugins,
+                                                 const PipelineChoice& choice = {});
+
+// Checks the current context; "OpenGL 4.5 core profile is required; this context is 3.1 (Mesa ...)".
+Status checkOpenGlVersion();
+std::string openGlRendererString();
+
+}  // namespace opal

@@ -1,0 +1,74 @@
+#pragma once
+// Runs a frame: the passes of the render-pass plugins, ordered by the RenderGraph, then the
+// display pass, which turns scene-linear "radiance" into display code values ("display") with
+// the chosen display transform. Used the same way by the GUI viewport and by opal-render.
+
+#include "opal/io/Image.h"
+#include "opal/render/FrameResources.h"
+#include "opal/render/GpuScene.h"
+#include "opal/render/RenderPass.h"
+#include "opal/render/ShaderLibrary.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+class QOpenGLFunctions_4_5_Core;
+
+namespace opal {
+
+class DisplayTransform;
+
+struct PassTiming {
+    std::string pass;
+    double gpu_ms = 0.0;
+};
+
+struct FrameTiming {
+    std::vector<PassTiming> passes;
+    double gpu_ms = 0.0;  // all passes
+};
+
+// The two outputs every pipeline produces.
+inline constexpr const char* radiance_output = "radiance";  // RGBA16F scene-linear, alpha = coverage
+inline constexpr const char* display_output = "display";    // RGBA8 display-referred
+
+class Renderer {
+public:
+    Renderer(QOpenGLFunctions_4_5_Core& gl, ShaderLibrary shaders);
+    ~Renderer();
+
+    void addPass(std::unique_ptr<RenderPass> pass);
+    // The display transform's GLSL becomes the shader include "display_transform.glsl".
+    void setDisplayTransform(const DisplayTransform& transform, const std::string& display, const std::string& view);
+
+    // Orders the passes and compiles every shader. Messages name the pass that failed.
+    Status initialise();
+    std::string describeGraph() const;
+
+    Result<FrameTiming> render(const Scene& scene, int width, int height, const FrameSettings& settings);
+    unsigned outputTexture(const std::string& name) const { return resources_.texture(name); }
+    // Reads a texture of the last frame back, top row first.
+    Result<FloatImage> read(const std::string& name);
+
+    void release();
+
+private:
+    QOpenGLFunctions_4_5_Core& gl_;
+    ShaderLibrary shaders_;
+    struct ActivePass {
+        RenderPass* pass;
+        std::string name;
+    };
+    std::vector<std::unique_ptr<RenderPass>> passes_;  // as added; the display pass last
+    std::vector<ActivePass> active_;                   // in graph order, culled ones left out
+    CompiledGraph compiled_;
+    std::string graph_description_;
+    FrameResources resources_;
+    GpuScene gpu_scene_;
+    GpuEnvironment gpu_environment_;
+    std::vector<unsigned> timer_queries_;
+    bool initialised_ = false;
+};
+
+}  // namespace opal

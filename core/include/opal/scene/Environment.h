@@ -1,0 +1,45 @@
+#pragma once
+// The light around the teeth: an equirectangular, scene-linear radiance map. Its orientation
+// follows the path tracers' convention (Mitsuba's envmap): +Y is up in the map, the image centre
+// is the direction +Z, a quarter of the width from the left edge is +X, the left edge is -Z.
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace opal {
+
+struct EnvironmentImage {
+    int width = 0;
+    int height = 0;
+    std::vector<float> rgb;  // width * height * 3, row 0 at the top (up, +Y)
+};
+
+// Irradiance as nine spherical-harmonic coefficients per channel (Ramamoorthi and Hanrahan
+// 2001): the diffuse light for every normal at the cost of a few multiply-adds.
+struct IrradianceSH {
+    std::array<glm::vec3, 9> coefficients{};
+    glm::vec3 evaluate(const glm::vec3& normal) const;  // irradiance E(n) / pi, i.e. radiance units
+};
+
+IrradianceSH projectIrradiance(const EnvironmentImage& image);
+
+// Equirectangular mapping: u = atan2(x, -z) / 2pi in [0,1) (u = 0 is -Z, 0.25 is +X, 0.5 is +Z),
+// v = acos(y) / pi in [0,1] runs from +Y (top row) to -Y. shaders/include/environment.glsl
+// implements the same mapping and is tested against this one.
+glm::vec2 directionToEquirect(const glm::vec3& direction);
+glm::vec3 equirectToDirection(const glm::vec2& uv);
+
+struct Environment {
+    std::string source;  // file it came from
+    std::shared_ptr<const EnvironmentImage> image;
+    IrradianceSH irradiance;
+    double rotation_degrees = 0.0;  // about +Y
+    double exposure_stops = 0.0;
+};
+
+}  // namespace opal

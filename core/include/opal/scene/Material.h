@@ -1,0 +1,30 @@
+#pragma once
+// The optical parameters of the layered tooth model (Larsen et al. 2012, section 2.2 and Table 1),
+// in millimetres: coefficients in mm^-1, thicknesses in mm. Channels are (R, G, B).
+
+#include <glm/vec3.hpp>
+
+namespace opal {
+
+struct LayerOptics {
+    double eta = 1.0;              // index of refraction
+    glm::dvec3 sigma_a{0.0};       // absorption coefficient, mm^-1
+    glm::dvec3 sigma_s{0.0};       // scattering coefficient, mm^-1
+    double g = 0.0;                // Henyey-Greenstein asymmetry parameter
+};
+
+struct Material {
+    LayerOptics enamel;
+    LayerOptics dentine;
+    double saliva_eta = 1.33;
+    bool saliva = true;
+    double p_t = 0.5;                         // edge attenuation a = p_t t^2 (section 2.4)
+    double fresnel_roughness_exponent = 1.3;  // section 2.5
+
+    // Table 1 of the paper, converted from cm^-1 to mm^-1. R is the 632 nm column and G the
+    // 543 nm column; B (460 nm) extends the power law sigma_s ~ lambda^-b through those two
+    // columns (b = 3.69 for enamel; dentine is flat between them and stays flat).
+    static Material paperDefaults();
+};
+
+}  // namespace opal

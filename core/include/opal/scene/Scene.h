@@ -1,0 +1,30 @@
+#pragma once
+
+#include "opal/scene/Camera.h"
+#include "opal/scene/Environment.h"
+#include "opal/scene/Material.h"
+#include "opal/scene/Tooth.h"
+
+#include <vector>
+
+namespace opal {
+
+// Everything that is rendered: the teeth, their material, the camera and the light.
+struct Scene {
+    std::vector<Tooth> teeth;
+    Material material = Material::paperDefaults();
+    Camera camera;
+    Environment environment;
+
+    Aabb bounds() const;
+    std::size_t triangleCount() const;
+};
+
+// The standard dental views, relative to the scan's own axes: "occlusal" looks down the height
+// axis of the first tooth onto its crown; "front"/"buccal" look along a horizontal axis, "lingual"
+// from the other side, "mesial"/"distal" from the two ends of the perpendicular horizontal axis.
+enum class StandardView { Front = 1, Occlusal, Buccal, Lingual, Mesial, Distal };
+std::optional<StandardView> standardViewFromString(std::string_view text);
+void applyStandardView(const Scene& scene, StandardView view, double aspect, Camera& camera);
+
+}  // namespace opal

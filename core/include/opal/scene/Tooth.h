@@ -1,0 +1,62 @@
+#pragma once
+
+#include "opal/mesh/MeshGeometry.h"
+#include "opal/mesh/ToothMesh.h"
+#include "opal/scene/ToothKind.h"
+
+#include <glm/vec3.hpp>
+
+#include <memory>
+#include <string>
+
+namespace opal {
+
+// One tooth (or one connected part of a merged scan): its enamel surface and what the layer
+// model needs to know about it. The mesh is shared and immutable once in the scene, so a
+// renderer or a worker can hold it while the user edits a copy.
+class Tooth {
+public:
+    Tooth(std::string name, std::shared_ptr<const ToothMesh> enamel, ToothType type, Jaw jaw);
+
+    const std::string& name() const { return name_; }
+    const ToothMesh& enamel() const { return *enamel_; }
+    std::shared_ptr<const ToothMesh> enamelShared() const { return enamel_; }
+
+    ToothType type() const { return type_; }
+    Jaw jaw() const { return jaw_; }
+    void setType(ToothType type) { type_ = type; }
+    void setJaw(Jaw jaw) { jaw_ = jaw; }
+
+    // Unit vector from the cervical end towards the occlusal or incisal end.
+    const glm::dvec3& heightAxis() const { return height_axis_; }
+    bool heightAxisOverridden() const { return height_axis_overridden_; }
+    void overrideHeightAxis(const glm::dvec3& axis);
+    void resetHeightAxis();
+
+    const Aabb& bounds() const { return bounds_; }
+    const glm::dvec3& barycentre() const { return barycentre_; }
+    std::size_t triangleCount() const { return enamel_->n_faces(); }
+
+    bool hasVertexColours() const { return has_vertex_colours_; }
+    bool hasFaceColours() const { return has_face_colours_; }
+    void setColourFlags(bool vertex, bool face) { has_vertex_colours_ = vertex; has_face_colours_ = face; }
+
+private:
+    std::string name_;
+    std::shared_ptr<const ToothMesh> enamel_;
+    ToothType type_;
+    Jaw jaw_;
+    glm::dvec3 height_axis_{0.0, 1.0, 0.0};
+    bool height_axis_overridden_ = false;
+    Aabb bounds_;
+    glm::dvec3 barycentre_{0.0};
+    bool has_vertex_colours_ = false;
+    bool has_face_colours_ = false;
+};
+
+// The automatic height axis: for a crown shell open at the cervical margin, the normal of the
+// margin loop turned towards the crown; for a closed tooth, the principal axis of the surface
+// with the crown end chosen as the end where the surface is wider (roots taper).
+glm::dvec3 estimateHeightAxis(const ToothMesh& mesh);
+
+}  // namespace opal

@@ -1,0 +1,17 @@
+#pragma once
+// Where Opal finds its files: always relative to the running executable, so that the build tree
+// (build/bin, build/lib/opal/plugins, build/share/opal) and an installed tree (/usr/bin,
+// /usr/lib/opal/plugins, /usr/share/opal, or the same under any prefix) both work.
+
+#include <filesystem>
+#include <vector>
+
+namespace opal {
+
+std::filesystem::path executableDirectory();
+// bin/../lib/opal/plugins, then each entry of $OPAL_PLUGIN_PATH (':'-separated).
+std::vector<std::filesystem::path> pluginSearchPath();
+// $OPAL_DATA_DIR, or bin/../share/opal.
+std::filesystem::path dataDirectory();
+
+}  // namespace opal

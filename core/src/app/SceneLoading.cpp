@@ -1,0 +1,52 @@
+#include "opal/app/SceneLoading.h"
+
+#include "opal/plugin/EnvironmentLoader.h"
+#include "opal/util/Paths.h"
+
+namespace opal {
+
+Result<std::vector<ImportSummary>> importScans(const PluginRegistry& plugins,
+                                               const std::vector<std::filesystem::path>& files,
+                                               std::vector<Tooth>& teeth, const ImportOptions& options) {
+    std::vector<Tooth> imported;
+    std::vector<ImportSummary> summaries;
+    for (const auto& file : files) {
+        auto importer = plugins.importerFor(file);
+        if (!importer) return makeError(importer.error());
+        auto scan = (*importer)->import(file, options);
+        if (!scan) return makeError(scan.error());
+        ImportSummary summary{file, scan->format, 0, 0, scan->read_ms, scan->cleanup_ms, scan->scan.report};
+        const std::string stem = file.stem().string();
+        const ToothType type = guessToothType(file.filename().string());
+        const Jaw jaw = guessJaw(file.filename().string());
+        auto& components = scan->scan.components;
+        for (std::size_t i = 0; i < components.size(); ++i) {
+            const std::string name = components.size() == 1 ? stem : stem + " #" + std::to_string(i + 1);
+            auto mesh = std::make_shared<const ToothMesh>(std::move(components[i]));
+            imported.emplace_back(name, std::move(mesh), type, jaw);
+            imported.back().setColourFlags(scan->scan.has_vertex_colours, scan->scan.has_face_colours);
+            summary.triangles += imported.back().triangleCount();
+            ++summary.teeth;
+        }
+        summaries.push_back(summary);
+    }
+    for (auto& tooth : imported) teeth.push_back(std::move(tooth));
+    return summaries;
+}
+
+Result<Environment> loadEnvironment(const PluginRegistry& plugins, const std::filesystem::path& file) {
+    auto loader = plugins.environmentLoaderFor(file);
+    if (!loader) return makeError(loader.error());
+    auto image = (*loader)->load(file);
+    if (!image) return makeError(image.error());
+    Environment environment;
+    environment.source = file.string();
+    environment.irradiance = projectIrradiance(*image);
+    environment.image = std::make_shared<const EnvironmentImage>(std::move(image).value());
+    return environment;
+}
+
+std::filesystem::path bundledSampleScan() { return dataDirectory() / "samples" / "molar_lower_with_roots.ply"; }
+std::filesystem::path bundledEnvironment() { return dataDirectory() / "envmaps" / "studio.exr"; }
+
+}  // namespace opal

@@ -1,0 +1,34 @@
+#include "opal/io/FileChecks.h"
+
+#include <algorithm>
+#include <cctype>
+#include <fstream>
+
+namespace opal {
+
+std::string displayName(const std::filesystem::path& file) { return file.string(); }
+
+Result<std::uintmax_t> checkReadableFile(const std::filesystem::path& file) {
+    const std::string name = displayName(file);
+    std::error_code error;
+    const auto status = std::filesystem::status(file, error);
+    if (error || !std::filesystem::exists(status)) return makeError(name + ": no such file");
+    if (std::filesystem::is_directory(status)) return makeError(name + ": is a directory, not a file");
+    if (!std::filesystem::is_regular_file(status)) return makeError(name + ": is not a regular file");
+    std::ifstream probe(file, std::ios::binary);
+    if (!probe) return makeError(name + ": cannot be opened for reading (permission denied?)");
+    const auto size = std::filesystem::file_size(file, error);
+    if (error) return makeError(name + ": cannot read its size: " + error.message());
+    if (size == 0) return makeError(name + ": the file is empty");
+    return size;
+}
+
+std::string lowerExtension(const std::filesystem::path& file) {
+    std::string extension = file.extension().string();
+    if (!extension.empty() && extension.front() == '.') extension.erase(0, 1);
+    std::transform(extension.begin(), extension.end(), extension.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return extension;
+}
+
+}  // namespace opal

@@ -1,0 +1,251 @@
+#include "opal/mesh/MeshCleanup.h"
+
+#include "opal/mesh/MeshGeometry.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+#include <unordered_map>
+
+namespace opal {
+
+std::string CleanupReport::summary() const {
+    std::ostringstream out;
+    out << input_triangles << " triangles in " << components << (components == 1 ? " component" : " components");
+    if (vertices_welded) out << "; welded " << vertices_welded << " vertices";
+    if (degenerate_faces_removed) out << "; dropped " << degenerate_faces_removed << " degenerate faces";
+    if (non_manifold_faces_removed) out << "; dropped " << non_manifold_faces_removed << " non-manifold faces";
+    if (islands_removed)
+        out << "; dropped " << islands_removed << " floating islands (" << island_faces_removed << " faces)";
+    if (components_reversed) out << "; turned " << components_reversed << " inside-out parts outward";
+    return out.str();
+}
+
+namespace {
+
+using Triangle = std::array<std::uint32_t, 3>;
+
+struct GridKey {
+    std::int64_t x, y, z;
+    bool operator==(const GridKey&) const = default;
+};
+struct GridKeyHash {
+    std::size_t operator()(const GridKey& k) const {
+        std::uint64_t h = static_cast<std::uint64_t>(k.x) * 0x9E3779B97F4A7C15ull;
+        h ^= static_cast<std::uint64_t>(k.y) * 0xC2B2AE3D27D4EB4Full + (h << 6) + (h >> 2);
+        h ^= static_cast<std::uint64_t>(k.z) * 0x165667B19E3779F9ull + (h << 6) + (h >> 2);
+        return static_cast<std::size_t>(h);
+    }
+};
+
+// Maps every input vertex to the first vertex that fell into the same grid cell.
+std::vector<std::uint32_t> weldVertices(const TriangleSoup& soup, double tolerance, std::size_t& welded) {
+    std::vector<std::uint32_t> representative(soup.positions.size());
+    std::unordered_map<GridKey, std::uint32_t, GridKeyHash> cells;
+    cells.reserve(soup.positions.size());
+    const double inverse = 1.0 / tolerance;
+    for (std::uint32_t i = 0; i < soup.positions.size(); ++i) {
+        const auto& p = soup.positions[i];
+        const GridKey key{std::llround(p[0] * inverse), std::llround(p[1] * inverse), std::llround(p[2] * inverse)};
+        const auto [it, inserted] = cells.try_emplace(key, i);
+        representative[i] = it->second;
+        if (!inserted) ++welded;
+    }
+    return representative;
+}
+
+struct UnionFind {
+    std::vector<std::uint32_t> parent;
+    explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
+    std::uint32_t find(std::uint32_t i) {
+        while (parent[i] != i) i = parent[i] = parent[parent[i]];
+        return i;
+    }
+    void unite(std::uint32_t a, std::uint32_t b) {
+        a = find(a);
+        b = find(b);
+        if (a != b) parent[std::max(a, b)] = std::min(a, b);
+    }
+};
+
+glm::dvec3 position(const TriangleSoup& soup, std::uint32_t i) {
+    const auto& p = soup.positions[i];
+    return {p[0], p[1], p[2]};
+}
+
+struct ComponentBuild {
+    ToothMesh mesh;
+    std::size_t non_manifold = 0;
+};
+
+ComponentBuild buildComponent(const TriangleSoup& soup, const std::vector<std::size_t>& triangles,
+                              const std::vector<Triangle>& welded, bool reverse) {
+    ComponentBuild build;
+    ToothMesh& mesh = build.mesh;
+    std::unordered_map<std::uint32_t, OpenMesh::VertexHandle> local;
+    local.reserve(triangles.size());
+    const bool vertex_colours = !soup.vertex_colours.empty();
+    const bool face_colours = !soup.face_colours.empty();
+    auto vertexFor = [&](std::uint32_t i) {
+        const auto [it, inserted] = local.try_emplace(i);
+        if (inserted) {
+            const auto& p = soup.positions[i];
+            it->second = mesh.add_vertex(OpenMesh::Vec3f(p[0], p[1], p[2]));
+            const auto c = vertex_colours ? soup.vertex_colours[i] : TriangleSoup::Colour{255, 255, 255, 255};
+            mesh.set_color(it->second, OpenMesh::Vec4uc(c[0], c[1], c[2], c[3]));
+        }
+        return it->second;
+    };
+    mesh.reserve(triangles.size() / 2 + 16, triangles.size() * 3 / 2 + 16, triangles.size());
+    for (const std::size_t t : triangles) {
+        const Triangle& tri = welded[t];
+        auto a = vertexFor(tri[0]), b = vertexFor(tri[1]), c = vertexFor(tri[2]);
+        if (reverse) std::swap(b, c);
+        const auto face = mesh.add_face(a, b, c);
+        if (!face.is_valid()) {
+            ++build.non_manifold;
+            continue;
+        }
+        const auto fc = face_colours ? soup.face_colours[t] : TriangleSoup::Colour{255, 255, 255, 255};
+        mesh.set_color(face, OpenMesh::Vec4uc(fc[0], fc[1], fc[2], fc[3]));
+    }
+    // Vertices whose every face was rejected as non-manifold would float alone: remove them.
+    bool isolated = false;
+    for (const auto v : mesh.vertices()) {
+        if (mesh.is_isolated(v)) {
+            mesh.delete_vertex(v, false);
+            isolated = true;
+        }
+    }
+    if (isolated) mesh.garbage_collection();
+    recomputeNormals(mesh);
+    return build;
+}
+
+bool isClosed(const ToothMesh& mesh) {
+    for (const auto h : mesh.halfedges())
+        if (mesh.is_boundary(h)) return false;
+    return true;
+}
+
+// Positive when the winding is counter-clockwise seen from outside (for a closed surface).
+double signedVolume(const ToothMesh& mesh) {
+    double volume = 0.0;
+    for (const auto f : mesh.faces()) {
+        auto fv = mesh.cfv_iter(f);
+        const glm::dvec3 a = toGlm(mesh.point(*fv)), b = toGlm(mesh.point(*++fv)), c = toGlm(mesh.point(*++fv));
+        volume += glm::dot(a, glm::cross(b, c)) / 6.0;
+    }
+    return volume;
+}
+
+// For open scans the file's own normals, when it has them, say which side is outside.
+double agreementWithStoredNormals(const ToothMesh& mesh, const TriangleSoup& soup,
+                                  const std::vector<std::size_t>& triangles, const std::vector<Triangle>& welded) {
+    double agreement = 0.0;
+    for (const std::size_t t : triangles) {
+        const Triangle& tri = welded[t];
+        const glm::dvec3 a = position(soup, tri[0]), b = position(soup, tri[1]), c = position(soup, tri[2]);
+        const glm::dvec3 winding = glm::cross(b - a, c - a);
+        for (const std::uint32_t i : tri) {
+            const auto& n = soup.normals[i];
+            agreement += glm::dot(winding, glm::dvec3(n[0], n[1], n[2]));
+        }
+    }
+    (void)mesh;
+    return agreement;
+}
+
+}  // namespace
+
+Result<CleanedScan> cleanScan(const TriangleSoup& soup, const CleanupOptions& options) {
+    CleanedScan scan;
+    CleanupReport& report = scan.report;
+    report.input_vertices = soup.positions.size();
+    report.input_triangles = soup.triangles.size();
+    scan.has_vertex_colours = !soup.vertex_colours.empty();
+    scan.has_face_colours = !soup.face_colours.empty();
+
+    if (soup.triangles.empty()) return makeError("the file contains no faces");
+
+    std::size_t non_finite = 0;
+    Aabb box;
+    for (const auto& p : soup.positions) {
+        if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2])) {
+            ++non_finite;
+            continue;
+        }
+        box.extend(glm::dvec3(p[0], p[1], p[2]));
+    }
+    if (non_finite > 0)
+        return makeError(std::to_string(non_finite) + " of " + std::to_string(soup.positions.size()) +
+                         " vertices have NaN or infinite coordinates");
+    const double diagonal = box.diagonal();
+    if (!(diagonal > 0.0)) return makeError("all vertices lie at one point");
+
+    const double tolerance = std::max(diagonal * options.weld_tolerance_relative, 1e-30);
+    const std::vector<std::uint32_t> representative = weldVertices(soup, tolerance, report.vertices_welded);
+
+    // Degenerate faces: repeated corners after welding, or no area. The area threshold is
+    // relative, so that a scan in metres and one in micrometres are treated alike.
+    const double min_double_area = 1e-14 * diagonal * diagonal;
+    std::vector<Triangle> welded(soup.triangles.size());
+    std::vector<std::size_t> kept;
+    kept.reserve(soup.triangles.size());
+    UnionFind components(soup.positions.size());
+    for (std::size_t t = 0; t < soup.triangles.size(); ++t) {
+        const auto& tri = soup.triangles[t];
+        const Triangle w{representative[tri[0]], representative[tri[1]], representative[tri[2]]};
+        welded[t] = w;
+        if (w[0] == w[1] || w[1] == w[2] || w[0] == w[2]) {
+            ++report.degenerate_faces_removed;
+            continue;
+        }
+        const glm::dvec3 a = position(soup, w[0]);
+        if (glm::length(glm::cross(position(soup, w[1]) - a, position(soup, w[2]) - a)) <= min_double_area) {
+            ++report.degenerate_faces_removed;
+            continue;
+        }
+        kept.push_back(t);
+        components.unite(w[0], w[1]);
+        components.unite(w[1], w[2]);
+    }
+    if (kept.empty()) return makeError("every face is degenerate (zero area)");
+
+    std::unordered_map<std::uint32_t, std::vector<std::size_t>> by_root;
+    for (const std::size_t t : kept) by_root[components.find(welded[t][0])].push_back(t);
+    std::vector<std::vector<std::size_t>> parts;
+    parts.reserve(by_root.size());
+    for (auto& [root, triangles] : by_root) parts.push_back(std::move(triangles));
+    std::sort(parts.begin(), parts.end(), [](const auto& a, const auto& b) {
+        return a.size() != b.size() ? a.size() > b.size() : a.front() < b.front();
+    });
+
+    const double min_faces = options.min_island_fraction * static_cast<double>(parts.front().size());
+    for (const auto& part : parts) {
+        if (static_cast<double>(part.size()) < min_faces) {
+            ++report.islands_removed;
+            report.island_faces_removed += part.size();
+            continue;
+        }
+        ComponentBuild build = buildComponent(soup, part, welded, false);
+        const bool closed = isClosed(build.mesh);
+        const bool inside_out = closed ? signedVolume(build.mesh) < 0.0
+                                       : (!soup.normals.empty() &&
+                                          agreementWithStoredNormals(build.mesh, soup, part, welded) < 0.0);
+        if (inside_out) {
+            build = buildComponent(soup, part, welded, true);
+            ++report.components_reversed;
+        }
+        report.non_manifold_faces_removed += build.non_manifold;
+        if (build.mesh.n_faces() > 0) scan.components.push_back(std::move(build.mesh));
+    }
+    report.components = scan.components.size();
+    if (scan.components.empty()) return makeError("no valid faces are left after removing non-manifold faces");
+    return scan;
+}
+
+}  // namespace opal

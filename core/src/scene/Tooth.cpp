@@ -1,0 +1,119 @@
+#include "opal/scene/Tooth.h"
+
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace opal {
+
+Tooth::Tooth(std::string name, std::shared_ptr<const ToothMesh> enamel, ToothType type, Jaw jaw)
+    : name_(std::move(name)), enamel_(std::move(enamel)), type_(type), jaw_(jaw) {
+    bounds_ = boundingBox(*enamel_);
+    barycentre_ = surfaceBarycentre(*enamel_);
+    height_axis_ = estimateHeightAxis(*enamel_);
+}
+
+void Tooth::overrideHeightAxis(const glm::dvec3& axis) {
+    if (!(glm::length(axis) > 0.0)) return;
+    height_axis_ = glm::normalize(axis);
+    height_axis_overridden_ = true;
+}
+
+void Tooth::resetHeightAxis() {
+    height_axis_ = estimateHeightAxis(*enamel_);
+    height_axis_overridden_ = false;
+}
+
+namespace {
+
+struct BoundaryLoop {
+    glm::dvec3 centroid{0.0};
+    glm::dvec3 newell_normal{0.0};  // length is twice the enclosed area
+    double length = 0.0;
+};
+
+std::vector<BoundaryLoop> boundaryLoops(const ToothMesh& mesh) {
+    std::vector<BoundaryLoop> loops;
+    std::vector<bool> visited(mesh.n_halfedges(), false);
+    for (const auto start : mesh.halfedges()) {
+        if (!mesh.is_boundary(start) || visited[start.idx()]) continue;
+        BoundaryLoop loop;
+        std::size_t count = 0;
+        auto h = start;
+        do {
+            visited[h.idx()] = true;
+            const glm::dvec3 a = toGlm(mesh.point(mesh.from_vertex_handle(h)));
+            const glm::dvec3 b = toGlm(mesh.point(mesh.to_vertex_handle(h)));
+            loop.centroid += a;
+            loop.newell_normal += glm::cross(a, b);
+            loop.length += glm::length(b - a);
+            ++count;
+            h = mesh.next_halfedge_handle(h);
+        } while (h != start && count <= mesh.n_halfedges());
+        loop.centroid /= static_cast<double>(count);
+        loops.push_back(loop);
+    }
+    return loops;
+}
+
+// Largest eigenvector of the covariance of the vertex positions, by power iteration.
+glm::dvec3 principalAxis(const ToothMesh& mesh, const glm::dvec3& mean) {
+    glm::dmat3 covariance(0.0);
+    for (const auto v : mesh.vertices()) {
+        const glm::dvec3 d = toGlm(mesh.point(v)) - mean;
+        covariance += glm::outerProduct(d, d);
+    }
+    glm::dvec3 axis = glm::normalize(glm::dvec3(0.31, 0.93, 0.17));
+    for (int i = 0; i < 64; ++i) {
+        const glm::dvec3 next = covariance * axis;
+        const double length = glm::length(next);
+        if (!(length > 0.0)) break;
+        axis = next / length;
+    }
+    return axis;
+}
+
+}  // namespace
+
+glm::dvec3 estimateHeightAxis(const ToothMesh& mesh) {
+    const glm::dvec3 barycentre = surfaceBarycentre(mesh);
+    const auto loops = boundaryLoops(mesh);
+    if (!loops.empty()) {
+        const auto margin = std::max_element(loops.begin(), loops.end(),
+                                             [](const auto& a, const auto& b) { return a.length < b.length; });
+        if (glm::length(margin->newell_normal) > 0.0) {
+            glm::dvec3 axis = glm::normalize(margin->newell_normal);
+            if (glm::dot(axis, barycentre - margin->centroid) < 0.0) axis = -axis;
+            return axis;
+        }
+    }
+    // A closed tooth: the long axis, pointing to the end where the surface is wider (the crown;
+    // roots taper towards their apices).
+    glm::dvec3 mean(0.0);
+    for (const auto v : mesh.vertices()) mean += toGlm(mesh.point(v));
+    mean /= static_cast<double>(std::max<std::size_t>(mesh.n_vertices(), 1));
+    glm::dvec3 axis = principalAxis(mesh, mean);
+    double lowest = 0.0, highest = 0.0;
+    for (const auto v : mesh.vertices()) {
+        const double h = glm::dot(toGlm(mesh.point(v)) - mean, axis);
+        lowest = std::min(lowest, h);
+        highest = std::max(highest, h);
+    }
+    const double band = 0.25 * (highest - lowest);
+    double spread_high = 0.0, spread_low = 0.0;
+    std::size_t count_high = 0, count_low = 0;
+    for (const auto v : mesh.vertices()) {
+        const glm::dvec3 d = toGlm(mesh.point(v)) - mean;
+        const double h = glm::dot(d, axis);
+        const double radial = glm::length(d - h * axis);
+        if (h > highest - band) { spread_high += radial; ++count_high; }
+        if (h < lowest + band) { spread_low += radial; ++count_low; }
+    }
+    if (count_high && count_low && spread_low / count_low > spread_high / count_high) axis = -axis;
+    return axis;
+}
+
+}  // namespace opal

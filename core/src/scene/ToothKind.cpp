@@ -1,0 +1,60 @@
+#include "opal/scene/ToothKind.h"
+
+#include <algorithm>
+#include <cctype>
+#include <string>
+
+namespace opal {
+
+std::string_view toString(ToothType type) {
+    switch (type) {
+        case ToothType::Incisor: return "incisor";
+        case ToothType::Canine: return "canine";
+        case ToothType::Premolar: return "premolar";
+        case ToothType::Molar: return "molar";
+    }
+    return "molar";
+}
+
+std::string_view toString(Jaw jaw) { return jaw == Jaw::Upper ? "upper" : "lower"; }
+
+std::optional<ToothType> toothTypeFromString(std::string_view text) {
+    for (auto type : {ToothType::Incisor, ToothType::Canine, ToothType::Premolar, ToothType::Molar})
+        if (text == toString(type)) return type;
+    return std::nullopt;
+}
+
+std::optional<Jaw> jawFromString(std::string_view text) {
+    if (text == "upper") return Jaw::Upper;
+    if (text == "lower") return Jaw::Lower;
+    return std::nullopt;
+}
+
+namespace {
+std::string lower(std::string_view text) {
+    std::string out(text);
+    std::transform(out.begin(), out.end(), out.begin(), [](unsigned char c) { return std::tolower(c); });
+    return out;
+}
+bool contains(const std::string& haystack, std::string_view needle) {
+    return haystack.find(needle) != std::string::npos;
+}
+}  // namespace
+
+ToothType guessToothType(std::string_view file_name) {
+    const std::string name = lower(file_name);
+    // "premolar" contains "molar": test it first.
+    if (contains(name, "premolar") || contains(name, "bicuspid")) return ToothType::Premolar;
+    if (contains(name, "molar")) return ToothType::Molar;
+    if (contains(name, "canine") || contains(name, "cuspid")) return ToothType::Canine;
+    if (contains(name, "incisor")) return ToothType::Incisor;
+    return ToothType::Molar;
+}
+
+Jaw guessJaw(std::string_view file_name) {
+    const std::string name = lower(file_name);
+    if (contains(name, "upper") || contains(name, "maxill")) return Jaw::Upper;
+    return Jaw::Lower;
+}
+
+}  // namespace opal

@@ -1,0 +1,1 @@
+opal_add_plugin(opal-display-srgb SOURCES SrgbDisplayTransform.cpp SrgbDisplayTransform.h)

@@ -1,0 +1,177 @@
+#include "HeaderCheck.h"
+
+#include "opal/io/FileChecks.h"
+
+#include <array>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+namespace opal::importer {
+
+namespace {
+
+std::string readPrefix(const std::filesystem::path& file, std::size_t bytes) {
+    std::ifstream in(file, std::ios::binary);
+    std::string prefix(bytes, '\0');
+    in.read(prefix.data(), static_cast<std::streamsize>(bytes));
+    prefix.resize(static_cast<std::size_t>(in.gcount()));
+    return prefix;
+}
+
+std::string count(std::uintmax_t n) { return std::to_string(n); }
+
+bool looksLikeText(const std::string& bytes) {
+    for (const unsigned char c : bytes)
+        if (c == 0 || (c < 32 && c != '\n' && c != '\r' && c != '\t' && c != '\f' && c != '\v')) return false;
+    return true;
+}
+
+Result<FileFormat> checkStl(const std::filesystem::path& file, std::uintmax_t size) {
+    const std::string head = readPrefix(file, 512);
+    std::uint32_t triangles = 0;
+    if (head.size() >= 84) std::memcpy(&triangles, head.data() + 80, 4);
+    const std::uintmax_t binary_size = 84 + 50ull * triangles;
+    // A binary STL may begin with "solid" too; the size decides, as in OpenMesh's reader.
+    if (head.size() >= 84 && binary_size == size) {
+        if (triangles == 0) return makeError("the binary STL holds no triangles");
+        return FileFormat{"STL (binary)", "stl"};
+    }
+    const auto first = head.find_first_not_of(" \t\r\n");
+    const bool ascii = first != std::string::npos && head.compare(first, 5, "solid") == 0 && looksLikeText(head);
+    if (ascii) return FileFormat{"STL (ascii)", "stl"};
+    if (size < 84) return makeError("too short for an STL file (" + count(size) + " bytes; a binary STL has at least 84)");
+    if (binary_size > size)
+        return makeError("not a complete STL file: as binary STL its header announces " + count(triangles) +
+                         " triangles (" + count(binary_size) + " bytes), but the file has " + count(size) +
+                         " bytes (truncated, or not an STL file)");
+    return makeError("not an STL file: it does not start with \"solid\" and its size (" + count(size) +
+                     " bytes) does not match the " + count(triangles) + " triangles its binary header announces");
+}
+
+struct PlyElement {
+    std::string name;
+    std::uintmax_t count = 0;
+    std::uintmax_t fixed_bytes = 0;      // scalar properties, binary
+    std::uintmax_t min_list_bytes = 0;   // list properties: count field plus three entries
+    std::size_t properties = 0;
+};
+
+std::uintmax_t plyTypeSize(const std::string& type) {
+    if (type == "char" || type == "uchar" || type == "int8" || type == "uint8") return 1;
+    if (type == "short" || type == "ushort" || type == "int16" || type == "uint16") return 2;
+    if (type == "int" || type == "uint" || type == "float" || type == "int32" || type == "uint32" || type == "float32") return 4;
+    if (type == "double" || type == "float64") return 8;
+    return 0;
+}
+
+Result<FileFormat> checkPly(const std::filesystem::path& file, std::uintmax_t size) {
+    const std::string head = readPrefix(file, 64 * 1024);
+    if (head.compare(0, 3, "ply") != 0 || head.size() < 4 || (head[3] != '\n' && head[3] != '\r'))
+        return makeError("not a PLY file: it does not start with \"ply\"");
+    const auto end = head.find("end_header");
+    if (end == std::string::npos) return makeError("the PLY header has no end_header line (truncated or not a PLY file)");
+    const auto body_start = head.find('\n', end);
+    const std::uintmax_t header_bytes = body_start == std::string::npos ? head.size() : body_start + 1;
+    std::istringstream lines(head.substr(0, end));
+    std::string line, format;
+    std::vector<PlyElement> elements;
+    while (std::getline(lines, line)) {
+        std::istringstream words(line);
+        std::string keyword;
+        words >> keyword;
+        if (keyword == "format") {
+            words >> format;
+        } else if (keyword == "element") {
+            PlyElement element;
+            std::string count_text;
+            words >> element.name >> count_text;
+            if (count_text.empty() || count_text.find_first_not_of("0123456789") != std::string::npos ||
+                count_text.size() > 19)
+                return makeError("the PLY header's element \"" + element.name + "\" has an invalid count \"" + count_text + "\"");
+            element.count = std::stoull(count_text);
+            elements.push_back(element);
+        } else if (keyword == "property" && !elements.empty()) {
+            std::string type;
+            words >> type;
+            PlyElement& element = elements.back();
+            ++element.properties;
+            if (type == "list") {
+                std::string count_type, item_type;
+                words >> count_type >> item_type;
+                element.min_list_bytes += plyTypeSize(count_type) + 3 * plyTypeSize(item_type);
+            } else {
+                element.fixed_bytes += plyTypeSize(type);
+            }
+        }
+    }
+    if (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian")
+        return makeError("the PLY header has an unknown format \"" + format + "\"");
+    const bool ascii = format == "ascii";
+    const std::uintmax_t body = size > header_bytes ? size - header_bytes : 0;
+    std::uintmax_t needed = 0;
+    for (const PlyElement& element : elements) {
+        // An ASCII record needs at least one digit and one separator per value.
+        const std::uintmax_t per_record = ascii ? 2 * (element.properties + (element.min_list_bytes ? 3 : 0))
+                                                : element.fixed_bytes + element.min_list_bytes;
+        const std::uintmax_t available = body > needed ? body - needed : 0;
+        if (element.count > 0 && per_record > 0 && element.count > available / per_record + 1)
+            return makeError("the PLY header announces " + count(element.count) + " " + element.name +
+                             " elements (at least " + count(element.count * per_record) + " bytes), but only " +
+                             count(body) + " bytes follow the header (truncated?)");
+        needed += element.count * per_record;
+    }
+    return FileFormat{ascii ? "PLY (ascii)" : "PLY (binary)", "ply"};
+}
+
+Result<FileFormat> checkOff(const std::filesystem::path& file, std::uintmax_t size) {
+    const std::string head = readPrefix(file, 4096);
+    std::istringstream words(head);
+    std::string signature;
+    words >> signature;
+    if (signature.find("OFF") == std::string::npos) return makeError("not an OFF file: it does not start with \"OFF\"");
+    const bool binary = head.find("BINARY") != std::string::npos;
+    // Skip comment lines, then read the counts.
+    std::string token;
+    std::uintmax_t vertices = 0, faces = 0;
+    std::string line;
+    std::getline(words, line);
+    std::string rest_of_signature_line = line;
+    std::istringstream same_line(rest_of_signature_line);
+    if (!(same_line >> vertices >> faces)) {
+        while (std::getline(words, line)) {
+            const auto first = line.find_first_not_of(" \t\r");
+            if (first == std::string::npos || line[first] == '#') continue;
+            std::istringstream counts(line);
+            if (!(counts >> vertices >> faces)) return makeError("the OFF header has no vertex and face counts");
+            break;
+        }
+    }
+    const std::uintmax_t per_vertex = binary ? 12 : 6, per_face = binary ? 16 : 8;
+    if (vertices > size / per_vertex || faces > size / per_face)
+        return makeError("the OFF header announces " + count(vertices) + " vertices and " + count(faces) +
+                         " faces, more than a file of " + count(size) + " bytes can hold (truncated?)");
+    return FileFormat{binary ? "OFF (binary)" : "OFF (ascii)", "off"};
+}
+
+Result<FileFormat> checkObj(const std::filesystem::path& file) {
+    // OBJ has no counts in a header; the reader's memory grows with what it reads. Refuse
+    // binary content early, with a clear message.
+    const std::string head = readPrefix(file, 4096);
+    if (!looksLikeText(head)) return makeError("not an OBJ file: it contains binary data");
+    return FileFormat{"OBJ", "obj"};
+}
+
+}  // namespace
+
+Result<FileFormat> checkHeader(const std::filesystem::path& file, std::uintmax_t size) {
+    const std::string extension = lowerExtension(file);
+    if (extension == "stl") return checkStl(file, size);
+    if (extension == "ply") return checkPly(file, size);
+    if (extension == "off") return checkOff(file, size);
+    if (extension == "obj") return checkObj(file);
+    return makeError("unknown scan format '." + extension + "'");
+}
+
+}  // namespace opal::importer

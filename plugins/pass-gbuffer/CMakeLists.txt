@@ -1,0 +1,1 @@
+opal_add_plugin(opal-pass-gbuffer SOURCES GBufferPass.cpp GBufferPass.h)

@@ -1,0 +1,30 @@
+#pragma once
+
+#include "opal/plugin/RenderPassPlugin.h"
+
+#include <QObject>
+
+namespace opal::passes {
+
+// Writes, for the nearest enamel surface in each pixel, its position (mm, w = coverage) and
+// its normal turned towards the viewer (w = tooth index), with depth.
+class GBufferPass final : public RenderPass {
+private:
+    PassDeclaration doDeclare() const override;
+    Status doInitialise(GpuContext& gpu) override;
+    void doExecute(FrameContext& frame) override;
+    void doRelease(QOpenGLFunctions_4_5_Core& gl) override;
+
+    unsigned program_ = 0;
+};
+
+class GBufferPassPlugin final : public QObject, public RenderPassPlugin {
+    Q_OBJECT
+    Q_PLUGIN_METADATA(IID OPAL_RENDER_PASS_IID FILE "plugin.json")
+    Q_INTERFACES(opal::RenderPassPlugin)
+
+private:
+    std::unique_ptr<RenderPass> doCreatePass() const override { return std::make_unique<GBufferPass>(); }
+};
+
+}  // namespace opal::passes

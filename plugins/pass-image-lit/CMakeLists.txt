@@ -1,0 +1,1 @@
+opal_add_plugin(opal-pass-image-lit SOURCES ImageLitPass.cpp ImageLitPass.h)

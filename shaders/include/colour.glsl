@@ -1,0 +1,13 @@
+// Colour helpers shared by passes.
+#ifndef OPAL_COLOUR_GLSL
+#define OPAL_COLOUR_GLSL
+
+float opalLuminance(vec3 linearRec709) { return dot(linearRec709, vec3(0.2126, 0.7152, 0.0722)); }
+
+// The sRGB transfer function (IEC 61966-2-1), for values in [0,1].
+vec3 opalSrgbEncode(vec3 linear) {
+    vec3 c = clamp(linear, 0.0, 1.0);
+    return mix(12.92 * c, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
+}
+
+#endif
