@@ -1,1 +1,2 @@
 add_subdirectory(opal-render)
+add_subdirectory(opal)

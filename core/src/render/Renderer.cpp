@@ -78,6 +78,16 @@ Result<FrameTiming> Renderer::render(const Scene& scene, int width, int height, 
     return timing;
 }
 
+void Renderer::blitOutput(const std::string& name, unsigned target_framebuffer, int width, int height) {
+    const unsigned texture = resources_.texture(name);
+    if (!texture) return;
+    if (!blit_framebuffer_) gl_.glCreateFramebuffers(1, &blit_framebuffer_);
+    gl_.glNamedFramebufferTexture(blit_framebuffer_, GL_COLOR_ATTACHMENT0, texture, 0);
+    gl_.glNamedFramebufferReadBuffer(blit_framebuffer_, GL_COLOR_ATTACHMENT0);
+    gl_.glBlitNamedFramebuffer(blit_framebuffer_, target_framebuffer, 0, 0, resources_.width(), resources_.height(), 0,
+                               0, width, height, GL_COLOR_BUFFER_BIT, GL_LINEAR);
+}
+
 Result<FloatImage> Renderer::read(const std::string& name) {
     const unsigned texture = resources_.texture(name);
     if (!texture) return makeError("no texture '" + name + "' in the last frame");
@@ -100,6 +110,8 @@ void Renderer::release() {
     active_.clear();
     if (!timer_queries_.empty()) gl_.glDeleteQueries(static_cast<GLsizei>(timer_queries_.size()), timer_queries_.data());
     timer_queries_.clear();
+    if (blit_framebuffer_) gl_.glDeleteFramebuffers(1, &blit_framebuffer_);
+    blit_framebuffer_ = 0;
     resources_.release();
     if (!initialised_) return;
     gpu_scene_.release();

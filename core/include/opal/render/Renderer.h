@@ -48,6 +48,8 @@ public:
 
     Result<FrameTiming> render(const Scene& scene, int width, int height, const FrameSettings& settings);
     unsigned outputTexture(const std::string& name) const { return resources_.texture(name); }
+    // Copies an output of the last frame into another framebuffer (a window's), scaled to fit.
+    void blitOutput(const std::string& name, unsigned target_framebuffer, int width, int height);
     // Reads a texture of the last frame back, top row first.
     Result<FloatImage> read(const std::string& name);
 
@@ -68,6 +70,7 @@ private:
     GpuScene gpu_scene_;
     GpuEnvironment gpu_environment_;
     std::vector<unsigned> timer_queries_;
+    unsigned blit_framebuffer_ = 0;
     bool initialised_ = false;
 };
 

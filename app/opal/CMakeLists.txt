@@ -1,0 +1,11 @@
+# The GUI's widgets live in a library, so that the GUI tests drive the very same classes.
+add_library(opal-gui STATIC MainWindow.cpp MainWindow.h Viewport.cpp Viewport.h)
+target_link_libraries(opal-gui PUBLIC opal::core Qt6::Widgets Qt6::OpenGLWidgets)
+target_include_directories(opal-gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+opal_set_warnings(opal-gui)
+
+add_executable(opal main.cpp)
+target_link_libraries(opal PRIVATE opal-gui)
+target_compile_definitions(opal PRIVATE OPAL_VERSION="${PROJECT_VERSION}")
+opal_set_warnings(opal)
+install(TARGETS opal RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

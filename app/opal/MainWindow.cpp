@@ -1,0 +1,183 @@
+#include "MainWindow.h"
+
+#include "opal/app/SceneLoading.h"
+#include "opal/plugin/ScanImporter.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFileDialog>
+#include <QLabel>
+#include <QListWidget>
+#include <QLocale>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QStatusBar>
+#include <QToolBar>
+
+namespace opal::gui {
+
+MainWindow::MainWindow(const PluginRegistry& plugins, QWidget* parent) : QMainWindow(parent), plugins_(plugins) {
+    setWindowTitle("Opal");
+    setAcceptDrops(true);
+    viewport_ = new Viewport(plugins_, scene_, this);
+    setCentralWidget(viewport_);
+
+    tooth_list_ = new QListWidget(this);
+    auto* dock = new QDockWidget("Teeth", this);
+    dock->setObjectName("teeth");
+    dock->setWidget(tooth_list_);
+    addDockWidget(Qt::LeftDockWidgetArea, dock);
+
+    triangles_label_ = new QLabel(this);
+    frame_label_ = new QLabel(this);
+    statusBar()->addPermanentWidget(triangles_label_);
+    statusBar()->addPermanentWidget(frame_label_);
+    connect(viewport_, &Viewport::frameRendered, this, [this](double gpu_ms, double wall_ms) {
+        frame_label_->setText(QString("frame %1 ms (GPU %2 ms)").arg(wall_ms, 0, 'f', 1).arg(gpu_ms, 0, 'f', 1));
+    });
+    connect(viewport_, &Viewport::renderError, this, &MainWindow::showError);
+    buildMenus();
+    resize(1280, 800);
+    refreshTeeth();
+
+    if (!loadEnvironmentFile(QString::fromStdString(bundledEnvironment().string())))
+        statusBar()->showMessage("No environment map: the teeth are unlit", 10000);
+}
+
+void MainWindow::buildMenus() {
+    QMenu* file = menuBar()->addMenu("&File");
+    QAction* open = file->addAction("&Open scan…", this, &MainWindow::openWithDialog);
+    open->setShortcut(QKeySequence::Open);
+    file->addAction("Open &environment map…", this, [this] {
+        const QString path = QFileDialog::getOpenFileName(this, "Open environment map", {}, "HDR images (*.exr *.hdr)");
+        if (!path.isEmpty()) loadEnvironmentFile(path);
+    });
+    file->addSeparator();
+    QAction* quit = file->addAction("&Quit", this, &QWidget::close);
+    quit->setShortcut(QKeySequence::Quit);
+
+    QMenu* view = menuBar()->addMenu("&View");
+    QToolBar* toolbar = addToolBar("Views");
+    toolbar->setObjectName("views");
+    QAction* fit = view->addAction("&Fit", viewport_, &Viewport::fitView);
+    fit->setShortcut(Qt::Key_F);
+    toolbar->addAction(fit);
+    view->addSeparator();
+    const struct {
+        const char* label;
+        StandardView view;
+        Qt::Key key;
+    } views[] = {{"&Front", StandardView::Front, Qt::Key_1},     {"&Occlusal", StandardView::Occlusal, Qt::Key_2},
+                 {"&Buccal", StandardView::Buccal, Qt::Key_3},   {"&Lingual", StandardView::Lingual, Qt::Key_4},
+                 {"&Mesial", StandardView::Mesial, Qt::Key_5},   {"&Distal", StandardView::Distal, Qt::Key_6}};
+    for (const auto& entry : views) {
+        const StandardView standard = entry.view;
+        QAction* action = view->addAction(entry.label, this, [this, standard] { viewport_->showStandardView(standard); });
+        action->setShortcut(entry.key);
+        toolbar->addAction(action);
+    }
+
+    QMenu* help = menuBar()->addMenu("&Help");
+    help->addAction("&Mouse and keys", this, &MainWindow::showMouseHelp);
+    help->addAction("&About Opal", this, &MainWindow::showAbout);
+}
+
+void MainWindow::openWithDialog() {
+    QStringList patterns;
+    for (const ScanImporter* importer : plugins_.scanImporters())
+        for (const auto& extension : importer->extensions()) patterns << QString("*.%1").arg(QString::fromStdString(extension));
+    const QStringList files =
+        QFileDialog::getOpenFileNames(this, "Open scans", {}, QString("Scans (%1);;All files (*)").arg(patterns.join(' ')));
+    if (!files.isEmpty()) openFiles(files);
+}
+
+bool MainWindow::openFiles(const QStringList& files) {
+    std::vector<std::filesystem::path> paths;
+    for (const QString& file : files) paths.emplace_back(file.toStdString());
+    std::vector<Tooth> teeth;
+    auto imported = importScans(plugins_, paths, teeth);
+    if (!imported) {
+        showError(QString::fromStdString(imported.error()));
+        return false;
+    }
+    scene_.teeth = std::move(teeth);
+    applyStandardView(scene_, StandardView::Front, static_cast<double>(viewport_->width()) / std::max(viewport_->height(), 1),
+                      scene_.camera);
+    QStringList names;
+    for (const auto& summary : *imported) names << QString::fromStdString(summary.file.filename().string());
+    setWindowTitle(QString("%1 — Opal").arg(names.join(", ")));
+    const auto& first = imported->front();
+    statusBar()->showMessage(QString::fromStdString(first.format + ": " + first.cleanup.summary()), 15000);
+    refreshTeeth();
+    viewport_->update();
+    return true;
+}
+
+bool MainWindow::loadEnvironmentFile(const QString& file) {
+    auto environment = loadEnvironment(plugins_, file.toStdString());
+    if (!environment) {
+        showError(QString::fromStdString(environment.error()));
+        return false;
+    }
+    scene_.environment = std::move(environment).value();
+    viewport_->update();
+    return true;
+}
+
+void MainWindow::refreshTeeth() {
+    tooth_list_->clear();
+    const QLocale locale;
+    for (const Tooth& tooth : scene_.teeth) {
+        tooth_list_->addItem(QString("%1\n%2, %3 jaw, %4 triangles")
+                                 .arg(QString::fromStdString(tooth.name()))
+                                 .arg(QString::fromUtf8(toString(tooth.type()).data()))
+                                 .arg(QString::fromUtf8(toString(tooth.jaw()).data()))
+                                 .arg(locale.toString(static_cast<qulonglong>(tooth.triangleCount()))));
+    }
+    triangles_label_->setText(QString("%1 triangles").arg(locale.toString(static_cast<qulonglong>(scene_.triangleCount()))));
+}
+
+QString MainWindow::statusText() const { return triangles_label_->text() + " | " + frame_label_->text(); }
+
+void MainWindow::showError(const QString& message) {
+    last_error_ = message;
+    statusBar()->showMessage(message, 15000);
+    if (error_dialogs_) QMessageBox::critical(this, "Opal", message);
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+    if (event->mimeData()->hasUrls()) event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+    QStringList files;
+    for (const QUrl& url : event->mimeData()->urls())
+        if (url.isLocalFile()) files << url.toLocalFile();
+    if (!files.isEmpty()) openFiles(files);
+    event->acceptProposedAction();
+}
+
+void MainWindow::showMouseHelp() {
+    QMessageBox::information(this, "Mouse and keys",
+                             "Left drag: orbit around the teeth\n"
+                             "Right drag: orbit\n"
+                             "Middle drag, or Shift + left drag: pan\n"
+                             "Wheel: zoom\n"
+                             "Double click or F: fit the teeth into view\n"
+                             "1–6: front, occlusal, buccal, lingual, mesial, distal views\n"
+                             "Drop scan files on the window to open them.");
+}
+
+void MainWindow::showAbout() {
+    QMessageBox::about(this, "About Opal",
+                       QString("<b>Opal %1</b><p>Real-time rendering of dental scans as layered, translucent teeth, "
+                               "after Larsen, Frisvad, Jensen and Bærentzen, <i>Real-Time Rendering of Teeth with No "
+                               "Preprocessing</i>, ISVC 2012.</p>")
+                           .arg(QApplication::applicationVersion()));
+}
+
+}  // namespace opal::gui

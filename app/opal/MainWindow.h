@@ -1,0 +1,59 @@
+#pragma once
+// Opal's main window: the viewport in the middle, the list of teeth beside it, the triangle
+// count and frame time in the status bar. Scans open from the File menu, by drag and drop, or
+// from the command line; a scan that fails to open leaves the scene as it was and says why.
+
+#include "Viewport.h"
+
+#include "opal/plugin/PluginRegistry.h"
+#include "opal/scene/Scene.h"
+
+#include <QMainWindow>
+#include <QStringList>
+
+class QLabel;
+class QListWidget;
+
+namespace opal::gui {
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    explicit MainWindow(const PluginRegistry& plugins, QWidget* parent = nullptr);
+
+    // Replaces the teeth with those of the files. Returns false (and shows the error) if any
+    // file fails; the scene is then unchanged.
+    bool openFiles(const QStringList& files);
+    bool loadEnvironmentFile(const QString& file);
+
+    const Scene& scene() const { return scene_; }
+    Viewport& viewport() { return *viewport_; }
+    QListWidget& toothList() { return *tooth_list_; }
+    QString statusText() const;
+    QString lastError() const { return last_error_; }
+    // Tests turn the modal error dialog off and read lastError() instead.
+    void setErrorDialogsEnabled(bool enabled) { error_dialogs_ = enabled; }
+
+protected:
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
+
+private:
+    void buildMenus();
+    void openWithDialog();
+    void showError(const QString& message);
+    void refreshTeeth();
+    void showAbout();
+    void showMouseHelp();
+
+    const PluginRegistry& plugins_;
+    Scene scene_;
+    Viewport* viewport_ = nullptr;
+    QListWidget* tooth_list_ = nullptr;
+    QLabel* triangles_label_ = nullptr;
+    QLabel* frame_label_ = nullptr;
+    QString last_error_;
+    bool error_dialogs_ = true;
+};
+
+}  // namespace opal::gui

@@ -1,0 +1,113 @@
+#include "Viewport.h"
+
+#include "opal/render/PipelineFactory.h"
+
+#include <QElapsedTimer>
+#include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QOpenGLFunctions>
+#include <QOpenGLFunctions_4_5_Core>
+#include <QOpenGLVersionFunctionsFactory>
+#include <QTimer>
+#include <QWheelEvent>
+
+#include <cmath>
+
+namespace opal::gui {
+
+Viewport::Viewport(const PluginRegistry& plugins, Scene& scene, QWidget* parent)
+    : QOpenGLWidget(parent), plugins_(plugins), scene_(scene) {
+    setMinimumSize(320, 240);
+    setFocusPolicy(Qt::StrongFocus);
+}
+
+Viewport::~Viewport() { releaseGl(); }
+
+void Viewport::releaseGl() {
+    if (!renderer_) return;
+    makeCurrent();
+    renderer_->release();
+    renderer_.reset();
+    doneCurrent();
+}
+
+double Viewport::aspect() const { return static_cast<double>(std::max(width(), 1)) / std::max(height(), 1); }
+
+void Viewport::initializeGL() {
+    // The GL context dies with the widget's window (re-parenting makes a new one): free our
+    // objects while it is still current.
+    connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &Viewport::releaseGl, Qt::UniqueConnection);
+    auto fail = [this](const std::string& message) {
+        // Report after initialisation has returned, so that the dialog does not run inside it.
+        QTimer::singleShot(0, this, [this, message] { emit renderError(QString::fromStdString(message)); });
+    };
+    if (const Status version = checkOpenGlVersion(); !version) return fail(version.error());
+    gl_ = QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_4_5_Core>(context());
+    if (!gl_) return fail("OpenGL 4.5 core functions are not available: " + openGlRendererString());
+    auto renderer = createRenderer(*gl_, plugins_);
+    if (!renderer) return fail(renderer.error());
+    renderer_ = std::move(renderer).value();
+}
+
+void Viewport::paintGL() {
+    const int w = static_cast<int>(std::lround(width() * devicePixelRatioF()));
+    const int h = static_cast<int>(std::lround(height() * devicePixelRatioF()));
+    if (!renderer_) {
+        QOpenGLFunctions* f = context()->functions();
+        f->glClearColor(0.2f, 0.2f, 0.22f, 1.f);
+        f->glClear(GL_COLOR_BUFFER_BIT);
+        return;
+    }
+    QElapsedTimer timer;
+    timer.start();
+    scene_.camera.setClipRangeFor(scene_.bounds());
+    auto timing = renderer_->render(scene_, w, h, FrameSettings{});
+    if (!timing) {
+        if (!reported_error_) emit renderError(QString::fromStdString(timing.error()));
+        reported_error_ = true;
+        return;
+    }
+    renderer_->blitOutput(display_output, defaultFramebufferObject(), w, h);
+    emit frameRendered(timing->gpu_ms, static_cast<double>(timer.nsecsElapsed()) * 1e-6);
+}
+
+void Viewport::fitView() {
+    scene_.camera.fit(scene_.bounds(), aspect());
+    update();
+}
+
+void Viewport::showStandardView(StandardView view) {
+    applyStandardView(scene_, view, aspect(), scene_.camera);
+    update();
+}
+
+void Viewport::mousePressEvent(QMouseEvent* event) { last_mouse_ = event->position().toPoint(); }
+
+void Viewport::mouseMoveEvent(QMouseEvent* event) {
+    const QPoint position = event->position().toPoint();
+    const QPoint delta = position - last_mouse_;
+    last_mouse_ = position;
+    const bool pan = (event->buttons() & Qt::MiddleButton) ||
+                     ((event->buttons() & Qt::LeftButton) && (event->modifiers() & Qt::ShiftModifier));
+    if (pan) {
+        scene_.camera.pan(static_cast<double>(delta.x()) / std::max(height(), 1),
+                          static_cast<double>(delta.y()) / std::max(height(), 1));
+    } else if (event->buttons() & (Qt::LeftButton | Qt::RightButton)) {
+        // A drag across the whole height turns the teeth by half a turn.
+        const double radians_per_pixel = M_PI / std::max(height(), 1);
+        scene_.camera.orbit(-delta.x() * radians_per_pixel, -delta.y() * radians_per_pixel);
+    } else {
+        return;
+    }
+    update();
+}
+
+void Viewport::wheelEvent(QWheelEvent* event) {
+    const double notches = event->angleDelta().y() / 120.0;
+    scene_.camera.zoom(std::pow(0.85, notches));
+    update();
+}
+
+void Viewport::mouseDoubleClickEvent(QMouseEvent*) { fitView(); }
+
+}  // namespace opal::gui
