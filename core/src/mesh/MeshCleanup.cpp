@@ -226,7 +226,8 @@ Result<CleanedScan> cleanScan(const TriangleSoup& soup, const CleanupOptions& op
 
     const double min_faces = options.min_island_fraction * static_cast<double>(parts.front().size());
     for (const auto& part : parts) {
-        if (static_cast<double>(part.size()) < min_faces) {
+        const bool largest = &part == &parts.front();  // always kept, whatever the fraction
+        if (!largest && static_cast<double>(part.size()) < min_faces) {
             ++report.islands_removed;
             report.island_faces_removed += part.size();
             continue;

@@ -17,7 +17,7 @@ struct CleanupOptions {
     // Vertices closer than this fraction of the scan's bounding-box diagonal are one vertex.
     double weld_tolerance_relative = 1e-7;
     // A connected component with fewer faces than this fraction of the largest one is a floating
-    // island (scanner debris) and is dropped.
+    // island (scanner debris) and is dropped. The largest component is always kept.
     double min_island_fraction = 0.01;
 };
 

@@ -1,0 +1,48 @@
+include(GoogleTest)
+add_subdirectory(plugin_host/fixtures)
+
+set(test_definitions OPAL_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}" OPAL_TEST_BUILD_DIR="${CMAKE_BINARY_DIR}")
+set(opal_plugins opal-importer-openmesh opal-pass-gbuffer opal-pass-image-lit opal-environment-openimageio opal-display-srgb)
+
+function(opal_add_test name)
+  cmake_parse_arguments(ARG "GL" "" "SOURCES;LIBRARIES" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE opal::core GTest::gtest ${ARG_LIBRARIES})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_compile_definitions(${name} PRIVATE ${test_definitions})
+  add_dependencies(${name} ${opal_plugins})
+  opal_set_warnings(${name})
+  if(ARG_GL)
+    # Listed when they run, under the X server that the test command provides.
+    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb" LABELS gl)
+  else()
+    gtest_discover_tests(${name})
+  endif()
+endfunction()
+
+opal_add_test(opal-unit-tests
+  SOURCES unit/RenderGraphTest.cpp unit/CameraTest.cpp unit/MeshCleanupTest.cpp unit/SceneTest.cpp unit/PluginKindTest.cpp
+  LIBRARIES GTest::gtest_main)
+opal_add_test(opal-importer-tests SOURCES importer/ImporterTest.cpp LIBRARIES GTest::gtest_main)
+opal_add_test(opal-plugin-host-tests SOURCES plugin_host/PluginHostTest.cpp LIBRARIES GTest::gtest_main)
+add_dependencies(opal-plugin-host-tests ${OPAL_FIXTURE_PLUGINS})
+opal_add_test(opal-gl-tests GL SOURCES gl/GlTestMain.cpp gl/RenderTest.cpp LIBRARIES PkgConfig::OIIO Qt6::Gui)
+opal_add_test(opal-gui-tests GL SOURCES gui/GuiTest.cpp LIBRARIES opal-gui Qt6::Test)
+
+# The command-line tools, as a user runs them.
+add_test(NAME opal-render.list-plugins COMMAND opal-render --list-plugins)
+set_tests_properties(opal-render.list-plugins PROPERTIES
+  PASS_REGULAR_EXPRESSION "loaded  scan-importer  org.opal.importer.openmesh 1.0.0 \\(api 1.0\\)")
+add_test(NAME opal-render.list-plugins-reports-broken COMMAND opal-render --list-plugins)
+set_tests_properties(opal-render.list-plugins-reports-broken PROPERTIES
+  ENVIRONMENT "OPAL_PLUGIN_PATH=${CMAKE_BINARY_DIR}/tests/plugins"
+  PASS_REGULAR_EXPRESSION "FAILED  scan-importer  org.opal.test.major 0.1.0 \\(api 2.0\\)  [^\n]*wrong_api_major.so\n        wrong API version: built for scan-importer API 2.0")
+add_test(NAME opal-render.missing-scan COMMAND opal-render /nonexistent/scan.stl -o ${CMAKE_BINARY_DIR}/tests/never.png)
+set_tests_properties(opal-render.missing-scan PROPERTIES
+  PASS_REGULAR_EXPRESSION "opal-render: /nonexistent/scan.stl: no such file")
+add_test(NAME opal-render.sample COMMAND opal-render -o ${CMAKE_BINARY_DIR}/tests/sample.png --size 320x240
+  --stats ${CMAKE_BINARY_DIR}/tests/sample-stats.json --frames 3)
+set_tests_properties(opal-render.sample PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb" LABELS gl
+  PASS_REGULAR_EXPRESSION "sample.png")
+add_test(NAME opal.version COMMAND opal --version)
+set_tests_properties(opal.version PROPERTIES PASS_REGULAR_EXPRESSION "^opal ${PROJECT_VERSION}")

@@ -1,0 +1,142 @@
+// Renders through the real plugins and the real shaders on llvmpipe, and compares the result
+// with a checked-in reference image (OPAL_UPDATE_REFERENCES=1 rewrites the references).
+
+#include "TestPaths.h"
+
+#include "opal/app/SceneLoading.h"
+#include "opal/io/Image.h"
+#include "opal/plugin/DisplayTransform.h"
+#include "opal/render/OffscreenContext.h"
+#include "opal/render/PipelineFactory.h"
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+
+#include <QOpenGLFunctions_4_5_Core>
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+using namespace opal;
+using namespace opal::test;
+
+class RenderTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        auto context = OffscreenContext::create();
+        ASSERT_TRUE(context) << context.error();
+        context_ = std::move(context).value();
+        plugins_.discover({pluginDir()});
+        ASSERT_EQ(plugins_.failureCount(), 0u) << plugins_.report();
+        auto environment = loadEnvironment(plugins_, sourceDir() / "resources" / "envmaps" / "studio.exr");
+        ASSERT_TRUE(environment) << environment.error();
+        scene_.environment = std::move(environment).value();
+    }
+
+    FloatImage render(const std::string& output, int width, int height, bool alpha = false) {
+        auto renderer = createRenderer(context_->gl(), plugins_);
+        EXPECT_TRUE(renderer) << renderer.error();
+        if (!renderer) return {};
+        FrameSettings settings;
+        settings.transparent_background = alpha;
+        auto timing = (*renderer)->render(scene_, width, height, settings);
+        EXPECT_TRUE(timing) << timing.error();
+        auto image = (*renderer)->read(output);
+        EXPECT_TRUE(image) << image.error();
+        (*renderer)->release();
+        return image ? std::move(image).value() : FloatImage{};
+    }
+
+    void loadSample(const std::filesystem::path& scan) {
+        auto imported = importScans(plugins_, {scan}, scene_.teeth);
+        ASSERT_TRUE(imported) << imported.error();
+        applyStandardView(scene_, StandardView::Front, 4.0 / 3.0, scene_.camera);
+    }
+
+    std::unique_ptr<OffscreenContext> context_;
+    PluginRegistry plugins_;
+    Scene scene_;
+};
+
+TEST_F(RenderTest, TheSampleMatchesItsReferenceImage) {
+    loadSample(sampleMolar());
+    FloatImage image = render(display_output, 320, 240);
+    ASSERT_EQ(image.width, 320);
+    const auto reference = sourceDir() / "tests" / "references" / "molar_front_320x240.png";
+    const auto actual = buildDir() / "tests" / "molar_front_320x240.actual.png";
+    image.channels = 4;
+    ASSERT_TRUE(writeImage(actual, image));
+    if (std::getenv("OPAL_UPDATE_REFERENCES")) {
+        ASSERT_TRUE(writeImage(reference, image));
+        GTEST_SKIP() << "reference rewritten: " << reference;
+    }
+    OIIO::ImageBuf expected(reference.string()), got(actual.string());
+    ASSERT_TRUE(expected.read()) << expected.geterror();
+    ASSERT_TRUE(got.read());
+    // Rasterisation may differ by a pixel along silhouettes between Mesa versions; shading
+    // must not. Fail: more than 0.5% of pixels off by more than 8/255, or any mean drift.
+    const auto comparison = OIIO::ImageBufAlgo::compare(got, expected, 8.0f / 255.0f, 0.5f / 255.0f);
+    const double total = 320.0 * 240.0 * 4.0;
+    EXPECT_LT(comparison.nfail / total, 0.005) << "pixels off: " << comparison.nfail << ", max error " << comparison.maxerror
+                                              << " at " << comparison.maxx << "," << comparison.maxy << "; see " << actual;
+    EXPECT_LT(comparison.meanerror, 1.0 / 255.0);
+}
+
+TEST_F(RenderTest, CoverageAndRadianceAreWhereTheToothIs) {
+    loadSample(sampleMolar());
+    FloatImage radiance = render(radiance_output, 160, 120);
+    ASSERT_EQ(radiance.width, 160);
+    std::size_t covered = 0;
+    for (int y = 0; y < radiance.height; ++y)
+        for (int x = 0; x < radiance.width; ++x)
+            if (radiance.at(x, y, 3) > 0.5f) {
+                ++covered;
+                ASSERT_GT(radiance.at(x, y, 0) + radiance.at(x, y, 1) + radiance.at(x, y, 2), 0.f) << x << "," << y;
+            }
+    // The fitted molar covers a sizeable part of the frame, but not all of it.
+    const double fraction = static_cast<double>(covered) / (160 * 120);
+    EXPECT_GT(fraction, 0.08);
+    EXPECT_LT(fraction, 0.6);
+    // The corners are background.
+    EXPECT_EQ(radiance.at(0, 0, 3), 0.f);
+    EXPECT_EQ(radiance.at(159, 119, 3), 0.f);
+
+    FloatImage transparent = render(display_output, 160, 120, /*alpha=*/true);
+    EXPECT_EQ(transparent.at(0, 0, 3), 0.f);
+    EXPECT_EQ(transparent.at(80, 60, 3), radiance.at(80, 60, 3) > 0.5f ? 1.f : 0.f);
+}
+
+TEST_F(RenderTest, TheDisplayShaderMatchesTheDisplayTransformOnTheCpu) {
+    // A scene with no teeth shows only the background, a vertical ramp between two known
+    // colours: compare each row with the CPU transform of the same linear value.
+    const DisplayTransform& transform = *plugins_.displayTransforms().front();
+    FrameSettings settings;
+    auto renderer = createRenderer(context_->gl(), plugins_);
+    ASSERT_TRUE(renderer) << renderer.error();
+    ASSERT_TRUE((*renderer)->render(scene_, 4, 64, settings));
+    auto image = (*renderer)->read(display_output);
+    ASSERT_TRUE(image);
+    for (int y = 0; y < 64; ++y) {
+        const float v = 1.0f - (y + 0.5f) / 64.0f;  // top row is the top of the ramp
+        const glm::vec3 linear = glm::mix(settings.background_bottom, settings.background_top, v);
+        const glm::vec3 expected = transform.apply("sRGB", "Standard", linear);
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(image->at(1, y, c), expected[c], 1.0f / 255.0f) << "row " << y;
+    }
+    (*renderer)->release();
+}
+
+TEST_F(RenderTest, AShaderErrorNamesTheGlslFileAndLine) {
+    const auto dir = scratchDir("broken-shaders");
+    {
+        std::ofstream broken(dir / "image_lit.frag");
+        broken << "// a comment\n#include \"include/fresnel.glsl\"\nout vec4 radiance;\nvoid main() {\n    radiance = vec4(undefinedThing);\n}\n";
+    }
+    ShaderLibrary shaders;
+    shaders.setOverrideDirectory(dir);
+    auto program = shaders.buildProgram(context_->gl(), "fullscreen.vert", "image_lit.frag");
+    ASSERT_FALSE(program);
+    EXPECT_NE(program.error().find("GLSL compile error in image_lit.frag"), std::string::npos) << program.error();
+    EXPECT_NE(program.error().find("image_lit.frag:5"), std::string::npos) << program.error();
+    EXPECT_NE(program.error().find("undefinedThing"), std::string::npos) << program.error();
+}

@@ -1,0 +1,103 @@
+// Starts Opal's main window with a scan under Xvfb, as a user would, and looks at the viewport.
+
+#include "MainWindow.h"
+#include "TestPaths.h"
+
+#include "opal/render/OffscreenContext.h"
+#include "opal/util/Paths.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QListWidget>
+#include <QSignalSpy>
+#include <QTest>
+
+#include <gtest/gtest.h>
+
+using namespace opal;
+using namespace opal::test;
+
+namespace {
+// The share of pixels that differ clearly from the top-left corner (the background).
+double foregroundFraction(const QImage& image) {
+    const QColor corner = image.pixelColor(2, 2);
+    std::size_t differing = 0;
+    for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x) {
+            const QColor c = image.pixelColor(x, y);
+            if (std::abs(c.red() - corner.red()) + std::abs(c.green() - corner.green()) + std::abs(c.blue() - corner.blue()) > 60)
+                ++differing;
+        }
+    return static_cast<double>(differing) / (image.width() * image.height());
+}
+}  // namespace
+
+class GuiTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        plugins_.discover({pluginDir()});
+        window_ = std::make_unique<gui::MainWindow>(plugins_);
+        window_->setErrorDialogsEnabled(false);
+        window_->resize(900, 600);
+        window_->show();
+        ASSERT_TRUE(QTest::qWaitForWindowExposed(window_.get()));
+    }
+    void waitForFrame() {
+        QSignalSpy frames(&window_->viewport(), &gui::Viewport::frameRendered);
+        window_->viewport().update();
+        ASSERT_TRUE(frames.wait(10000)) << "no frame was rendered";
+    }
+    PluginRegistry plugins_;
+    std::unique_ptr<gui::MainWindow> window_;
+};
+
+TEST_F(GuiTest, ShowsAScanInTheViewportWithItsTeethAndTriangles) {
+    ASSERT_TRUE(window_->openFiles({QString::fromStdString(sampleMolar().string())})) << window_->lastError().toStdString();
+    waitForFrame();
+    ASSERT_TRUE(window_->viewport().pipelineReady()) << window_->lastError().toStdString();
+    const QImage frame = window_->viewport().grabFramebuffer();
+    frame.save(QString::fromStdString((buildDir() / "tests" / "gui_viewport.png").string()));
+    const double fraction = foregroundFraction(frame);
+    EXPECT_GT(fraction, 0.05) << "the tooth should fill part of the viewport";
+    EXPECT_LT(fraction, 0.7);
+    EXPECT_EQ(window_->toothList().count(), 1);
+    EXPECT_TRUE(window_->toothList().item(0)->text().contains("molar, lower jaw, 14,296 triangles"))
+        << window_->toothList().item(0)->text().toStdString();
+    EXPECT_TRUE(window_->statusText().startsWith("14,296 triangles | frame ")) << window_->statusText().toStdString();
+}
+
+TEST_F(GuiTest, AFailedOpenLeavesTheSceneAsItWas) {
+    ASSERT_TRUE(window_->openFiles({QString::fromStdString(sampleMolar().string())}));
+    const auto before = window_->scene().teeth.front().enamelShared();
+    const auto missing = scratchDir("gui") / "missing.stl";
+    EXPECT_FALSE(window_->openFiles({QString::fromStdString(sampleIncisor().string()), QString::fromStdString(missing.string())}));
+    EXPECT_EQ(window_->lastError().toStdString(), missing.string() + ": no such file");
+    ASSERT_EQ(window_->scene().teeth.size(), 1u);
+    EXPECT_EQ(window_->scene().teeth.front().enamelShared(), before) << "the first file must not be half-applied";
+    EXPECT_EQ(window_->toothList().count(), 1);
+}
+
+TEST_F(GuiTest, StandardViewsAndFitMoveTheCamera) {
+    ASSERT_TRUE(window_->openFiles({QString::fromStdString(sampleMolar().string())}));
+    const glm::dvec3 front = window_->scene().camera.eye();
+    // Xvfb has no window manager to make the window active, which key shortcuts need: trigger
+    // the action that key 2 is bound to.
+    QAction* occlusal_action = nullptr;
+    for (QAction* action : window_->findChildren<QAction*>())
+        if (action->shortcut() == QKeySequence(Qt::Key_2)) occlusal_action = action;
+    ASSERT_NE(occlusal_action, nullptr);
+    EXPECT_EQ(occlusal_action->text(), "&Occlusal");
+    occlusal_action->trigger();
+    const glm::dvec3 occlusal = window_->scene().camera.eye();
+    EXPECT_GT(glm::length(front - occlusal), 1.0);
+    const glm::dvec3 crown = window_->scene().teeth.front().heightAxis();
+    const glm::dvec3 view = glm::normalize(occlusal - window_->scene().camera.target());
+    EXPECT_GT(glm::dot(view, crown), 0.999);
+}
+
+int main(int argc, char** argv) {
+    ::testing::InitGoogleTest(&argc, argv);
+    opal::setDefaultSurfaceFormat();
+    QApplication app(argc, argv);
+    return RUN_ALL_TESTS();
+}

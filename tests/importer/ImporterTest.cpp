@@ -1,0 +1,308 @@
+// The scan importer plugin, loaded through the plugin host as the application loads it, on
+// files written in every format and on broken files made from real ones.
+
+#include "TestPaths.h"
+
+#include "opal/app/SceneLoading.h"
+#include "opal/mesh/MeshGeometry.h"
+#include "opal/plugin/PluginRegistry.h"
+#include "opal/plugin/ScanImporter.h"
+
+#include <OpenMesh/Core/IO/MeshIO.hh>
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <fstream>
+#include <random>
+#include <set>
+
+using namespace opal;
+using namespace opal::test;
+
+namespace {
+
+class ImporterTest : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() {
+        registry_ = new PluginRegistry;
+        registry_->loadFile(pluginDir() / "opal-importer-openmesh.so");
+        ASSERT_EQ(registry_->scanImporters().size(), 1u) << registry_->report();
+    }
+    static void TearDownTestSuite() { delete registry_; }
+
+    const ScanImporter& importer() const { return *registry_->scanImporters().front(); }
+    Result<ImportedScan> import(const std::filesystem::path& file) const { return importer().import(file); }
+
+    std::filesystem::path dir_ = scratchDir(::testing::UnitTest::GetInstance()->current_test_info()->name());
+    static PluginRegistry* registry_;
+};
+PluginRegistry* ImporterTest::registry_ = nullptr;
+
+std::string readBytes(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), {}};
+}
+void writeBytes(const std::filesystem::path& file, const std::string& bytes) {
+    std::ofstream out(file, std::ios::binary);
+    out << bytes;
+}
+
+// The bundled molar in another format, written by OpenMesh's own writers.
+std::filesystem::path writeMolarAs(const ImportedScan& molar, const std::filesystem::path& file,
+                                   OpenMesh::IO::Options options) {
+    EXPECT_TRUE(OpenMesh::IO::write_mesh(molar.scan.components.front(), file.string(), options)) << file;
+    return file;
+}
+
+}  // namespace
+
+TEST_F(ImporterTest, ReadsTheBundledMolarAsOneClosedTooth) {
+    auto scan = import(sampleMolar());
+    ASSERT_TRUE(scan) << scan.error();
+    EXPECT_EQ(scan->format, "PLY (ascii)");
+    ASSERT_EQ(scan->scan.components.size(), 1u);
+    const ToothMesh& mesh = scan->scan.components.front();
+    EXPECT_EQ(mesh.n_faces(), 14296u);
+    EXPECT_EQ(mesh.n_vertices(), 7150u);
+    const Aabb box = boundingBox(mesh);
+    // SOURCES.md: 12.1 x 19.7 x 13.0 mm, sitting near (-1, -29, -542).
+    EXPECT_NEAR(box.extent().x, 12.1, 0.1);
+    EXPECT_NEAR(box.extent().y, 19.7, 0.1);
+    EXPECT_NEAR(box.extent().z, 13.0, 0.1);
+    EXPECT_NEAR(box.centre().z, -542.0, 2.0);
+    for (const auto v : mesh.vertices()) ASSERT_NEAR(mesh.normal(v).norm(), 1.0f, 1e-4f);
+}
+
+TEST_F(ImporterTest, ReadsEveryFormatToTheSameTooth) {
+    auto molar = import(sampleMolar());
+    ASSERT_TRUE(molar) << molar.error();
+    using O = OpenMesh::IO::Options;
+    const struct {
+        const char* name;
+        O options;
+        const char* format;
+    } cases[] = {{"molar_binary.stl", O(O::Binary), "STL (binary)"},
+                 {"molar_ascii.stl", O(O::Default), "STL (ascii)"},
+                 {"molar_binary.ply", O(O::Binary), "PLY (binary)"},
+                 {"molar.obj", O(O::Default), "OBJ"},
+                 {"molar.off", O(O::Default), "OFF (ascii)"}};
+    for (const auto& c : cases) {
+        SCOPED_TRACE(c.name);
+        const auto file = writeMolarAs(*molar, dir_ / c.name, c.options);
+        auto scan = import(file);
+        ASSERT_TRUE(scan) << scan.error();
+        EXPECT_EQ(scan->format, c.format);
+        ASSERT_EQ(scan->scan.components.size(), 1u);
+        EXPECT_EQ(scan->scan.components[0].n_faces(), 14296u);
+        EXPECT_EQ(scan->scan.components[0].n_vertices(), 7150u);
+    }
+}
+
+TEST_F(ImporterTest, KeepsPerVertexColoursOfABinaryPly) {
+    auto molar = import(sampleMolar());
+    ASSERT_TRUE(molar) << molar.error();
+    ToothMesh coloured = molar->scan.components.front();
+    for (const auto v : coloured.vertices())
+        coloured.set_color(v, OpenMesh::Vec4uc(static_cast<unsigned char>(v.idx() % 251), 17, 200, 255));
+    const auto file = dir_ / "coloured.ply";
+    ASSERT_TRUE(OpenMesh::IO::write_mesh(coloured, file.string(),
+                                         OpenMesh::IO::Options::Binary | OpenMesh::IO::Options::VertexColor));
+    auto scan = import(file);
+    ASSERT_TRUE(scan) << scan.error();
+    EXPECT_TRUE(scan->scan.has_vertex_colours);
+    const ToothMesh& mesh = scan->scan.components.front();
+    std::size_t matching = 0;
+    for (const auto v : mesh.vertices()) {
+        const auto c = mesh.color(v);
+        matching += c[1] == 17 && c[2] == 200;
+    }
+    EXPECT_EQ(matching, mesh.n_vertices());
+}
+
+TEST_F(ImporterTest, KeepsPerFaceColoursOfAnAsciiPlyAndSplitsComponents) {
+    // Two tetrahedra apart from each other, every face with its own colour.
+    const auto file = dir_ / "two_tetrahedra.ply";
+    std::string ply = "ply\nformat ascii 1.0\nelement vertex 8\nproperty float x\nproperty float y\nproperty float z\n"
+                      "element face 8\nproperty list uchar int vertex_indices\nproperty uchar red\nproperty uchar green\n"
+                      "property uchar blue\nproperty uchar alpha\nend_header\n"
+                      "0 0 0\n1 0 0\n0 1 0\n0 0 1\n5 0 0\n6 0 0\n5 1 0\n5 0 1\n";
+    const int faces[4][3] = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+    for (int part = 0; part < 2; ++part)
+        for (int f = 0; f < 4; ++f)
+            ply += "3 " + std::to_string(faces[f][0] + 4 * part) + " " + std::to_string(faces[f][1] + 4 * part) + " " +
+                   std::to_string(faces[f][2] + 4 * part) + " " + std::to_string(10 + part) + " " +
+                   std::to_string(20 + f) + " 30 255\n";
+    writeBytes(file, ply);
+    auto scan = import(file);
+    ASSERT_TRUE(scan) << scan.error();
+    EXPECT_TRUE(scan->scan.has_face_colours);
+    ASSERT_EQ(scan->scan.components.size(), 2u);
+    std::set<int> greens;
+    for (const ToothMesh& mesh : scan->scan.components) {
+        EXPECT_EQ(mesh.n_faces(), 4u);
+        for (const auto f : mesh.faces()) {
+            EXPECT_EQ(mesh.color(f)[2], 30);
+            greens.insert(mesh.color(f)[1]);
+        }
+    }
+    EXPECT_EQ(greens, (std::set<int>{20, 21, 22, 23}));
+
+    // Through the scene loader, each component becomes a tooth.
+    std::vector<Tooth> teeth;
+    auto summary = importScans(*registry_, {file}, teeth);
+    ASSERT_TRUE(summary) << summary.error();
+    EXPECT_EQ(teeth.size(), 2u);
+    EXPECT_EQ(teeth[1].name(), "two_tetrahedra #2");
+}
+
+TEST_F(ImporterTest, IgnoresAMissingMaterialLibraryInObj) {
+    auto scan = import(sampleIncisor());
+    ASSERT_TRUE(scan) << scan.error();
+    ASSERT_EQ(scan->scan.components.size(), 1u);
+    EXPECT_EQ(scan->scan.components[0].n_faces(), 3512u);  // 1,756 quads
+}
+
+TEST_F(ImporterTest, NamesTheFileAndTheProblemForBadFiles) {
+    const auto missing = dir_ / "missing.stl";
+    EXPECT_EQ(import(missing).error(), missing.string() + ": no such file");
+
+    const auto empty = dir_ / "empty.stl";
+    writeBytes(empty, "");
+    EXPECT_EQ(import(empty).error(), empty.string() + ": the file is empty");
+
+    const auto directory = dir_ / "folder.stl";
+    std::filesystem::create_directory(directory);
+    EXPECT_EQ(import(directory).error(), directory.string() + ": is a directory, not a file");
+
+    const auto garbage = dir_ / "garbage.stl";
+    std::mt19937 random(7);
+    std::string bytes(10000, '\0');
+    for (char& c : bytes) c = static_cast<char>(random());
+    writeBytes(garbage, bytes);
+    const std::string garbage_error = import(garbage).error();
+    EXPECT_EQ(garbage_error.rfind(garbage.string() + ": not ", 0), 0u) << garbage_error;
+
+    const auto binary_obj = dir_ / "binary.obj";
+    writeBytes(binary_obj, bytes);
+    EXPECT_EQ(import(binary_obj).error(), binary_obj.string() + ": not an OBJ file: it contains binary data");
+
+    const auto text = dir_ / "notes.ply";
+    writeBytes(text, "these are not the triangles you are looking for\n");
+    EXPECT_EQ(import(text).error(), text.string() + ": not a PLY file: it does not start with \"ply\"");
+
+    auto unknown = registry_->importerFor(dir_ / "scan.xyz");
+    ASSERT_FALSE(unknown);
+    EXPECT_EQ(unknown.error(), (dir_ / "scan.xyz").string() +
+                                   ": no scan importer plugin reads '.xyz' files (supported: .stl, .ply, .obj, .off)");
+}
+
+TEST_F(ImporterTest, RefusesTruncatedFilesAndLyingHeaders) {
+    auto molar = import(sampleMolar());
+    ASSERT_TRUE(molar) << molar.error();
+    const auto stl = writeMolarAs(*molar, dir_ / "molar.stl", OpenMesh::IO::Options::Binary);
+    const std::string full = readBytes(stl);
+
+    const auto truncated = dir_ / "truncated.stl";
+    writeBytes(truncated, full.substr(0, full.size() / 2));
+    const std::string truncated_error = import(truncated).error();
+    EXPECT_NE(truncated_error.find("announces 14296 triangles (714884 bytes), but the file has 357442 bytes"), std::string::npos)
+        << truncated_error;
+
+    // A header that claims four billion triangles must not make anyone allocate for them.
+    std::string lying = full;
+    const std::uint32_t four_billion = 4000000000u;
+    std::memcpy(lying.data() + 80, &four_billion, 4);
+    const auto huge = dir_ / "huge_count.stl";
+    writeBytes(huge, lying);
+    EXPECT_NE(import(huge).error().find("announces 4000000000 triangles"), std::string::npos);
+
+    std::string ply = readBytes(sampleMolar());
+    const auto face_line = ply.find("element face  14296");
+    ASSERT_NE(face_line, std::string::npos);
+    ply.replace(face_line, std::strlen("element face  14296"), "element face 4000000000");
+    const auto huge_ply = dir_ / "huge_count.ply";
+    writeBytes(huge_ply, ply);
+    EXPECT_NE(import(huge_ply).error().find("announces 4000000000 face elements"), std::string::npos)
+        << import(huge_ply).error();
+
+    const auto binary_ply = writeMolarAs(*molar, dir_ / "molar_binary.ply", OpenMesh::IO::Options::Binary);
+    const std::string binary_bytes = readBytes(binary_ply);
+    const auto truncated_ply = dir_ / "truncated_binary.ply";
+    writeBytes(truncated_ply, binary_bytes.substr(0, binary_bytes.size() / 3));
+    EXPECT_NE(import(truncated_ply).error().find("(truncated?)"), std::string::npos) << import(truncated_ply).error();
+}
+
+TEST_F(ImporterTest, SurvivesEveryTruncationOfEveryFormat) {
+    // Whatever is left of a file, the importer returns a result or an error, never crashes.
+    auto molar = import(sampleMolar());
+    ASSERT_TRUE(molar) << molar.error();
+    using O = OpenMesh::IO::Options;
+    const std::vector<std::filesystem::path> files = {
+        writeMolarAs(*molar, dir_ / "m.stl", O(O::Binary)), writeMolarAs(*molar, dir_ / "m_ascii.stl", O(O::Default)),
+        writeMolarAs(*molar, dir_ / "m.ply", O(O::Binary)), sampleMolar(), writeMolarAs(*molar, dir_ / "m.obj", O(O::Default)),
+        writeMolarAs(*molar, dir_ / "m.off", O(O::Default))};
+    for (const auto& file : files) {
+        const std::string bytes = readBytes(file);
+        for (int tenth = 1; tenth < 10; ++tenth) {
+            const auto cut = dir_ / ("cut" + std::to_string(tenth) + "_" + file.filename().string());
+            writeBytes(cut, bytes.substr(0, bytes.size() * tenth / 10));
+            auto scan = import(cut);
+            if (scan) {
+                ASSERT_FALSE(scan->scan.components.empty());
+                EXPECT_LT(scan->scan.report.input_triangles, 14296u) << cut;
+            } else {
+                EXPECT_EQ(scan.error().rfind(cut.string() + ": ", 0), 0u) << scan.error();
+            }
+        }
+    }
+}
+
+TEST_F(ImporterTest, RefusesNaNAndInfiniteCoordinates) {
+    // A binary STL of two triangles, one corner NaN and one infinite: what a scanner's broken
+    // export writes.
+    std::string stl(80, ' ');
+    const std::uint32_t triangles = 2;
+    stl.append(reinterpret_cast<const char*>(&triangles), 4);
+    const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+    const float corners[2][9] = {{0, 0, 0, 1, 0, 0, nan, 1, 0}, {0, 0, 0, 1, 0, 0, 0, inf, 0}};
+    for (const auto& corner : corners) {
+        const float normal[3] = {0, 0, 1};
+        const std::uint16_t attributes = 0;
+        stl.append(reinterpret_cast<const char*>(normal), 12);
+        stl.append(reinterpret_cast<const char*>(corner), 36);
+        stl.append(reinterpret_cast<const char*>(&attributes), 2);
+    }
+    const auto file = dir_ / "nan.stl";
+    writeBytes(file, stl);
+    const std::string error = import(file).error();
+    // How many corners OpenMesh's STL reader welds together is up to it (NaN compares unequal
+    // to everything); the error must come either way.
+    EXPECT_EQ(error.rfind(file.string() + ": ", 0), 0u) << error;
+    EXPECT_NE(error.find(" vertices have NaN or infinite coordinates"), std::string::npos) << error;
+}
+
+TEST_F(ImporterTest, ReadsEverySharedScan) {
+    OPAL_SKIP_WITHOUT_SHARED_SCANS();
+    const struct {
+        const char* file;
+        std::size_t min_triangles;
+        bool face_colours;
+    } scans[] = {{"molar_mandibular_with_roots_sgldbench.ply", 14296, false},
+                 {"molar_upper_first_crown_U3_bluesky.stl", 47872, false},
+                 {"incisor_upper_central_crown_U8_bluesky.stl", 32000, false},
+                 {"incisor_upper_central_crown_lowpoly_molars_t8.obj", 1756, false},
+                 {"arch_upper_stone_model_scan_G0004555.obj", 53000, false},
+                 {"arch_lower_intraoral_iosseg_027_L_16k.ply", 15900, true}};
+    for (const auto& s : scans) {
+        SCOPED_TRACE(s.file);
+        auto scan = import(sharedScansDir() / s.file);
+        ASSERT_TRUE(scan) << scan.error();
+        std::size_t triangles = 0;
+        for (const auto& mesh : scan->scan.components) triangles += mesh.n_faces();
+        EXPECT_GE(triangles, s.min_triangles);
+        EXPECT_EQ(scan->scan.has_face_colours, s.face_colours);
+        for (const auto& mesh : scan->scan.components)
+            for (const auto v : mesh.vertices()) ASSERT_NEAR(mesh.normal(v).norm(), 1.0f, 1e-3f);
+    }
+}
