@@ -81,23 +81,25 @@ struct ComponentBuild {
     std::size_t non_manifold = 0;
 };
 
+// `local` maps soup vertices to this component's vertices; it is shared between components (each
+// touches only its own vertices) so that it is allocated once per scan, not once per component.
 ComponentBuild buildComponent(const TriangleSoup& soup, const std::vector<std::size_t>& triangles,
-                              const std::vector<Triangle>& welded, bool reverse) {
+                              const std::vector<Triangle>& welded, bool reverse, std::vector<int>& local) {
     ComponentBuild build;
     ToothMesh& mesh = build.mesh;
-    std::unordered_map<std::uint32_t, OpenMesh::VertexHandle> local;
-    local.reserve(triangles.size());
     const bool vertex_colours = !soup.vertex_colours.empty();
     const bool face_colours = !soup.face_colours.empty();
+    std::vector<std::uint32_t> touched;
     auto vertexFor = [&](std::uint32_t i) {
-        const auto [it, inserted] = local.try_emplace(i);
-        if (inserted) {
+        if (local[i] < 0) {
             const auto& p = soup.positions[i];
-            it->second = mesh.add_vertex(OpenMesh::Vec3f(p[0], p[1], p[2]));
+            const auto v = mesh.add_vertex(OpenMesh::Vec3f(p[0], p[1], p[2]));
             const auto c = vertex_colours ? soup.vertex_colours[i] : TriangleSoup::Colour{255, 255, 255, 255};
-            mesh.set_color(it->second, OpenMesh::Vec4uc(c[0], c[1], c[2], c[3]));
+            mesh.set_color(v, OpenMesh::Vec4uc(c[0], c[1], c[2], c[3]));
+            local[i] = v.idx();
+            touched.push_back(i);
         }
-        return it->second;
+        return OpenMesh::VertexHandle(local[i]);
     };
     mesh.reserve(triangles.size() / 2 + 16, triangles.size() * 3 / 2 + 16, triangles.size());
     for (const std::size_t t : triangles) {
@@ -112,6 +114,7 @@ ComponentBuild buildComponent(const TriangleSoup& soup, const std::vector<std::s
         const auto fc = face_colours ? soup.face_colours[t] : TriangleSoup::Colour{255, 255, 255, 255};
         mesh.set_color(face, OpenMesh::Vec4uc(fc[0], fc[1], fc[2], fc[3]));
     }
+    for (const std::uint32_t i : touched) local[i] = -1;
     // Vertices whose every face was rejected as non-manifold would float alone: remove them.
     bool isolated = false;
     for (const auto v : mesh.vertices()) {
@@ -225,6 +228,7 @@ Result<CleanedScan> cleanScan(const TriangleSoup& soup, const CleanupOptions& op
     });
 
     const double min_faces = options.min_island_fraction * static_cast<double>(parts.front().size());
+    std::vector<int> local(soup.positions.size(), -1);
     for (const auto& part : parts) {
         const bool largest = &part == &parts.front();  // always kept, whatever the fraction
         if (!largest && static_cast<double>(part.size()) < min_faces) {
@@ -232,13 +236,13 @@ Result<CleanedScan> cleanScan(const TriangleSoup& soup, const CleanupOptions& op
             report.island_faces_removed += part.size();
             continue;
         }
-        ComponentBuild build = buildComponent(soup, part, welded, false);
+        ComponentBuild build = buildComponent(soup, part, welded, false, local);
         const bool closed = isClosed(build.mesh);
         const bool inside_out = closed ? signedVolume(build.mesh) < 0.0
                                        : (!soup.normals.empty() &&
                                           agreementWithStoredNormals(build.mesh, soup, part, welded) < 0.0);
         if (inside_out) {
-            build = buildComponent(soup, part, welded, true);
+            build = buildComponent(soup, part, welded, true, local);
             ++report.components_reversed;
         }
         report.non_manifold_faces_removed += build.non_manifold;
