@@ -46,3 +46,10 @@ set_tests_properties(opal-render.sample PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=
   PASS_REGULAR_EXPRESSION "sample.png")
 add_test(NAME opal.version COMMAND opal --version)
 set_tests_properties(opal.version PROPERTIES PASS_REGULAR_EXPRESSION "^opal ${PROJECT_VERSION}")
+add_test(NAME opal.screenshot COMMAND opal ${CMAKE_SOURCE_DIR}/resources/samples/incisor_upper_central_lowpoly.obj
+  --screenshot ${CMAKE_BINARY_DIR}/tests/opal-window.png)
+set_tests_properties(opal.screenshot PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb" LABELS gl
+  PASS_REGULAR_EXPRESSION "opal-window.png")
+add_test(NAME opal.screenshot-of-missing-scan COMMAND opal /nonexistent/tooth.ply --screenshot ${CMAKE_BINARY_DIR}/tests/never.png)
+set_tests_properties(opal.screenshot-of-missing-scan PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb" LABELS gl
+  PASS_REGULAR_EXPRESSION "opal: /nonexistent/tooth.ply: no such file")

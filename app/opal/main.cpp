@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
             std::cout << "Usage: opal [SCAN...]\n"
                          "Opens the scans (STL, PLY, OBJ, OFF), or the bundled sample when none is given.\n"
                          "  --list-plugins  list the plugins found, loaded and failed, and exit\n"
+                         "  --screenshot FILE  save the viewport after its first frame as FILE, and exit\n"
                          "  --version       print the version and exit\n"
                          "Environment: OPAL_PLUGIN_PATH, OPAL_SHADER_PATH, OPAL_DATA_DIR (see opal-render --help).\n";
             return 0;
@@ -50,9 +51,34 @@ int main(int argc, char** argv) {
 
     opal::gui::MainWindow window(plugins);
     QStringList files = app.arguments().mid(1);
+    QString screenshot;
+    if (const auto at = files.indexOf("--screenshot"); at >= 0) {
+        if (at + 1 >= files.size()) {
+            std::cerr << "opal: --screenshot needs a file name\n";
+            return 2;
+        }
+        screenshot = files.at(at + 1);
+        files.remove(at, 2);
+        // For scripted checks: the first frame is saved and the application quits, with a
+        // non-zero status when something failed.
+        window.setErrorDialogsEnabled(false);
+        QObject::connect(&window.viewport(), &opal::gui::Viewport::frameRendered, &app, [&] {
+            const bool saved = window.viewport().grabFramebuffer().save(screenshot);
+            if (saved) std::cout << screenshot.toStdString() << "\n";
+            else std::cerr << "opal: " << screenshot.toStdString() << ": cannot write the screenshot\n";
+            app.exit(saved && window.lastError().isEmpty() ? 0 : 1);
+        }, Qt::QueuedConnection);
+        QObject::connect(&window.viewport(), &opal::gui::Viewport::renderError, &app, [&](const QString& message) {
+            std::cerr << "opal: " << message.toStdString() << "\n";
+            app.exit(1);
+        }, Qt::QueuedConnection);
+    }
     if (files.isEmpty()) files << QString::fromStdString(opal::bundledSampleScan().string());
     window.show();
-    window.openFiles(files);
+    if (!window.openFiles(files) && !screenshot.isEmpty()) {
+        std::cerr << "opal: " << window.lastError().toStdString() << "\n";
+        return 1;
+    }
     if (plugins.failureCount() > 0)
         std::cerr << "opal: some plugins failed to load:\n" << plugins.report();
     return app.exec();
