@@ -140,3 +140,36 @@ TEST_F(RenderTest, AShaderErrorNamesTheGlslFileAndLine) {
     EXPECT_NE(program.error().find("image_lit.frag:5"), std::string::npos) << program.error();
     EXPECT_NE(program.error().find("undefinedThing"), std::string::npos) << program.error();
 }
+
+TEST_F(RenderTest, EverySharedScanRendersFramedAndNotBlank) {
+    OPAL_SKIP_WITHOUT_SHARED_SCANS();
+    for (const auto& entry : std::filesystem::directory_iterator(sharedScansDir())) {
+        const std::string extension = entry.path().extension().string();
+        if (extension != ".stl" && extension != ".ply" && extension != ".obj") continue;
+        SCOPED_TRACE(entry.path().filename().string());
+        scene_.teeth.clear();
+        loadSample(entry.path());
+        for (const StandardView view : {StandardView::Front, StandardView::Occlusal}) {
+            applyStandardView(scene_, view, 4.0 / 3.0, scene_.camera);
+            FloatImage radiance = render(radiance_output, 160, 120);
+            ASSERT_EQ(radiance.width, 160);
+            std::size_t covered = 0, lit = 0;
+            int min_x = 160, max_x = -1, min_y = 120, max_y = -1;
+            for (int y = 0; y < 120; ++y)
+                for (int x = 0; x < 160; ++x) {
+                    if (radiance.at(x, y, 3) < 0.5f) continue;
+                    ++covered;
+                    lit += radiance.at(x, y, 0) + radiance.at(x, y, 1) + radiance.at(x, y, 2) > 0.05f;
+                    min_x = std::min(min_x, x), max_x = std::max(max_x, x);
+                    min_y = std::min(min_y, y), max_y = std::max(max_y, y);
+                }
+            // Framed: a good part of the frame is tooth, and none of it touches the border.
+            EXPECT_GT(covered, 160u * 120u / 50u);
+            EXPECT_GT(lit, covered * 9 / 10) << "the tooth is lit, not black";
+            EXPECT_GT(min_x, 0);
+            EXPECT_LT(max_x, 159);
+            EXPECT_GT(min_y, 0);
+            EXPECT_LT(max_y, 119);
+        }
+    }
+}
