@@ -19,6 +19,7 @@ add_library(opal-core SHARED
   src/render/GpuScene.cpp
   src/render/FrameResources.cpp
   src/render/RenderPass.cpp
+  src/render/ShaderPass.cpp
   src/render/DisplayPass.cpp
   src/render/Renderer.cpp
   src/render/PipelineFactory.cpp

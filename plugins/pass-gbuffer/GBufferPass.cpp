@@ -12,13 +12,6 @@ PassDeclaration GBufferPass::doDeclare() const {
              {"depth", TextureFormat::Depth32F}}};
 }
 
-Status GBufferPass::doInitialise(GpuContext& gpu) {
-    auto program = gpu.shaders.buildProgram(gpu.gl, "gbuffer.vert", "gbuffer.frag");
-    if (!program) return makeError(program.error());
-    program_ = *program;
-    return Status::success();
-}
-
 void GBufferPass::doExecute(FrameContext& frame) {
     auto& gl = frame.gl();
     frame.bindTargets({"enamel.front.position", "enamel.front.normal"}, "depth");
@@ -29,21 +22,16 @@ void GBufferPass::doExecute(FrameContext& frame) {
     gl.glEnable(GL_DEPTH_TEST);
     gl.glDepthFunc(GL_LESS);
     gl.glDisable(GL_CULL_FACE);
-    gl.glUseProgram(program_);
+    gl.glUseProgram(program());
     const glm::mat4 view_projection = frame.projection() * frame.view();
-    gl.glUniformMatrix4fv(gl.glGetUniformLocation(program_, "viewProjection"), 1, GL_FALSE, &view_projection[0][0]);
-    const int tooth_index = gl.glGetUniformLocation(program_, "toothIndex");
+    gl.glUniformMatrix4fv(gl.glGetUniformLocation(program(), "viewProjection"), 1, GL_FALSE, &view_projection[0][0]);
+    const int tooth_index = gl.glGetUniformLocation(program(), "toothIndex");
     for (const GpuMesh& mesh : frame.gpuScene().meshes()) {
         gl.glUniform1f(tooth_index, static_cast<float>(mesh.tooth_index));
         gl.glBindVertexArray(mesh.vertex_array);
         gl.glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
     }
     gl.glDisable(GL_DEPTH_TEST);
-}
-
-void GBufferPass::doRelease(QOpenGLFunctions_4_5_Core& gl) {
-    if (program_) gl.glDeleteProgram(program_);
-    program_ = 0;
 }
 
 }  // namespace opal::passes

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "opal/plugin/RenderPassPlugin.h"
+#include "opal/render/ShaderPass.h"
 
 #include <QObject>
 
@@ -8,14 +9,13 @@ namespace opal::passes {
 
 // Writes, for the nearest enamel surface in each pixel, its position (mm, w = coverage) and
 // its normal turned towards the viewer (w = tooth index), with depth.
-class GBufferPass final : public RenderPass {
+class GBufferPass final : public ShaderPass {
+public:
+    GBufferPass() : ShaderPass("gbuffer.vert", "gbuffer.frag") {}
+
 private:
     PassDeclaration doDeclare() const override;
-    Status doInitialise(GpuContext& gpu) override;
     void doExecute(FrameContext& frame) override;
-    void doRelease(QOpenGLFunctions_4_5_Core& gl) override;
-
-    unsigned program_ = 0;
 };
 
 class GBufferPassPlugin final : public QObject, public RenderPassPlugin {

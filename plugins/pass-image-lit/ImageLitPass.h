@@ -1,6 +1,7 @@
 #pragma once
 
 #include "opal/plugin/RenderPassPlugin.h"
+#include "opal/render/ShaderPass.h"
 
 #include <QObject>
 
@@ -8,14 +9,13 @@ namespace opal::passes {
 
 // Shades the G-buffer with the environment: the glossy reflection of a smooth dielectric at the
 // enamel's index of refraction, over a diffuse body lit by the environment's irradiance.
-class ImageLitPass final : public RenderPass {
+class ImageLitPass final : public ShaderPass {
+public:
+    ImageLitPass() : ShaderPass("fullscreen.vert", "image_lit.frag") {}
+
 private:
     PassDeclaration doDeclare() const override;
-    Status doInitialise(GpuContext& gpu) override;
     void doExecute(FrameContext& frame) override;
-    void doRelease(QOpenGLFunctions_4_5_Core& gl) override;
-
-    unsigned program_ = 0;
 };
 
 class ImageLitPassPlugin final : public QObject, public RenderPassPlugin {
