@@ -146,7 +146,7 @@ double signedVolume(const ToothMesh& mesh) {
 }
 
 // For open scans the file's own normals, when it has them, say which side is outside.
-double agreementWithStoredNormals(const ToothMesh& mesh, const TriangleSoup& soup,
+double agreementWithStoredNormals(const TriangleSoup& soup,
                                   const std::vector<std::size_t>& triangles, const std::vector<Triangle>& welded) {
     double agreement = 0.0;
     for (const std::size_t t : triangles) {
@@ -158,7 +158,6 @@ double agreementWithStoredNormals(const ToothMesh& mesh, const TriangleSoup& sou
             agreement += glm::dot(winding, glm::dvec3(n[0], n[1], n[2]));
         }
     }
-    (void)mesh;
     return agreement;
 }
 
@@ -240,7 +239,7 @@ Result<CleanedScan> cleanScan(const TriangleSoup& soup, const CleanupOptions& op
         const bool closed = isClosed(build.mesh);
         const bool inside_out = closed ? signedVolume(build.mesh) < 0.0
                                        : (!soup.normals.empty() &&
-                                          agreementWithStoredNormals(build.mesh, soup, part, welded) < 0.0);
+                                          agreementWithStoredNormals(soup, part, welded) < 0.0);
         if (inside_out) {
             build = buildComponent(soup, part, welded, true, local);
             ++report.components_reversed;

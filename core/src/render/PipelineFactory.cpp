@@ -21,7 +21,8 @@ Result<std::unique_ptr<Renderer>> createRenderer(QOpenGLFunctions_4_5_Core& gl, 
         }
     }
     if (!chosen) return makeError("no display-transform plugin offers the display \"" + choice.display + "\"");
-    renderer->setDisplayTransform(*chosen, choice.display, choice.view);
+    if (const Status display = renderer->setDisplayTransform(*chosen, choice.display, choice.view); !display)
+        return makeError(display.error());
     const Status initialised = renderer->initialise();
     if (!initialised) return makeError(initialised.error());
     return renderer;

@@ -20,11 +20,13 @@ void Renderer::addPass(std::unique_ptr<RenderPass> pass) {
     initialised_ = false;
 }
 
-void Renderer::setDisplayTransform(const DisplayTransform& transform, const std::string& display,
-                                   const std::string& view) {
+Status Renderer::setDisplayTransform(const DisplayTransform& transform, const std::string& display,
+                                     const std::string& view) {
     auto shader = transform.shader(display, view);
-    if (shader) shaders_.setGeneratedFile("display_transform.glsl", shader->glsl);
+    if (!shader) return makeError(shader.error());
+    shaders_.setGeneratedFile("display_transform.glsl", shader->glsl);
     initialised_ = false;
+    return Status::success();
 }
 
 Status Renderer::initialise() {

@@ -20,7 +20,11 @@ void Camera::lookAt(const glm::dvec3& eye, const glm::dvec3& target, const glm::
     eye_ = eye;
     target_ = target;
     glm::dvec3 forward = target - eye;
-    if (!(glm::length(forward) > 0.0)) forward = glm::dvec3(0, 0, -1), eye_ = target - forward;
+    if (!(glm::length(forward) > 0.0)) {
+        // Eye on the target: look down -Z from one unit away rather than divide by zero.
+        forward = glm::dvec3(0, 0, -1);
+        eye_ = target - forward;
+    }
     forward = glm::normalize(forward);
     // Keep the up vector orthogonal to the view direction; fall back when they are parallel.
     glm::dvec3 orthogonal_up = up - glm::dot(up, forward) * forward;

@@ -40,7 +40,7 @@ public:
 
     void addPass(std::unique_ptr<RenderPass> pass);
     // The display transform's GLSL becomes the shader include "display_transform.glsl".
-    void setDisplayTransform(const DisplayTransform& transform, const std::string& display, const std::string& view);
+    Status setDisplayTransform(const DisplayTransform& transform, const std::string& display, const std::string& view);
 
     // Orders the passes and compiles every shader. Messages name the pass that failed.
     Status initialise();
