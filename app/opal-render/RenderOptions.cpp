@@ -57,7 +57,10 @@ void addOptions(QCommandLineParser& parser) {
 std::string renderHelpText() {
     QCommandLineParser parser;
     addOptions(parser);
-    return parser.helpText().toStdString() +
+    std::string help = parser.helpText().toStdString();
+    // Without a QCoreApplication the parser does not know the program's name.
+    if (const auto at = help.find("<executable_name>"); at != std::string::npos) help.replace(at, 17, "opal-render");
+    return help +
            "\nEnvironment variables:\n"
            "  OPAL_PLUGIN_PATH   more plugin directories (':'-separated)\n"
            "  OPAL_SHADER_PATH   a directory whose GLSL files override the built-in ones\n"

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <limits>
 #include <sstream>
 #include <unordered_map>
 
@@ -41,18 +42,31 @@ struct GridKeyHash {
     }
 };
 
-// Maps every input vertex to the first vertex that fell into the same grid cell.
+// Maps every input vertex to the first vertex that fell into the same grid cell. An open-
+// addressing table (linear probing, a power of two at least twice the vertex count) keeps the
+// cells in one allocation: a node-based map spends most of its time in the allocator here.
 std::vector<std::uint32_t> weldVertices(const TriangleSoup& soup, double tolerance, std::size_t& welded) {
-    std::vector<std::uint32_t> representative(soup.positions.size());
-    std::unordered_map<GridKey, std::uint32_t, GridKeyHash> cells;
-    cells.reserve(soup.positions.size());
+    const std::size_t count = soup.positions.size();
+    std::vector<std::uint32_t> representative(count);
+    std::size_t capacity = 16;
+    while (capacity < 2 * count) capacity <<= 1;
+    constexpr std::uint32_t empty = std::numeric_limits<std::uint32_t>::max();
+    std::vector<std::uint32_t> slots(capacity, empty);
+    std::vector<GridKey> keys(count);
     const double inverse = 1.0 / tolerance;
-    for (std::uint32_t i = 0; i < soup.positions.size(); ++i) {
+    const GridKeyHash hash;
+    for (std::uint32_t i = 0; i < count; ++i) {
         const auto& p = soup.positions[i];
-        const GridKey key{std::llround(p[0] * inverse), std::llround(p[1] * inverse), std::llround(p[2] * inverse)};
-        const auto [it, inserted] = cells.try_emplace(key, i);
-        representative[i] = it->second;
-        if (!inserted) ++welded;
+        keys[i] = {std::llround(p[0] * inverse), std::llround(p[1] * inverse), std::llround(p[2] * inverse)};
+        std::size_t slot = hash(keys[i]) & (capacity - 1);
+        while (slots[slot] != empty && !(keys[slots[slot]] == keys[i])) slot = (slot + 1) & (capacity - 1);
+        if (slots[slot] == empty) {
+            slots[slot] = i;
+            representative[i] = i;
+        } else {
+            representative[i] = slots[slot];
+            ++welded;
+        }
     }
     return representative;
 }
