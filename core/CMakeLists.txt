@@ -7,6 +7,12 @@ add_library(opal-core SHARED
   src/mesh/MeshCleanup.cpp
   src/scene/ToothKind.cpp
   src/scene/Material.cpp
+  src/optics/Fresnel.cpp
+  src/optics/PhaseFunction.cpp
+  src/optics/SlabScattering.cpp
+  src/optics/Dipole.cpp
+  src/optics/ToothOptics.cpp
+  src/optics/ScatteringKernel.cpp
   src/scene/Tooth.cpp
   src/scene/Camera.cpp
   src/scene/Environment.cpp

@@ -23,6 +23,7 @@ endfunction()
 opal_add_test(opal-unit-tests
   SOURCES unit/RenderGraphTest.cpp unit/CameraTest.cpp unit/MeshCleanupTest.cpp unit/SceneTest.cpp unit/PluginKindTest.cpp
   LIBRARIES GTest::gtest_main)
+opal_add_test(opal-optics-tests SOURCES optics/OpticsTest.cpp LIBRARIES GTest::gtest_main)
 opal_add_test(opal-importer-tests SOURCES importer/ImporterTest.cpp LIBRARIES GTest::gtest_main)
 opal_add_test(opal-plugin-host-tests SOURCES plugin_host/PluginHostTest.cpp LIBRARIES GTest::gtest_main)
 add_dependencies(opal-plugin-host-tests ${OPAL_FIXTURE_PLUGINS})

@@ -21,9 +21,8 @@ struct Material {
     double p_t = 0.5;                         // edge attenuation a = p_t t^2 (section 2.4)
     double fresnel_roughness_exponent = 1.3;  // section 2.5
 
-    // Table 1 of the paper, converted from cm^-1 to mm^-1. R is the 632 nm column and G the
-    // 543 nm column; B (460 nm) extends the power law sigma_s ~ lambda^-b through those two
-    // columns (b = 3.69 for enamel; dentine is flat between them and stays flat).
+    // Table 1 of the paper in mm^-1, its wavelengths mapped onto R, G, B as optics/ToothOptics.h
+    // describes.
     static Material paperDefaults();
 };
 
