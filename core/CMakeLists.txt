@@ -7,6 +7,9 @@ add_library(opal-core SHARED
   src/mesh/MeshCleanup.cpp
   src/scene/ToothKind.cpp
   src/scene/Material.cpp
+  src/layers/ToothFrame.cpp
+  src/layers/EnamelThickness.cpp
+  src/layers/DentineScaling.cpp
   src/optics/Fresnel.cpp
   src/optics/PhaseFunction.cpp
   src/optics/SlabScattering.cpp

@@ -2,7 +2,7 @@ include(GoogleTest)
 add_subdirectory(plugin_host/fixtures)
 
 set(test_definitions OPAL_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}" OPAL_TEST_BUILD_DIR="${CMAKE_BINARY_DIR}")
-set(opal_plugins opal-importer-openmesh opal-pass-gbuffer opal-pass-image-lit opal-environment-openimageio opal-display-srgb)
+set(opal_plugins opal-importer-openmesh opal-dentine-scaling opal-pass-gbuffer opal-pass-image-lit opal-environment-openimageio opal-display-srgb)
 
 function(opal_add_test name)
   cmake_parse_arguments(ARG "GL" "" "SOURCES;LIBRARIES" ${ARGN})
@@ -21,7 +21,7 @@ function(opal_add_test name)
 endfunction()
 
 opal_add_test(opal-unit-tests
-  SOURCES unit/RenderGraphTest.cpp unit/CameraTest.cpp unit/MeshCleanupTest.cpp unit/SceneTest.cpp unit/PluginKindTest.cpp
+  SOURCES unit/RenderGraphTest.cpp unit/CameraTest.cpp unit/LayerGeometryTest.cpp unit/MeshCleanupTest.cpp unit/SceneTest.cpp unit/PluginKindTest.cpp
   LIBRARIES GTest::gtest_main)
 opal_add_test(opal-optics-tests SOURCES optics/OpticsTest.cpp LIBRARIES GTest::gtest_main)
 opal_add_test(opal-importer-tests SOURCES importer/ImporterTest.cpp LIBRARIES GTest::gtest_main)

@@ -1,0 +1,1 @@
+opal_add_plugin(opal-dentine-scaling SOURCES ScalingDentineBuilder.cpp ScalingDentineBuilder.h)
