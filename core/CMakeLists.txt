@@ -16,6 +16,7 @@ add_library(opal-core SHARED
   src/optics/Dipole.cpp
   src/optics/ToothOptics.cpp
   src/optics/ScatteringKernel.cpp
+  src/optics/KubelkaMunk.cpp
   src/scene/Tooth.cpp
   src/scene/Camera.cpp
   src/scene/Environment.cpp
@@ -29,6 +30,7 @@ add_library(opal-core SHARED
   src/render/FrameResources.cpp
   src/render/RenderPass.cpp
   src/render/ShaderPass.cpp
+  src/render/ToneMap.cpp
   src/render/DisplayPass.cpp
   src/render/Renderer.cpp
   src/render/PipelineFactory.cpp

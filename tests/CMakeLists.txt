@@ -2,7 +2,7 @@ include(GoogleTest)
 add_subdirectory(plugin_host/fixtures)
 
 set(test_definitions OPAL_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}" OPAL_TEST_BUILD_DIR="${CMAKE_BINARY_DIR}")
-set(opal_plugins opal-importer-openmesh opal-dentine-scaling opal-pass-gbuffer opal-pass-image-lit opal-environment-openimageio opal-display-srgb)
+set(opal_plugins opal-importer-openmesh opal-dentine-scaling opal-pass-layers opal-pass-tooth-shading opal-environment-openimageio opal-display-srgb)
 
 function(opal_add_test name)
   cmake_parse_arguments(ARG "GL" "" "SOURCES;LIBRARIES" ${ARGN})
@@ -27,7 +27,7 @@ opal_add_test(opal-optics-tests SOURCES optics/OpticsTest.cpp LIBRARIES GTest::g
 opal_add_test(opal-importer-tests SOURCES importer/ImporterTest.cpp LIBRARIES GTest::gtest_main)
 opal_add_test(opal-plugin-host-tests SOURCES plugin_host/PluginHostTest.cpp LIBRARIES GTest::gtest_main)
 add_dependencies(opal-plugin-host-tests ${OPAL_FIXTURE_PLUGINS})
-opal_add_test(opal-gl-tests GL SOURCES gl/GlTestMain.cpp gl/RenderTest.cpp LIBRARIES PkgConfig::OIIO Qt6::Gui)
+opal_add_test(opal-gl-tests GL SOURCES gl/GlTestMain.cpp gl/RenderTest.cpp gl/ShaderOpticsTest.cpp gl/AppearanceTest.cpp LIBRARIES PkgConfig::OIIO Qt6::Gui)
 opal_add_test(opal-gui-tests GL SOURCES gui/GuiTest.cpp LIBRARIES opal-gui Qt6::Test)
 
 # The command-line tools, as a user runs them.

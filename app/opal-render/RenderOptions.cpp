@@ -46,6 +46,10 @@ void addOptions(QCommandLineParser& parser) {
     parser.addOption({"alpha", "Write an alpha channel: the coverage of the teeth (transparent background)."});
     parser.addOption({"frames", "Render N timed frames after one untimed warm-up frame, default 1.", "N"});
     parser.addOption({"stats", "Write timings as JSON: GL renderer, triangles, per-pass and per-frame min/median/max ms.", "FILE.json"});
+    parser.addOption({"aov", "Write one term of the shading model alone (scene-linear): saliva_reflection, enamel_reflection, enamel_single, enamel_multiple, dentine_multiple, backlit.", "NAME"});
+    parser.addOption({"terms", "The terms that make up the image, ','-separated (default: all of them, the names of --aov).", "LIST"});
+    parser.addOption({"dentine", "How the dentine is made: scaling (the paper's eqs. 6-8). Default: scaling.", "METHOD"});
+    parser.addOption({"enamel-scattering", "Light in the enamel: paper (single scattering, eqs. 1-4) or kubelka-munk (adds its multiple scattering). Default: kubelka-munk.", "MODEL"});
     parser.addOption({"list-plugins", "List the plugins found, loaded and failed (with the reason), and exit."});
     parser.addOption({"print-graph", "Print the render graph: the passes in order, with what each reads and writes."});
     parser.addHelpOption();
@@ -128,6 +132,28 @@ Result<ParseOutcome> parseRenderOptions(const QStringList& arguments) {
         if (!ok || o.frames < 1) return makeError("--frames needs a positive whole number");
     }
     if (parser.isSet("stats")) o.stats = parser.value("stats").toStdString();
+    const QStringList term_names = {"saliva_reflection", "enamel_reflection", "enamel_single", "enamel_multiple",
+                                    "dentine_multiple", "backlit"};
+    if (parser.isSet("aov")) {
+        o.aov = parser.value("aov").toStdString();
+        if (!term_names.contains(parser.value("aov")))
+            return makeError("--aov: \"" + o.aov + "\" is not one of " + term_names.join(", ").toStdString());
+    }
+    if (parser.isSet("terms")) {
+        o.shading_terms = 0;
+        for (const QString& name : parser.value("terms").split(',', Qt::SkipEmptyParts)) {
+            const auto index = term_names.indexOf(name.trimmed());
+            if (index < 0) return makeError("--terms: \"" + name.toStdString() + "\" is not one of " + term_names.join(", ").toStdString());
+            o.shading_terms |= 1u << index;
+        }
+    }
+    if (parser.isSet("enamel-scattering")) {
+        const QString model = parser.value("enamel-scattering");
+        if (model == "paper") o.enamel_scattering = EnamelScattering::Paper;
+        else if (model == "kubelka-munk") o.enamel_scattering = EnamelScattering::KubelkaMunk;
+        else return makeError("--enamel-scattering: \"" + model.toStdString() + "\" is not paper or kubelka-munk");
+    }
+    if (parser.isSet("dentine")) o.dentine_method = parser.value("dentine").toStdString();
     o.list_plugins = parser.isSet("list-plugins");
     o.print_graph = parser.isSet("print-graph");
     return outcome;

@@ -31,6 +31,10 @@ struct RenderOptions {
     bool alpha = false;
     int frames = 1;
     std::optional<std::filesystem::path> stats;
+    std::string aov;              // write this term alone: "dentine_multiple", ...
+    unsigned shading_terms = 0x3f;  // AllShadingTerms
+    std::string dentine_method = "scaling";
+    std::optional<EnamelScattering> enamel_scattering;
     bool list_plugins = false;
     bool print_graph = false;
 };

@@ -5,6 +5,7 @@
 
 #include "opal/app/SceneLoading.h"
 #include "opal/io/Image.h"
+#include "opal/plugin/DisplayTransform.h"
 #include "opal/render/OffscreenContext.h"
 #include "opal/render/PipelineFactory.h"
 #include "opal/util/Paths.h"
@@ -13,6 +14,7 @@
 #include <QOpenGLFunctions_4_5_Core>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -79,6 +81,9 @@ int main(int argc, char** argv) {
     auto imported = importScans(plugins, scans, scene.teeth);
     if (!imported) return fail(imported.error());
     const double import_ms = msSince(import_start);
+    const auto dentine_start = std::chrono::steady_clock::now();
+    if (const Status dentine = buildDentine(plugins, scene.teeth, options.dentine_method); !dentine) return fail(dentine.error());
+    const double dentine_ms = msSince(dentine_start);
     for (const ImportSummary& summary : *imported)
         std::cerr << summary.file.string() << ": " << summary.format << ", " << summary.cleanup.summary() << " ("
                   << summary.read_ms << " ms read, " << summary.cleanup_ms << " ms clean-up)\n";
@@ -91,6 +96,7 @@ int main(int argc, char** argv) {
     scene.environment.exposure_stops = options.exposure_stops;
     const double environment_ms = msSince(environment_start);
     placeCamera(options, scene);
+    if (options.enamel_scattering) scene.material.enamel_scattering = *options.enamel_scattering;
 
     // Qt's platform plugin needs a display; say how to get one rather than letting Qt abort.
     if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY") && !std::getenv("QT_QPA_PLATFORM"))
@@ -109,13 +115,14 @@ int main(int argc, char** argv) {
 
     FrameSettings settings;
     settings.transparent_background = options.alpha;
+    settings.shading_terms = options.shading_terms;
     RunStats stats;
     stats.gl_renderer = openGlRendererString();
     stats.teeth = scene.teeth.size();
     stats.triangles = scene.triangleCount();
     stats.width = options.width;
     stats.height = options.height;
-    stats.setup_ms = {{"import", import_ms}, {"environment", environment_ms}, {"pipeline", pipeline_ms}};
+    stats.setup_ms = {{"import", import_ms}, {"dentine", dentine_ms}, {"environment", environment_ms}, {"pipeline", pipeline_ms}};
     // One frame first, not counted: it compiles the shaders' machine code and uploads the scene,
     // and some drivers (llvmpipe) report nonsense for the first timer queries.
     const auto first_start = std::chrono::steady_clock::now();
@@ -137,8 +144,18 @@ int main(int argc, char** argv) {
     }
 
     const bool scene_linear = isFloatImageFormat(options.output);
-    auto image = (*renderer)->read(scene_linear ? radiance_output : display_output);
+    const std::string texture = !options.aov.empty() ? "aov." + options.aov : scene_linear ? radiance_output : display_output;
+    auto image = (*renderer)->read(texture);
     if (!image) return fail(image.error());
+    if (!options.aov.empty() && !scene_linear) {
+        // A term alone, for looking at: exposure and the display transform on the CPU.
+        const DisplayTransform& display = *plugins.displayTransforms().front();
+        const float scale = static_cast<float>(std::exp2(options.exposure_stops));
+        for (std::size_t i = 0; i < image->pixels.size(); i += 4) {
+            const glm::vec3 encoded = display.apply("sRGB", "Standard", scale * glm::vec3(image->pixels[i], image->pixels[i + 1], image->pixels[i + 2]));
+            for (int c = 0; c < 3; ++c) image->pixels[i + c] = encoded[c];
+        }
+    }
     if (!options.alpha) {
         image->channels = 3;
         std::vector<float> rgb;

@@ -104,6 +104,10 @@ bool MainWindow::openFiles(const QStringList& files) {
         showError(QString::fromStdString(imported.error()));
         return false;
     }
+    if (const Status dentine = buildDentine(plugins_, teeth); !dentine) {
+        showError(QString::fromStdString(dentine.error()));
+        return false;
+    }
     scene_.teeth = std::move(teeth);
     applyStandardView(scene_, StandardView::Front, static_cast<double>(viewport_->width()) / std::max(viewport_->height(), 1),
                       scene_.camera);

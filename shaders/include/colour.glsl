@@ -10,4 +10,12 @@ vec3 opalSrgbEncode(vec3 linear) {
     return mix(12.92 * c, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
 }
 
+// Extended Reinhard on luminance (core/include/opal/render/ToneMap.h).
+vec3 opalToneMap(vec3 c, float white) {
+    float luminance = opalLuminance(c);
+    if (luminance <= 0.0) return vec3(0.0);
+    float mapped = luminance * (1.0 + luminance / (white * white)) / (1.0 + luminance);
+    return c * (mapped / luminance);
+}
+
 #endif

@@ -1,7 +1,7 @@
 // Renders through the real plugins and the real shaders on llvmpipe, and compares the result
 // with a checked-in reference image (OPAL_UPDATE_REFERENCES=1 rewrites the references).
 
-#include "TestPaths.h"
+#include "RenderFixture.h"
 
 #include "opal/app/SceneLoading.h"
 #include "opal/io/Image.h"
@@ -21,51 +21,17 @@
 using namespace opal;
 using namespace opal::test;
 
-class RenderTest : public ::testing::Test {
+class RenderTest : public RenderFixture {
 protected:
-    void SetUp() override {
-        auto context = OffscreenContext::create();
-        ASSERT_TRUE(context) << context.error();
-        context_ = std::move(context).value();
-        plugins_.discover({pluginDir()});
-        ASSERT_EQ(plugins_.failureCount(), 0u) << plugins_.report();
-        auto environment = loadEnvironment(plugins_, sourceDir() / "resources" / "envmaps" / "studio.exr");
-        ASSERT_TRUE(environment) << environment.error();
-        scene_.environment = std::move(environment).value();
-    }
-
-    FloatImage render(const std::string& output, int width, int height, bool alpha = false) {
-        auto renderer = createRenderer(context_->gl(), plugins_);
-        EXPECT_TRUE(renderer) << renderer.error();
-        if (!renderer) return {};
-        FrameSettings settings;
-        settings.transparent_background = alpha;
-        auto timing = (*renderer)->render(scene_, width, height, settings);
-        EXPECT_TRUE(timing) << timing.error();
-        auto image = (*renderer)->read(output);
-        EXPECT_TRUE(image) << image.error();
-        (*renderer)->release();
-        return image ? std::move(image).value() : FloatImage{};
-    }
-
-    void loadSample(const std::filesystem::path& scan) {
-        auto imported = importScans(plugins_, {scan}, scene_.teeth);
-        ASSERT_TRUE(imported) << imported.error();
-        applyStandardView(scene_, StandardView::Front, 4.0 / 3.0, scene_.camera);
-    }
-
-    std::unique_ptr<OffscreenContext> context_;
-    PluginRegistry plugins_;
-    Scene scene_;
+    void expectMatchesReference(const std::string& name, const std::filesystem::path& scan);
 };
 
-TEST_F(RenderTest, TheSampleMatchesItsReferenceImage) {
-    loadSample(sampleMolar());
+void RenderTest::expectMatchesReference(const std::string& name, const std::filesystem::path& scan) {
+    loadSample(scan);
     FloatImage image = render(display_output, 320, 240);
     ASSERT_EQ(image.width, 320);
-    const auto reference = sourceDir() / "tests" / "references" / "molar_front_320x240.png";
-    const auto actual = buildDir() / "tests" / "molar_front_320x240.actual.png";
-    image.channels = 4;
+    const auto reference = sourceDir() / "tests" / "references" / (name + ".png");
+    const auto actual = buildDir() / "tests" / (name + ".actual.png");
     ASSERT_TRUE(writeImage(actual, image));
     if (std::getenv("OPAL_UPDATE_REFERENCES")) {
         ASSERT_TRUE(writeImage(reference, image));
@@ -81,6 +47,12 @@ TEST_F(RenderTest, TheSampleMatchesItsReferenceImage) {
     EXPECT_LT(comparison.nfail / total, 0.005) << "pixels off: " << comparison.nfail << ", max error " << comparison.maxerror
                                               << " at " << comparison.maxx << "," << comparison.maxy << "; see " << actual;
     EXPECT_LT(comparison.meanerror, 1.0 / 255.0);
+}
+
+TEST_F(RenderTest, TheBundledMolarMatchesItsReferenceImage) { expectMatchesReference("molar_front_320x240", sampleMolar()); }
+
+TEST_F(RenderTest, TheBundledIncisorMatchesItsReferenceImage) {
+    expectMatchesReference("incisor_front_320x240", sampleIncisor());
 }
 
 TEST_F(RenderTest, CoverageAndRadianceAreWhereTheToothIs) {
@@ -129,15 +101,15 @@ TEST_F(RenderTest, TheDisplayShaderMatchesTheDisplayTransformOnTheCpu) {
 TEST_F(RenderTest, AShaderErrorNamesTheGlslFileAndLine) {
     const auto dir = scratchDir("broken-shaders");
     {
-        std::ofstream broken(dir / "image_lit.frag");
+        std::ofstream broken(dir / "tooth_shading.frag");
         broken << "// a comment\n#include \"include/fresnel.glsl\"\nout vec4 radiance;\nvoid main() {\n    radiance = vec4(undefinedThing);\n}\n";
     }
     ShaderLibrary shaders;
     shaders.setOverrideDirectory(dir);
-    auto program = shaders.buildProgram(context_->gl(), "fullscreen.vert", "image_lit.frag");
+    auto program = shaders.buildProgram(context_->gl(), "fullscreen.vert", "tooth_shading.frag");
     ASSERT_FALSE(program);
-    EXPECT_NE(program.error().find("GLSL compile error in image_lit.frag"), std::string::npos) << program.error();
-    EXPECT_NE(program.error().find("image_lit.frag:5"), std::string::npos) << program.error();
+    EXPECT_NE(program.error().find("GLSL compile error in tooth_shading.frag"), std::string::npos) << program.error();
+    EXPECT_NE(program.error().find("tooth_shading.frag:5"), std::string::npos) << program.error();
     EXPECT_NE(program.error().find("undefinedThing"), std::string::npos) << program.error();
 }
 

@@ -2,6 +2,7 @@
 
 #include "opal/optics/Dipole.h"
 #include "opal/optics/Fresnel.h"
+#include "opal/optics/KubelkaMunk.h"
 #include "opal/optics/PhaseFunction.h"
 #include "opal/optics/ScatteringKernel.h"
 #include "opal/optics/SlabScattering.h"
@@ -79,6 +80,16 @@ TEST(HenyeyGreenstein, IntegratesToOneWithMeanCosineG) {
         EXPECT_NEAR(mean_cosine, g, 1e-5) << "g = " << g;
     }
     EXPECT_NEAR(henyeyGreenstein(0.3, 0.0), 1.0 / (4.0 * M_PI), 1e-15);
+}
+
+TEST(HenyeyGreenstein, ForwardFractionIsTheIntegralOverTheForwardHemisphere) {
+    for (double g : {0.0, 0.5, 0.96}) {
+        const int n = 1000000;
+        double forward = 0.0;
+        for (int i = 0; i < n; ++i) forward += henyeyGreenstein((i + 0.5) / n, g) * 2.0 * M_PI / n;
+        EXPECT_NEAR(henyeyGreensteinForwardFraction(g), forward, 1e-6) << "g = " << g;
+    }
+    EXPECT_NEAR(henyeyGreensteinForwardFraction(0.96), 0.991, 5e-4);
 }
 
 TEST(HenyeyGreenstein, SamplingHasMeanCosineG) {
@@ -286,4 +297,41 @@ TEST(ToothOptics, TableOneDefaultsAreInsideTheirIntervalsAndOthersAreReported) {
     ASSERT_EQ(report.size(), 2u);
     EXPECT_EQ(report[0], "enamel.sigma_s (G, 543 nm) = 20 mm^-1 is outside the measured 7.5 .. 13.5 mm^-1 (Table 1)");
     EXPECT_EQ(report[1], "dentine.g = 0.5 is outside the measured 0.91 .. 0.95 (Table 1)");
+}
+
+TEST(KubelkaMunk, MatchesItsLimitsAndConservesEnergyWithoutAbsorption) {
+    // No scattering: Beer-Lambert for the diffuse flux, nothing reflected.
+    const KubelkaMunkLayer clear = kubelkaMunkLayer(0.4, 0.0, 2.0);
+    EXPECT_NEAR(clear.transmittance, std::exp(-0.8), 1e-12);
+    EXPECT_EQ(clear.reflectance, 0.0);
+    // No absorption: R + T = 1, R = St / (1 + St).
+    const KubelkaMunkLayer white = kubelkaMunkLayer(0.0, 2.0, 1.5);
+    EXPECT_NEAR(white.reflectance + white.transmittance, 1.0, 1e-12);
+    EXPECT_NEAR(white.reflectance, 3.0 / 4.0, 1e-12);
+    // A thick layer reflects R_inf = a - b and transmits nothing.
+    const double k = 0.1, s = 0.3, a = (s + k) / s, b = std::sqrt(a * a - 1.0);
+    const KubelkaMunkLayer thick = kubelkaMunkLayer(k, s, 200.0);
+    EXPECT_NEAR(thick.reflectance, a - b, 1e-9);
+    EXPECT_LT(thick.transmittance, 1e-9);
+    // A thin layer with absorption: R + T < 1, both between the limits.
+    const KubelkaMunkLayer thin = kubelkaMunkLayer(k, s, 1.0);
+    EXPECT_LT(thin.reflectance + thin.transmittance, 1.0);
+    EXPECT_GT(thin.reflectance, 0.0);
+    EXPECT_LT(thin.reflectance, a - b);
+}
+
+TEST(KubelkaMunk, TableOneEnamelBackscattersBlueMostAndTransmitsRedMost) {
+    // The opalescence of section 4: enamel (1 mm) reflects short wavelengths and passes long ones.
+    const Material m = Material::paperDefaults();
+    KubelkaMunkLayer channel[3];
+    for (int c = 0; c < 3; ++c)
+        channel[c] = kubelkaMunkLayer(kubelkaMunkK(m.enamel.sigma_a[c]),
+                                      kubelkaMunkS(m.enamel.sigma_a[c], m.enamel.sigma_s[c], m.enamel.g), 1.0);
+    EXPECT_LT(channel[0].reflectance, channel[1].reflectance);
+    EXPECT_LT(channel[1].reflectance, channel[2].reflectance);
+    EXPECT_GT(channel[0].transmittance, channel[1].transmittance);
+    EXPECT_GT(channel[1].transmittance, channel[2].transmittance);
+    // Green by hand: S = 0.75 * 10.5 * 0.04 - 0.25 * 0.05 = 0.3025, K = 0.1, a = 1.3306,
+    // b = 0.8777, bSt = 0.2655: R = 0.2688 / (1.3306 * 0.2688 + 0.8777 * 1.0354) = 0.2122.
+    EXPECT_NEAR(channel[1].reflectance, 0.2122, 5e-4);
 }

@@ -1,5 +1,6 @@
 #include "opal/app/SceneLoading.h"
 
+#include "opal/plugin/DentineBuilder.h"
 #include "opal/plugin/EnvironmentLoader.h"
 #include "opal/util/Paths.h"
 
@@ -32,6 +33,26 @@ Result<std::vector<ImportSummary>> importScans(const PluginRegistry& plugins,
     }
     for (auto& tooth : imported) teeth.push_back(std::move(tooth));
     return summaries;
+}
+
+Status buildDentine(const PluginRegistry& plugins, std::vector<Tooth>& teeth, const std::string& method) {
+    const DentineBuilder* builder = nullptr;
+    std::string available;
+    for (const DentineBuilder* candidate : plugins.dentineBuilders()) {
+        if (candidate->method() == method) builder = candidate;
+        available += (available.empty() ? "" : ", ") + candidate->method();
+    }
+    if (!builder)
+        return makeError("no dentine builder for the method \"" + method + "\"" +
+                         (available.empty() ? std::string(" (no dentine-builder plugin is loaded)") : " (available: " + available + ")"));
+    std::vector<std::shared_ptr<const ToothMesh>> built;
+    for (const Tooth& tooth : teeth) {
+        auto dentine = builder->build(tooth, tooth.enamelThickness());
+        if (!dentine) return makeError(tooth.name() + ": " + dentine.error());
+        built.push_back(std::make_shared<const ToothMesh>(std::move(dentine).value()));
+    }
+    for (std::size_t i = 0; i < teeth.size(); ++i) teeth[i].setDentine(built[i]);
+    return Status::success();
 }
 
 Result<Environment> loadEnvironment(const PluginRegistry& plugins, const std::filesystem::path& file) {

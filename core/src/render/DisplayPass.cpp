@@ -1,5 +1,7 @@
 #include "DisplayPass.h"
 
+#include "opal/render/ToneMap.h"
+
 #include <QOpenGLFunctions_4_5_Core>
 
 #include <cmath>
@@ -23,6 +25,8 @@ void DisplayPass::doExecute(FrameContext& frame) {
     gl.glUniform1i(gl.glGetUniformLocation(program(), "transparentBackground"), settings.transparent_background);
     gl.glUniform3fv(gl.glGetUniformLocation(program(), "backgroundTop"), 1, &settings.background_top.x);
     gl.glUniform3fv(gl.glGetUniformLocation(program(), "backgroundBottom"), 1, &settings.background_bottom.x);
+    gl.glUniform1i(gl.glGetUniformLocation(program(), "toneMapping"), settings.tone_mapping);
+    gl.glUniform1f(gl.glGetUniformLocation(program(), "toneMapWhite"), tone_map_white);
     frame.drawFullscreenTriangle();
 }
 

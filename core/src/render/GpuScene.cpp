@@ -1,5 +1,7 @@
 #include "opal/render/GpuScene.h"
 
+#include "opal/layers/EnamelThickness.h"
+
 #include <QOpenGLFunctions_4_5_Core>
 
 #include <algorithm>
@@ -12,8 +14,31 @@ struct Vertex {
     float position[3];
     float normal[3];
     std::uint8_t colour[4];
+    float dentine_position[3];
+    float thickness_mm;
 };
-static_assert(sizeof(Vertex) == 28);
+static_assert(sizeof(Vertex) == 44);
+
+struct SurfaceVertex {
+    float position[3];
+    float normal[3];
+};
+
+std::vector<std::uint32_t> triangleIndices(const ToothMesh& mesh) {
+    std::vector<std::uint32_t> indices;
+    indices.reserve(mesh.n_faces() * 3);
+    for (const auto f : mesh.faces())
+        for (const auto v : mesh.fv_range(f)) indices.push_back(static_cast<std::uint32_t>(v.idx()));
+    return indices;
+}
+
+void attribute(QOpenGLFunctions_4_5_Core& gl, unsigned vertex_array, unsigned location, int size, unsigned type,
+               bool normalised, std::size_t offset) {
+    gl.glEnableVertexArrayAttrib(vertex_array, location);
+    gl.glVertexArrayAttribFormat(vertex_array, location, size, type, normalised ? GL_TRUE : GL_FALSE,
+                                 static_cast<unsigned>(offset));
+    gl.glVertexArrayAttribBinding(vertex_array, location, 0);
+}
 }  // namespace
 
 GpuScene::~GpuScene() { release(); }
@@ -24,6 +49,9 @@ void GpuScene::release() {
         gl_->glDeleteVertexArrays(1, &mesh.vertex_array);
         gl_->glDeleteBuffers(1, &mesh.vertex_buffer);
         gl_->glDeleteBuffers(1, &mesh.index_buffer);
+        gl_->glDeleteVertexArrays(1, &mesh.dentine_vertex_array);
+        gl_->glDeleteBuffers(1, &mesh.dentine_vertex_buffer);
+        gl_->glDeleteBuffers(1, &mesh.dentine_index_buffer);
     }
     meshes_.clear();
 }
@@ -31,27 +59,38 @@ void GpuScene::release() {
 void GpuScene::update(QOpenGLFunctions_4_5_Core& gl, const Scene& scene) {
     gl_ = &gl;
     bool unchanged = meshes_.size() == scene.teeth.size();
-    for (std::size_t i = 0; unchanged && i < meshes_.size(); ++i)
-        unchanged = meshes_[i].source == scene.teeth[i].enamelShared();
+    for (std::size_t i = 0; unchanged && i < meshes_.size(); ++i) {
+        const Tooth& tooth = scene.teeth[i];
+        unchanged = meshes_[i].source == tooth.enamelShared() && meshes_[i].dentine_source == tooth.dentineShared() &&
+                    meshes_[i].thickness.t_min_mm == tooth.enamelThickness().t_min_mm &&
+                    meshes_[i].thickness.t_max_mm == tooth.enamelThickness().t_max_mm;
+    }
     if (unchanged) return;
     release();
     gl_ = &gl;
     for (std::size_t t = 0; t < scene.teeth.size(); ++t) {
-        const ToothMesh& mesh = scene.teeth[t].enamel();
+        const Tooth& tooth = scene.teeth[t];
+        const ToothMesh& mesh = tooth.enamel();
+        const layers::ToothFrame frame = layers::toothFrame(mesh, tooth.heightAxis());
+        const bool mapped = tooth.dentineMatchesEnamel();
+        const ToothMesh* dentine = tooth.hasDentine() ? tooth.dentineShared().get() : nullptr;
         std::vector<Vertex> vertices(mesh.n_vertices());
         for (const auto v : mesh.vertices()) {
             const auto& p = mesh.point(v);
             const auto& n = mesh.normal(v);
             const auto& c = mesh.color(v);
-            vertices[v.idx()] = {{p[0], p[1], p[2]}, {n[0], n[1], n[2]}, {c[0], c[1], c[2], c[3]}};
+            // Without a matching dentine, a vertex maps onto itself: all enamel.
+            const auto& d = mapped ? dentine->point(v) : p;
+            const double thickness = layers::enamelThicknessAt(frame, tooth.enamelThickness(), toGlm(p));
+            vertices[v.idx()] = {{p[0], p[1], p[2]}, {n[0], n[1], n[2]}, {c[0], c[1], c[2], c[3]}, {d[0], d[1], d[2]},
+                                 static_cast<float>(thickness)};
         }
-        std::vector<std::uint32_t> indices;
-        indices.reserve(mesh.n_faces() * 3);
-        for (const auto f : mesh.faces())
-            for (const auto v : mesh.fv_range(f)) indices.push_back(static_cast<std::uint32_t>(v.idx()));
+        const std::vector<std::uint32_t> indices = triangleIndices(mesh);
 
         GpuMesh gpu;
-        gpu.source = scene.teeth[t].enamelShared();
+        gpu.source = tooth.enamelShared();
+        gpu.dentine_source = tooth.dentineShared();
+        gpu.thickness = tooth.enamelThickness();
         gpu.tooth_index = static_cast<int>(t);
         gpu.index_count = static_cast<int>(indices.size());
         gl.glCreateVertexArrays(1, &gpu.vertex_array);
@@ -63,15 +102,34 @@ void GpuScene::update(QOpenGLFunctions_4_5_Core& gl, const Scene& scene) {
                                 indices.data(), 0);
         gl.glVertexArrayVertexBuffer(gpu.vertex_array, 0, gpu.vertex_buffer, 0, sizeof(Vertex));
         gl.glVertexArrayElementBuffer(gpu.vertex_array, gpu.index_buffer);
-        gl.glEnableVertexArrayAttrib(gpu.vertex_array, 0);
-        gl.glVertexArrayAttribFormat(gpu.vertex_array, 0, 3, GL_FLOAT, GL_FALSE, offsetof(Vertex, position));
-        gl.glVertexArrayAttribBinding(gpu.vertex_array, 0, 0);
-        gl.glEnableVertexArrayAttrib(gpu.vertex_array, 1);
-        gl.glVertexArrayAttribFormat(gpu.vertex_array, 1, 3, GL_FLOAT, GL_FALSE, offsetof(Vertex, normal));
-        gl.glVertexArrayAttribBinding(gpu.vertex_array, 1, 0);
-        gl.glEnableVertexArrayAttrib(gpu.vertex_array, 2);
-        gl.glVertexArrayAttribFormat(gpu.vertex_array, 2, 4, GL_UNSIGNED_BYTE, GL_TRUE, offsetof(Vertex, colour));
-        gl.glVertexArrayAttribBinding(gpu.vertex_array, 2, 0);
+        attribute(gl, gpu.vertex_array, 0, 3, GL_FLOAT, false, offsetof(Vertex, position));
+        attribute(gl, gpu.vertex_array, 1, 3, GL_FLOAT, false, offsetof(Vertex, normal));
+        attribute(gl, gpu.vertex_array, 2, 4, GL_UNSIGNED_BYTE, true, offsetof(Vertex, colour));
+        attribute(gl, gpu.vertex_array, 3, 3, GL_FLOAT, false, offsetof(Vertex, dentine_position));
+        attribute(gl, gpu.vertex_array, 4, 1, GL_FLOAT, false, offsetof(Vertex, thickness_mm));
+
+        if (dentine && dentine->n_faces() > 0) {
+            std::vector<SurfaceVertex> surface(dentine->n_vertices());
+            for (const auto v : dentine->vertices()) {
+                const auto& p = dentine->point(v);
+                const auto& n = dentine->normal(v);
+                surface[v.idx()] = {{p[0], p[1], p[2]}, {n[0], n[1], n[2]}};
+            }
+            const std::vector<std::uint32_t> dentine_indices = triangleIndices(*dentine);
+            gpu.dentine_index_count = static_cast<int>(dentine_indices.size());
+            gl.glCreateVertexArrays(1, &gpu.dentine_vertex_array);
+            gl.glCreateBuffers(1, &gpu.dentine_vertex_buffer);
+            gl.glCreateBuffers(1, &gpu.dentine_index_buffer);
+            gl.glNamedBufferStorage(gpu.dentine_vertex_buffer, static_cast<GLsizeiptr>(surface.size() * sizeof(SurfaceVertex)),
+                                    surface.data(), 0);
+            gl.glNamedBufferStorage(gpu.dentine_index_buffer,
+                                    static_cast<GLsizeiptr>(dentine_indices.size() * sizeof(std::uint32_t)),
+                                    dentine_indices.data(), 0);
+            gl.glVertexArrayVertexBuffer(gpu.dentine_vertex_array, 0, gpu.dentine_vertex_buffer, 0, sizeof(SurfaceVertex));
+            gl.glVertexArrayElementBuffer(gpu.dentine_vertex_array, gpu.dentine_index_buffer);
+            attribute(gl, gpu.dentine_vertex_array, 0, 3, GL_FLOAT, false, offsetof(SurfaceVertex, position));
+            attribute(gl, gpu.dentine_vertex_array, 1, 3, GL_FLOAT, false, offsetof(SurfaceVertex, normal));
+        }
         meshes_.push_back(gpu);
     }
 }

@@ -15,6 +15,7 @@ Status ShaderPass::doInitialise(GpuContext& gpu) {
 }
 
 void ShaderPass::doRelease(QOpenGLFunctions_4_5_Core& gl) {
+    releaseResources(gl);
     if (program_) gl.glDeleteProgram(program_);
     program_ = 0;
 }

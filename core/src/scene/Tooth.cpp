@@ -1,5 +1,7 @@
 #include "opal/scene/Tooth.h"
 
+#include "opal/layers/EnamelThickness.h"
+
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
@@ -14,6 +16,11 @@ Tooth::Tooth(std::string name, std::shared_ptr<const ToothMesh> enamel, ToothTyp
     bounds_ = boundingBox(*enamel_);
     barycentre_ = surfaceBarycentre(*enamel_);
     height_axis_ = estimateHeightAxis(*enamel_);
+    enamel_thickness_ = layers::defaultEnamelThickness(type);
+}
+
+bool Tooth::dentineMatchesEnamel() const {
+    return dentine_ && dentine_->n_vertices() == enamel_->n_vertices() && dentine_->n_faces() == enamel_->n_faces();
 }
 
 void Tooth::overrideHeightAxis(const glm::dvec3& axis) {

@@ -28,6 +28,10 @@ Result<std::vector<ImportSummary>> importScans(const PluginRegistry& plugins,
                                                const std::vector<std::filesystem::path>& files,
                                                std::vector<Tooth>& teeth, const ImportOptions& options = {});
 
+// Builds every tooth's dentine with the dentine-builder plugin of the given method ("scaling").
+// On failure no tooth is changed.
+Status buildDentine(const PluginRegistry& plugins, std::vector<Tooth>& teeth, const std::string& method = "scaling");
+
 // Loads an environment map and computes its irradiance.
 Result<Environment> loadEnvironment(const PluginRegistry& plugins, const std::filesystem::path& file);
 

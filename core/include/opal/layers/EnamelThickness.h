@@ -6,7 +6,7 @@
 // both jaws (upper teeth have it pointing down).
 
 #include "opal/layers/ToothFrame.h"
-#include "opal/plugin/DentineBuilder.h"
+#include "opal/scene/Tooth.h"
 
 #include <vector>
 

@@ -12,11 +12,6 @@
 
 namespace opal {
 
-struct EnamelThickness {
-    double t_min_mm = 0.5;
-    double t_max_mm = 1.5;
-};
-
 class DentineBuilder : public PluginInterface {
 public:
     // The method's short name, as given to --dentine: "scaling", "robust".

@@ -13,12 +13,22 @@ class QOpenGLFunctions_4_5_Core;
 
 namespace opal {
 
+// Per tooth: the enamel, whose vertices also carry their dentine position (the enamel-to-dentine
+// map) and their enamel thickness t (eq. 5), and the dentine surface on its own.
+//   enamel attributes: 0 position, 1 normal, 2 colour, 3 dentine position, 4 enamel thickness (mm)
+//   dentine attributes: 0 position, 1 normal
 struct GpuMesh {
     std::shared_ptr<const ToothMesh> source;
+    std::shared_ptr<const ToothMesh> dentine_source;
+    EnamelThickness thickness;
     unsigned vertex_array = 0;
     unsigned vertex_buffer = 0;
     unsigned index_buffer = 0;
     int index_count = 0;
+    unsigned dentine_vertex_array = 0;
+    unsigned dentine_vertex_buffer = 0;
+    unsigned dentine_index_buffer = 0;
+    int dentine_index_count = 0;  // 0: no dentine
     int tooth_index = 0;
 };
 

@@ -22,8 +22,22 @@ struct GpuContext {
     const ShaderLibrary& shaders;
 };
 
+// The terms of the shading model (section 3, pass 2), each of which can be switched off and
+// written out alone.
+enum ShadingTerm : unsigned {
+    SalivaReflection = 1u << 0,
+    EnamelReflection = 1u << 1,
+    EnamelSingleScattering = 1u << 2,    // eq. 3
+    EnamelMultipleScattering = 1u << 3,  // beyond the paper: optics/KubelkaMunk.h
+    DentineMultipleScattering = 1u << 4, // the 12-tap dipole kernel
+    BacklitTransmission = 1u << 5,       // eq. 1 through the whole tooth
+    AllShadingTerms = (1u << 6) - 1,
+};
+
 struct FrameSettings {
     bool transparent_background = false;
+    unsigned shading_terms = AllShadingTerms;
+    bool tone_mapping = true;
     glm::vec3 background_top{0.30f, 0.32f, 0.35f};     // scene-linear
     glm::vec3 background_bottom{0.06f, 0.065f, 0.07f};
 };

@@ -12,6 +12,8 @@ class ShaderPass : public RenderPass {
 protected:
     ShaderPass(std::string vertex_file, std::string fragment_file);
     unsigned program() const { return program_; }
+    // For passes that keep GL objects besides the program; the context is current.
+    virtual void releaseResources(QOpenGLFunctions_4_5_Core&) {}
 
 private:
     Status doInitialise(GpuContext& gpu) final;

@@ -13,6 +13,11 @@ struct LayerOptics {
     double g = 0.0;                // Henyey-Greenstein asymmetry parameter
 };
 
+// How light crosses the enamel. Paper: reduced intensity and single scattering only (eqs. 1-4).
+// KubelkaMunk (the default): the enamel's multiple scattering as a two-flux layer, which gives
+// the backscatter and forward transport that single scattering misses (optics/KubelkaMunk.h).
+enum class EnamelScattering { Paper = 1, KubelkaMunk };
+
 struct Material {
     LayerOptics enamel;
     LayerOptics dentine;
@@ -20,6 +25,7 @@ struct Material {
     bool saliva = true;
     double p_t = 0.5;                         // edge attenuation a = p_t t^2 (section 2.4)
     double fresnel_roughness_exponent = 1.3;  // section 2.5
+    EnamelScattering enamel_scattering = EnamelScattering::KubelkaMunk;
 
     // Table 1 of the paper in mm^-1, its wavelengths mapped onto R, G, B as optics/ToothOptics.h
     // describes.

@@ -11,6 +11,12 @@
 
 namespace opal {
 
+// The enamel thickness range of eq. 5 (mm): t_min at the cervical end, t_max at the crown.
+struct EnamelThickness {
+    double t_min_mm = 0.5;
+    double t_max_mm = 2.0;
+};
+
 // One tooth (or one connected part of a merged scan): its enamel surface and what the layer
 // model needs to know about it. The mesh is shared and immutable once in the scene, so a
 // renderer or a worker can hold it while the user edits a copy.
@@ -37,6 +43,17 @@ public:
     const glm::dvec3& barycentre() const { return barycentre_; }
     std::size_t triangleCount() const { return enamel_->n_faces(); }
 
+    const EnamelThickness& enamelThickness() const { return enamel_thickness_; }
+    void setEnamelThickness(const EnamelThickness& thickness) { enamel_thickness_ = thickness; }
+
+    // The inner surface. When it is the image of the enamel under the dentine builder, vertex i
+    // of the dentine belongs to vertex i of the enamel (dentineMatchesEnamel()), which is the
+    // enamel-to-dentine map of the first render pass. Empty until a dentine has been built.
+    std::shared_ptr<const ToothMesh> dentineShared() const { return dentine_; }
+    bool hasDentine() const { return dentine_ != nullptr; }
+    bool dentineMatchesEnamel() const;
+    void setDentine(std::shared_ptr<const ToothMesh> dentine) { dentine_ = std::move(dentine); }
+
     bool hasVertexColours() const { return has_vertex_colours_; }
     bool hasFaceColours() const { return has_face_colours_; }
     void setColourFlags(bool vertex, bool face) { has_vertex_colours_ = vertex; has_face_colours_ = face; }
@@ -44,6 +61,8 @@ public:
 private:
     std::string name_;
     std::shared_ptr<const ToothMesh> enamel_;
+    std::shared_ptr<const ToothMesh> dentine_;
+    EnamelThickness enamel_thickness_;
     ToothType type_;
     Jaw jaw_;
     glm::dvec3 height_axis_{0.0, 1.0, 0.0};

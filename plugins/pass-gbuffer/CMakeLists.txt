@@ -1,1 +1,0 @@
-opal_add_plugin(opal-pass-gbuffer SOURCES GBufferPass.cpp GBufferPass.h)

@@ -1,0 +1,1 @@
+opal_add_plugin(opal-pass-layers SOURCES LayersPass.cpp LayersPass.h)

@@ -1,0 +1,1 @@
+opal_add_plugin(opal-pass-tooth-shading SOURCES ToothShadingPass.cpp ToothShadingPass.h)

@@ -1,0 +1,42 @@
+#pragma once
+
+#include "opal/plugin/RenderPassPlugin.h"
+#include "opal/render/ShaderPass.h"
+
+#include <QObject>
+
+namespace opal::passes {
+
+// Pass 2 of the paper (section 3): reads the layer textures of pass 1 and the prefiltered
+// environment and writes the radiance of the teeth, with each term also in a texture of its
+// own ("aov.<term>") so that it can be looked at alone. The dentine kernel's taps and weights
+// are derived on the CPU from the dipole of the current dentine coefficients every frame
+// (optics/ScatteringKernel.h): they change only with the material, and cost microseconds.
+class ToothShadingPass final : public ShaderPass {
+public:
+    ToothShadingPass() : ShaderPass("fullscreen.vert", "tooth_shading.frag") {}
+
+private:
+    PassDeclaration doDeclare() const override;
+    void doExecute(FrameContext& frame) override;
+    void releaseResources(QOpenGLFunctions_4_5_Core& gl) override;
+    // The paper's precomputed diffuse reflectance texture: Rd(r) of the dentine, remade only
+    // when the coefficients change.
+    void updateProfile(QOpenGLFunctions_4_5_Core& gl, const Material& material, double radius_mm);
+
+    unsigned profile_texture_ = 0;
+    LayerOptics profile_dentine_;
+    double profile_enamel_eta_ = 0.0;
+    double profile_radius_mm_ = 0.0;
+};
+
+class ToothShadingPassPlugin final : public QObject, public RenderPassPlugin {
+    Q_OBJECT
+    Q_PLUGIN_METADATA(IID OPAL_RENDER_PASS_IID FILE "plugin.json")
+    Q_INTERFACES(opal::RenderPassPlugin)
+
+private:
+    std::unique_ptr<RenderPass> doCreatePass() const override { return std::make_unique<ToothShadingPass>(); }
+};
+
+}  // namespace opal::passes

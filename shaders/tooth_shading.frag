@@ -1,0 +1,205 @@
+// Pass 2 of Larsen et al. 2012 (section 3): the radiance of the layered tooth.
+//   (a) dentine multiple scattering: 12 taps on the enamel around the pixel, each lit by the
+//       prefiltered environment along its normal, carried through the enamel to the dentine,
+//       weighted by the dipole over the tap's annulus (corrected by the precomputed profile
+//       Rd(r) for the distance between the mapped dentine points), carried back out to the eye,
+//       and attenuated near the edges by a = p_t t^2;
+//   (b) outward single scattering in the enamel (eq. 3), lit from the mirror direction;
+//       and, beyond the paper, the enamel's multiple scattering as a Kubelka-Munk layer;
+//   (c) back-lit transmission through the whole tooth (eq. 1);
+//   (d) reflection in the saliva coat and in the enamel under it (Fresnel, roughness exponent).
+// Tone mapping (e) is the display pass's first step, so that "radiance" stays scene-linear.
+#include "include/environment.glsl"
+#include "include/optics.glsl"
+
+in vec2 uv;
+layout(location = 0) out vec4 radiance;
+layout(location = 1) out vec4 aovSalivaReflection;
+layout(location = 2) out vec4 aovEnamelReflection;
+layout(location = 3) out vec4 aovEnamelSingle;
+layout(location = 4) out vec4 aovEnamelMultiple;
+layout(location = 5) out vec4 aovDentineMultiple;
+layout(location = 6) out vec4 aovBacklit;
+
+layout(binding = 0) uniform sampler2D enamelFrontPosition;
+layout(binding = 1) uniform sampler2D enamelFrontNormal;
+layout(binding = 2) uniform sampler2D enamelMap;       // xyz dentine position, w enamel thickness (mm)
+layout(binding = 3) uniform sampler2D thicknessMap;    // r tooth, g dentine, along the view (mm)
+layout(binding = 4) uniform sampler1D dentineProfile;
+layout(binding = 5) uniform sampler2D enamelBackNormal;  // Rd(r) of the dentine, r in [0, profileRadius]
+
+uniform mat4 viewProjection;
+uniform vec3 eye;
+uniform vec2 frameSize;
+uniform vec3 enamelSigmaA, enamelSigmaS;
+uniform float enamelG, enamelEta;
+uniform vec3 dentineSigmaA, dentineSigmaS;
+uniform float dentineG;
+uniform bool saliva;
+uniform float salivaEta;
+uniform float pT;
+uniform float roughnessExponent;
+uniform bool enamelMultipleScattering;
+uniform uint terms;
+uniform vec2 tapOffset[12];  // mm, in the tangent plane
+uniform vec3 tapWeight[12];
+uniform float kernelRadius;
+uniform float profileRadius;
+
+const uint SALIVA_REFLECTION = 1u, ENAMEL_REFLECTION = 2u, ENAMEL_SINGLE = 4u, ENAMEL_MULTIPLE = 8u,
+           DENTINE_MULTIPLE = 16u, BACKLIT = 32u;
+
+struct Entry {
+    float salivaReflectance;
+    float enamelReflectance;  // with the roughness exponent (section 2.5)
+    float transmittance;      // air -> (saliva ->) enamel
+};
+
+// Crossing the coat and the enamel surface at cosine cosI (the saliva coat after Jensen et al.
+// 1999: two interfaces, no thickness). Reciprocal, so it serves both ways.
+Entry enterTooth(float cosI) {
+    Entry e;
+    float outer = saliva ? salivaEta : 1.0;
+    e.salivaReflectance = saliva ? opalFresnel(cosI, 1.0, salivaEta) : 0.0;
+    float cosCoat = saliva ? opalRefractedCosine(cosI, 1.0, salivaEta) : cosI;
+    e.enamelReflectance = pow(opalFresnel(cosCoat, outer, enamelEta), roughnessExponent);
+    e.transmittance = (1.0 - e.salivaReflectance) * (1.0 - e.enamelReflectance);
+    return e;
+}
+
+// Light crossing enamel of thickness t along a direction with cosine mu inside it.
+vec3 enamelTransport(float t, float mu) {
+    mu = max(mu, 0.05);
+    if (enamelMultipleScattering) {
+        vec3 reflectance, transmittance;
+        opalKubelkaMunk(enamelSigmaA, enamelSigmaS, enamelG, t / mu, reflectance, transmittance);
+        return transmittance;
+    }
+    // The paper: reduced intensity (eq. 1) and forward single scattering (eq. 4, mu = mu0). Eq. 4
+    // is a radiance per steradian of the phase function; for the diffuse flux that reaches the
+    // dentine the phase function is taken over the forward hemisphere instead of at its peak
+    // (p(0) = 97 per steradian for g = 0.96 would let more light through than came in).
+    vec3 sigmaT = enamelSigmaA + enamelSigmaS;
+    vec3 tau = sigmaT * t;
+    return opalReducedIntensity(1.0, 1.0, tau, mu) +
+           (enamelSigmaS / sigmaT) * opalHenyeyGreensteinForwardFraction(enamelG) * (tau / mu) * exp(-tau / mu);
+}
+
+vec3 profile(float r) { return texture(dentineProfile, clamp(r / profileRadius, 0.0, 1.0)).rgb; }
+
+void main() {
+    ivec2 pixel = ivec2(gl_FragCoord.xy);
+    radiance = aovSalivaReflection = aovEnamelReflection = aovEnamelSingle = vec4(0.0);
+    aovEnamelMultiple = aovDentineMultiple = aovBacklit = vec4(0.0);
+    vec4 front = texelFetch(enamelFrontPosition, pixel, 0);
+    if (front.w <= 0.0) return;
+
+    vec4 normalAndTooth = texelFetch(enamelFrontNormal, pixel, 0);
+    vec3 n = normalize(normalAndTooth.xyz);
+    vec4 mapped = texelFetch(enamelMap, pixel, 0);
+    vec2 viewThickness = texelFetch(thicknessMap, pixel, 0).xy;
+    // The enamel layer under this point: eq. 5's thickness, but no thicker than the tooth is
+    // along the view, so that an all-enamel edge (section 2.4) scatters as the thin layer it is.
+    float t = viewThickness.x > 0.0 ? min(mapped.w, viewThickness.x) : mapped.w;
+    vec3 x = front.xyz;
+    vec3 v = normalize(eye - x);
+    float cosV = clamp(dot(n, v), 1e-3, 1.0);
+    Entry view = enterTooth(cosV);
+    float muView = opalRefractedCosine(cosV, 1.0, enamelEta);
+    Entry alongNormal = enterTooth(1.0);
+
+    // (d) Reflection: the coat, then the enamel seen through it (the coat crossed twice).
+    vec3 r = reflect(-v, n);
+    vec3 mirrored = opalEnvironment(r, 1.0);
+    vec3 salivaReflection = view.salivaReflectance * mirrored;
+    float coat = 1.0 - view.salivaReflectance;
+    vec3 enamelReflection = coat * coat * view.enamelReflectance * mirrored;
+
+    // (b) Outward single scattering (eq. 3), lit from the mirror direction. Directions inside
+    // the enamel: the light travels along `inward`, leaves towards the eye along `outward`.
+    vec3 inward = refract(-r, n, 1.0 / enamelEta);
+    vec3 outward = -refract(-v, n, 1.0 / enamelEta);
+    vec3 enamelSingle = opalOutwardSingleScattering(view.transmittance, view.transmittance, enamelSigmaA, enamelSigmaS,
+                                                    enamelG, t, muView, muView, dot(inward, outward)) * mirrored;
+
+    // Beyond the paper: the enamel's multiple backscatter, under diffuse light from the
+    // environment's irradiance.
+    vec3 irradiance = opalIrradiance(n);
+    vec3 enamelMultiple = vec3(0.0);
+    if (enamelMultipleScattering) {
+        vec3 layerReflectance, layerTransmittance;
+        opalKubelkaMunk(enamelSigmaA, enamelSigmaS, enamelG, t, layerReflectance, layerTransmittance);
+        enamelMultiple = alongNormal.transmittance * view.transmittance * layerReflectance * irradiance;
+    }
+
+    // (a) Dentine multiple scattering with the 12-tap kernel.
+    vec3 tangent = normalize(cross(n, abs(n.y) < 0.9 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0)));
+    vec3 bitangent = cross(n, tangent);
+    vec3 scattered = vec3(0.0);
+    for (int i = 0; i < 12; ++i) {
+        // i. the tap's position on the enamel; a tap that misses the tooth uses the centre.
+        vec3 p = x + tapOffset[i].x * tangent + tapOffset[i].y * bitangent;
+        vec4 clip = viewProjection * vec4(p, 1.0);
+        ivec2 tapPixel = ivec2(floor((clip.xy / clip.w * 0.5 + 0.5) * frameSize));
+        vec3 tapNormal = n;
+        float tapThickness = t;
+        vec3 tapDentine = mapped.xyz;
+        if (clip.w > 0.0 && all(greaterThanEqual(tapPixel, ivec2(0))) && all(lessThan(tapPixel, ivec2(frameSize)))) {
+            vec4 tapFront = texelFetch(enamelFrontPosition, tapPixel, 0);
+            vec4 tapNormalAndTooth = texelFetch(enamelFrontNormal, tapPixel, 0);
+            if (tapFront.w > 0.0 && tapNormalAndTooth.w == normalAndTooth.w && distance(tapFront.xyz, p) < kernelRadius) {
+                tapNormal = normalize(tapNormalAndTooth.xyz);
+                vec4 tapMapped = texelFetch(enamelMap, tapPixel, 0);
+                tapThickness = tapMapped.w;  // ii. the enamel thickness at the tap
+                tapDentine = tapMapped.xyz;
+            }
+        }
+        // iii. incident radiance along the normal from the prefiltered environment; iv. through
+        // the enamel to the dentine.
+        vec3 atDentine = opalIrradiance(tapNormal) * alongNormal.transmittance * enamelTransport(tapThickness, 1.0);
+        // v. the dipole: the tap's annulus weight, corrected for the distance between the two
+        // dentine points (the dentine is a shrunken copy, so its points lie closer together).
+        float planeRadius = length(tapOffset[i]);
+        float dentineRadius = distance(tapDentine, mapped.xyz);
+        vec3 correction = profile(dentineRadius) / max(profile(planeRadius), vec3(1e-8));
+        scattered += tapWeight[i] * clamp(correction, vec3(0.0), vec3(4.0)) * atDentine;
+    }
+    // vi. out through the enamel towards the eye; vii. the edge attenuation a = p_t t^2 with t
+    // the tooth's thickness along the view.
+    float attenuation = clamp(pT * viewThickness.x * viewThickness.x, 0.0, 1.0);
+    vec3 dentineMultiple = scattered * enamelTransport(t, muView) * view.transmittance * attenuation;
+
+    // (c) Back-lit transmission through the whole tooth: enamel, then dentine. The paper's eq. 1
+    // carries the radiance from straight behind, unscattered. With the enamel's multiple
+    // scattering, what comes through is diffuse: the irradiance on the back surface, through the
+    // enamel layer (Kubelka-Munk) and the dentine (diffusion, exp(-sigma_tr d)).
+    float enamelPath = max(viewThickness.x - viewThickness.y, 0.0);
+    float dentinePath = viewThickness.y;
+    vec3 backlit = vec3(0.0);
+    if (viewThickness.x > 0.0) {
+        if (enamelMultipleScattering) {
+            vec3 dentineTransport = sqrt(3.0 * dentineSigmaA * (dentineSigmaA + dentineSigmaS * (1.0 - dentineG)));
+            vec3 backNormal = normalize(texelFetch(enamelBackNormal, pixel, 0).xyz);
+            backlit = view.transmittance * alongNormal.transmittance * enamelTransport(enamelPath, 1.0) *
+                      exp(-dentineTransport * dentinePath) * opalIrradiance(backNormal);
+        } else {
+            vec3 through = exp(-(enamelSigmaA + enamelSigmaS) * enamelPath - (dentineSigmaA + dentineSigmaS) * dentinePath);
+            backlit = view.transmittance * alongNormal.transmittance * through * opalEnvironment(-v, 2.0);
+        }
+    }
+
+    aovSalivaReflection = vec4(salivaReflection, 1.0);
+    aovEnamelReflection = vec4(enamelReflection, 1.0);
+    aovEnamelSingle = vec4(enamelSingle, 1.0);
+    aovEnamelMultiple = vec4(enamelMultiple, 1.0);
+    aovDentineMultiple = vec4(dentineMultiple, 1.0);
+    aovBacklit = vec4(backlit, 1.0);
+    vec3 total = vec3(0.0);
+    if ((terms & SALIVA_REFLECTION) != 0u) total += salivaReflection;
+    if ((terms & ENAMEL_REFLECTION) != 0u) total += enamelReflection;
+    if ((terms & ENAMEL_SINGLE) != 0u) total += enamelSingle;
+    if ((terms & ENAMEL_MULTIPLE) != 0u) total += enamelMultiple;
+    if ((terms & DENTINE_MULTIPLE) != 0u) total += dentineMultiple;
+    if ((terms & BACKLIT) != 0u) total += backlit;
+    radiance = vec4(total, 1.0);
+}
