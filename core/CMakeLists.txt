@@ -17,6 +17,7 @@ add_library(opal-core SHARED
   src/optics/ToothOptics.cpp
   src/optics/ScatteringKernel.cpp
   src/optics/KubelkaMunk.cpp
+  src/optics/EnamelTransport.cpp
   src/scene/Tooth.cpp
   src/scene/Camera.cpp
   src/scene/Environment.cpp

@@ -26,7 +26,8 @@ layout(binding = 1) uniform sampler2D enamelFrontNormal;
 layout(binding = 2) uniform sampler2D enamelMap;       // xyz dentine position, w enamel thickness (mm)
 layout(binding = 3) uniform sampler2D thicknessMap;    // r tooth, g dentine, along the view (mm)
 layout(binding = 4) uniform sampler1D dentineProfile;
-layout(binding = 5) uniform sampler2D enamelBackNormal;  // Rd(r) of the dentine, r in [0, profileRadius]
+layout(binding = 5) uniform sampler2D enamelBackNormal;
+layout(binding = 6) uniform sampler1D enamelTransportTable;  // by path length, [0, transportMaxPath]  // Rd(r) of the dentine, r in [0, profileRadius]
 
 uniform mat4 viewProjection;
 uniform vec3 eye;
@@ -45,6 +46,7 @@ uniform vec2 tapOffset[12];  // mm, in the tangent plane
 uniform vec3 tapWeight[12];
 uniform float kernelRadius;
 uniform float profileRadius;
+uniform float transportMaxPath;
 
 const uint SALIVA_REFLECTION = 1u, ENAMEL_REFLECTION = 2u, ENAMEL_SINGLE = 4u, ENAMEL_MULTIPLE = 8u,
            DENTINE_MULTIPLE = 16u, BACKLIT = 32u;
@@ -67,22 +69,17 @@ Entry enterTooth(float cosI) {
     return e;
 }
 
-// Light crossing enamel of thickness t along a direction with cosine mu inside it.
+// Light crossing enamel of thickness t along a direction with cosine mu inside it: the paper's
+// eqs. 1 and 4, or the Kubelka-Munk layer, tabulated by path length on the CPU
+// (core/optics/EnamelTransport.h). Eq. 4 there takes the phase function over the forward
+// hemisphere rather than at its peak (p(0) = 97 per steradian for g = 0.96 would let more light
+// through than came in).
 vec3 enamelTransport(float t, float mu) {
-    mu = max(mu, 0.05);
-    if (enamelMultipleScattering) {
-        vec3 reflectance, transmittance;
-        opalKubelkaMunk(enamelSigmaA, enamelSigmaS, enamelG, t / mu, reflectance, transmittance);
-        return transmittance;
-    }
-    // The paper: reduced intensity (eq. 1) and forward single scattering (eq. 4, mu = mu0). Eq. 4
-    // is a radiance per steradian of the phase function; for the diffuse flux that reaches the
-    // dentine the phase function is taken over the forward hemisphere instead of at its peak
-    // (p(0) = 97 per steradian for g = 0.96 would let more light through than came in).
-    vec3 sigmaT = enamelSigmaA + enamelSigmaS;
-    vec3 tau = sigmaT * t;
-    return opalReducedIntensity(1.0, 1.0, tau, mu) +
-           (enamelSigmaS / sigmaT) * opalHenyeyGreensteinForwardFraction(enamelG) * (tau / mu) * exp(-tau / mu);
+    float path = t / max(mu, 0.05);
+    // Texel centres: sample i holds the path i / (n - 1) * max.
+    float n = float(textureSize(enamelTransportTable, 0));
+    float coordinate = (clamp(path / transportMaxPath, 0.0, 1.0) * (n - 1.0) + 0.5) / n;
+    return texture(enamelTransportTable, coordinate).rgb;
 }
 
 vec3 profile(float r) { return texture(dentineProfile, clamp(r / profileRadius, 0.0, 1.0)).rgb; }

@@ -1,5 +1,6 @@
 #include "ToothShadingPass.h"
 
+#include "opal/optics/EnamelTransport.h"
 #include "opal/optics/ScatteringKernel.h"
 
 #include <QOpenGLFunctions_4_5_Core>
@@ -9,6 +10,11 @@
 namespace opal::passes {
 
 namespace {
+// Paths through the enamel up to this length are tabulated; beyond it (grazing views through
+// thick enamel) the last value is used, where the transport is below 1e-3 in every channel.
+constexpr double max_transport_path_mm = 32.0;
+constexpr int transport_samples = 512;
+
 const char* const aov_names[] = {"aov.saliva_reflection", "aov.enamel_reflection", "aov.enamel_single",
                                  "aov.enamel_multiple",  "aov.dentine_multiple",  "aov.backlit"};
 }  // namespace
@@ -61,6 +67,9 @@ void ToothShadingPass::doExecute(FrameContext& frame) {
     const optics::ScatteringKernel kernel = optics::buildScatteringKernel(optics::dipolesFor(m.dentine, m.enamel.eta));
     updateProfile(gl, m, 2.0 * kernel.radius_mm);
     gl.glBindTextureUnit(4, profile_texture_);
+    updateTransportTable(gl, m);
+    gl.glBindTextureUnit(6, transport_texture_);
+    gl.glUniform1f(uniform("transportMaxPath"), static_cast<float>(max_transport_path_mm));
     gl.glUniform1f(uniform("profileRadius"), static_cast<float>(profile_radius_mm_));
     std::array<glm::vec2, 12> offsets;
     std::array<glm::vec3, 12> weights;
@@ -95,7 +104,27 @@ void ToothShadingPass::updateProfile(QOpenGLFunctions_4_5_Core& gl, const Materi
     profile_radius_mm_ = radius_mm;
 }
 
+void ToothShadingPass::updateTransportTable(QOpenGLFunctions_4_5_Core& gl, const Material& material) {
+    const LayerOptics& e = material.enamel;
+    const bool same = transport_texture_ && e.sigma_a == transport_enamel_.sigma_a && e.sigma_s == transport_enamel_.sigma_s &&
+                      e.g == transport_enamel_.g && material.enamel_scattering == transport_model_;
+    if (same) return;
+    const auto table = optics::enamelTransportTable(e, material.enamel_scattering, max_transport_path_mm, transport_samples);
+    if (!transport_texture_) {
+        gl.glCreateTextures(GL_TEXTURE_1D, 1, &transport_texture_);
+        gl.glTextureStorage1D(transport_texture_, 1, GL_RGB32F, transport_samples);
+        gl.glTextureParameteri(transport_texture_, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        gl.glTextureParameteri(transport_texture_, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        gl.glTextureParameteri(transport_texture_, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    }
+    gl.glTextureSubImage1D(transport_texture_, 0, 0, transport_samples, GL_RGB, GL_FLOAT, table.data());
+    transport_enamel_ = e;
+    transport_model_ = material.enamel_scattering;
+}
+
 void ToothShadingPass::releaseResources(QOpenGLFunctions_4_5_Core& gl) {
+    if (transport_texture_) gl.glDeleteTextures(1, &transport_texture_);
+    transport_texture_ = 0;
     if (profile_texture_) gl.glDeleteTextures(1, &profile_texture_);
     profile_texture_ = 0;
 }

@@ -24,6 +24,12 @@ private:
     // when the coefficients change.
     void updateProfile(QOpenGLFunctions_4_5_Core& gl, const Material& material, double radius_mm);
 
+    // enamelTransport() of optics/EnamelTransport.h by path length, remade with the material.
+    void updateTransportTable(QOpenGLFunctions_4_5_Core& gl, const Material& material);
+
+    unsigned transport_texture_ = 0;
+    LayerOptics transport_enamel_;
+    EnamelScattering transport_model_ = EnamelScattering::KubelkaMunk;
     unsigned profile_texture_ = 0;
     LayerOptics profile_dentine_;
     double profile_enamel_eta_ = 0.0;

@@ -1,6 +1,7 @@
 // The optics of core/optics against closed forms, published values and Monte Carlo.
 
 #include "opal/optics/Dipole.h"
+#include "opal/optics/EnamelTransport.h"
 #include "opal/optics/Fresnel.h"
 #include "opal/optics/KubelkaMunk.h"
 #include "opal/optics/PhaseFunction.h"
@@ -334,4 +335,24 @@ TEST(KubelkaMunk, TableOneEnamelBackscattersBlueMostAndTransmitsRedMost) {
     // Green by hand: S = 0.75 * 10.5 * 0.04 - 0.25 * 0.05 = 0.3025, K = 0.1, a = 1.3306,
     // b = 0.8777, bSt = 0.2655: R = 0.2688 / (1.3306 * 0.2688 + 0.8777 * 1.0354) = 0.2122.
     EXPECT_NEAR(channel[1].reflectance, 0.2122, 5e-4);
+}
+
+TEST(EnamelTransport, IsTheKubelkaMunkTransmittanceOrThePapersEquationsOneAndFour) {
+    const Material m = Material::paperDefaults();
+    for (double path : {0.0, 0.4, 1.3, 5.0}) {
+        const glm::dvec3 km = enamelTransport(m.enamel, EnamelScattering::KubelkaMunk, path);
+        const glm::dvec3 paper = enamelTransport(m.enamel, EnamelScattering::Paper, path);
+        for (int c = 0; c < 3; ++c) {
+            const double k = kubelkaMunkK(m.enamel.sigma_a[c]), s = kubelkaMunkS(m.enamel.sigma_a[c], m.enamel.sigma_s[c], m.enamel.g);
+            EXPECT_DOUBLE_EQ(km[c], kubelkaMunkLayer(k, s, path).transmittance);
+            const double tau = (m.enamel.sigma_a[c] + m.enamel.sigma_s[c]) * path;
+            const double albedo = m.enamel.sigma_s[c] / (m.enamel.sigma_a[c] + m.enamel.sigma_s[c]);
+            EXPECT_NEAR(paper[c], std::exp(-tau) * (1.0 + albedo * henyeyGreensteinForwardFraction(m.enamel.g) * tau), 1e-15);
+            EXPECT_LE(paper[c], 1.0 + 1e-12) << "an energy fraction";
+        }
+    }
+    EXPECT_DOUBLE_EQ(enamelTransport(m.enamel, EnamelScattering::KubelkaMunk, 0.0).g, 1.0);
+    const auto table = enamelTransportTable(m.enamel, EnamelScattering::KubelkaMunk, 8.0, 65);
+    ASSERT_EQ(table.size(), 65u);
+    EXPECT_NEAR(table[8].r, enamelTransport(m.enamel, EnamelScattering::KubelkaMunk, 1.0).r, 1e-6);
 }
