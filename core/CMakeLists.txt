@@ -7,6 +7,7 @@ add_library(opal-core SHARED
   src/mesh/MeshCleanup.cpp
   src/scene/ToothKind.cpp
   src/scene/Material.cpp
+  src/scene/MaterialParameters.cpp
   src/layers/ToothFrame.cpp
   src/layers/EnamelThickness.cpp
   src/layers/DentineScaling.cpp

@@ -21,7 +21,7 @@ function(opal_add_test name)
 endfunction()
 
 opal_add_test(opal-unit-tests
-  SOURCES unit/RenderGraphTest.cpp unit/CameraTest.cpp unit/LayerGeometryTest.cpp unit/MeshCleanupTest.cpp unit/SceneTest.cpp unit/PluginKindTest.cpp
+  SOURCES unit/RenderGraphTest.cpp unit/CameraTest.cpp unit/LayerGeometryTest.cpp unit/MaterialParametersTest.cpp unit/MeshCleanupTest.cpp unit/SceneTest.cpp unit/PluginKindTest.cpp
   LIBRARIES GTest::gtest_main)
 opal_add_test(opal-optics-tests SOURCES optics/OpticsTest.cpp LIBRARIES GTest::gtest_main)
 opal_add_test(opal-importer-tests SOURCES importer/ImporterTest.cpp LIBRARIES GTest::gtest_main)
@@ -54,3 +54,9 @@ set_tests_properties(opal.screenshot PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb
 add_test(NAME opal.screenshot-of-missing-scan COMMAND opal /nonexistent/tooth.ply --screenshot ${CMAKE_BINARY_DIR}/tests/never.png)
 set_tests_properties(opal.screenshot-of-missing-scan PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb" LABELS gl
   PASS_REGULAR_EXPRESSION "opal: /nonexistent/tooth.ply: no such file")
+add_test(NAME opal-render.set-refuses-unknown-names COMMAND opal-render --set enamel.sigma_q=1)
+set_tests_properties(opal-render.set-refuses-unknown-names PROPERTIES
+  PASS_REGULAR_EXPRESSION "opal-render: --set: unknown parameter \"enamel.sigma_q\"")
+add_test(NAME opal-render.set-reports-values-outside-table-1 COMMAND opal-render --set enamel.g=0.5 -o ${CMAKE_BINARY_DIR}/tests/g05.png --size 64x48)
+set_tests_properties(opal-render.set-reports-values-outside-table-1 PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb" LABELS gl
+  PASS_REGULAR_EXPRESSION "note: enamel.g = 0.5 is outside the measured 0.94 .. 0.98 \\(Table 1\\)")

@@ -49,7 +49,13 @@ void addOptions(QCommandLineParser& parser) {
     parser.addOption({"aov", "Write one term of the shading model alone (scene-linear): saliva_reflection, enamel_reflection, enamel_single, enamel_multiple, dentine_multiple, backlit.", "NAME"});
     parser.addOption({"terms", "The terms that make up the image, ','-separated (default: all of them, the names of --aov).", "LIST"});
     parser.addOption({"dentine", "How the dentine is made: scaling (the paper's eqs. 6-8). Default: scaling.", "METHOD"});
-    parser.addOption({"enamel-scattering", "Light in the enamel: paper (single scattering, eqs. 1-4) or kubelka-munk (adds its multiple scattering). Default: kubelka-munk.", "MODEL"});
+    parser.addOption({"set", "Set a material parameter (repeatable), coefficients in mm^-1, colours as one value or R,G,B: "
+                             "enamel.{eta,sigma_a,sigma_s,g,scattering,t_min,t_max}, dentine.{eta,sigma_a,sigma_s,g}, "
+                             "saliva=on|off, saliva.eta, p_t, roughness_exponent. enamel.scattering is paper (single "
+                             "scattering only, eqs. 1-4) or kubelka-munk (the default: adds the enamel's multiple scattering). "
+                             "Example: --set enamel.sigma_s=0.60,1.05,1.86", "NAME=VALUE"});
+    parser.addOption({"params", "Read material parameters from a JSON file with the names of --set, grouped: "
+                                "{\"enamel\": {\"g\": 0.95}, \"p_t\": 0.4}. --set is applied after it.", "FILE.json"});
     parser.addOption({"list-plugins", "List the plugins found, loaded and failed (with the reason), and exit."});
     parser.addOption({"print-graph", "Print the render graph: the passes in order, with what each reads and writes."});
     parser.addHelpOption();
@@ -147,12 +153,8 @@ Result<ParseOutcome> parseRenderOptions(const QStringList& arguments) {
             o.shading_terms |= 1u << index;
         }
     }
-    if (parser.isSet("enamel-scattering")) {
-        const QString model = parser.value("enamel-scattering");
-        if (model == "paper") o.enamel_scattering = EnamelScattering::Paper;
-        else if (model == "kubelka-munk") o.enamel_scattering = EnamelScattering::KubelkaMunk;
-        else return makeError("--enamel-scattering: \"" + model.toStdString() + "\" is not paper or kubelka-munk");
-    }
+    if (parser.isSet("params")) o.params_file = parser.value("params").toStdString();
+    for (const QString& assignment : parser.values("set")) o.assignments.push_back(assignment.toStdString());
     if (parser.isSet("dentine")) o.dentine_method = parser.value("dentine").toStdString();
     o.list_plugins = parser.isSet("list-plugins");
     o.print_graph = parser.isSet("print-graph");

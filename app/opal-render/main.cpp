@@ -5,6 +5,8 @@
 
 #include "opal/app/SceneLoading.h"
 #include "opal/io/Image.h"
+#include "opal/optics/ToothOptics.h"
+#include "opal/scene/MaterialParameters.h"
 #include "opal/plugin/DisplayTransform.h"
 #include "opal/render/OffscreenContext.h"
 #include "opal/render/PipelineFactory.h"
@@ -74,13 +76,23 @@ int main(int argc, char** argv) {
         return 0;
     }
 
+    MaterialSettings material;
+    if (options.params_file)
+        if (const Status ok = material.applyJsonFile(*options.params_file); !ok) return fail(ok.error());
+    for (const std::string& assignment : options.assignments)
+        if (const Status ok = material.setAssignment(assignment); !ok) return fail("--set: " + ok.error());
+    for (const std::string& warning : optics::outsideMeasuredIntervals(material.material))
+        std::cerr << "opal-render: note: " << warning << "\n";
+
     const auto import_start = std::chrono::steady_clock::now();
     Scene scene;
+    scene.material = material.material;
     const std::vector<std::filesystem::path> scans =
         options.scans.empty() ? std::vector<std::filesystem::path>{bundledSampleScan()} : options.scans;
     auto imported = importScans(plugins, scans, scene.teeth);
     if (!imported) return fail(imported.error());
     const double import_ms = msSince(import_start);
+    for (Tooth& tooth : scene.teeth) material.applyThickness(tooth);
     const auto dentine_start = std::chrono::steady_clock::now();
     if (const Status dentine = buildDentine(plugins, scene.teeth, options.dentine_method); !dentine) return fail(dentine.error());
     const double dentine_ms = msSince(dentine_start);
@@ -96,7 +108,6 @@ int main(int argc, char** argv) {
     scene.environment.exposure_stops = options.exposure_stops;
     const double environment_ms = msSince(environment_start);
     placeCamera(options, scene);
-    if (options.enamel_scattering) scene.material.enamel_scattering = *options.enamel_scattering;
 
     // Qt's platform plugin needs a display; say how to get one rather than letting Qt abort.
     if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY") && !std::getenv("QT_QPA_PLATFORM"))

@@ -1,0 +1,191 @@
+#include "opal/scene/MaterialParameters.h"
+
+#include "opal/io/FileChecks.h"
+
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+
+#include <charconv>
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace opal {
+
+namespace {
+
+Result<std::vector<double>> numbers(std::string_view name, std::string_view text) {
+    std::vector<double> values;
+    std::size_t start = 0;
+    while (start <= text.size()) {
+        const std::size_t end = std::min(text.find(',', start), text.size());
+        std::string part(text.substr(start, end - start));
+        const auto first = part.find_first_not_of(" \t"), last = part.find_last_not_of(" \t");
+        part = first == std::string::npos ? std::string() : part.substr(first, last - first + 1);
+        double value = 0.0;
+        const auto [pointer, error] = std::from_chars(part.data(), part.data() + part.size(), value);
+        if (part.empty() || error != std::errc() || pointer != part.data() + part.size() || !std::isfinite(value))
+            return makeError(std::string(name) + ": \"" + part + "\" is not a number");
+        values.push_back(value);
+        start = end + 1;
+    }
+    return values;
+}
+
+Result<double> scalar(std::string_view name, std::string_view text) {
+    auto values = numbers(name, text);
+    if (!values) return makeError(values.error());
+    if (values->size() != 1) return makeError(std::string(name) + " takes one number");
+    return values->front();
+}
+
+Result<glm::dvec3> colour(std::string_view name, std::string_view text) {
+    auto values = numbers(name, text);
+    if (!values) return makeError(values.error());
+    if (values->size() == 1) return glm::dvec3((*values)[0]);
+    if (values->size() == 3) return glm::dvec3((*values)[0], (*values)[1], (*values)[2]);
+    return makeError(std::string(name) + " takes one number (all channels) or three (R,G,B)");
+}
+
+Status nonNegative(std::string_view name, const glm::dvec3& v) {
+    if (v.r < 0.0 || v.g < 0.0 || v.b < 0.0) return makeError(std::string(name) + " must not be negative");
+    return Status::success();
+}
+
+Status setLayer(LayerOptics& layer, std::string_view layer_name, std::string_view field, std::string_view name,
+                std::string_view value) {
+    if (field == "eta") {
+        auto v = scalar(name, value);
+        if (!v) return makeError(v.error());
+        if (*v < 1.0) return makeError(std::string(name) + " must be at least 1");
+        layer.eta = *v;
+    } else if (field == "sigma_a" || field == "sigma_s") {
+        auto v = colour(name, value);
+        if (!v) return makeError(v.error());
+        if (const Status ok = nonNegative(name, *v); !ok) return ok;
+        (field == "sigma_a" ? layer.sigma_a : layer.sigma_s) = *v;
+    } else if (field == "g") {
+        auto v = scalar(name, value);
+        if (!v) return makeError(v.error());
+        if (*v <= -1.0 || *v >= 1.0) return makeError(std::string(name) + " must lie strictly between -1 and 1");
+        layer.g = *v;
+    } else {
+        return makeError("unknown parameter \"" + std::string(name) + "\" (" + std::string(layer_name) +
+                         " has eta, sigma_a, sigma_s, g" + (layer_name == "enamel" ? ", scattering, t_min, t_max)" : ")"));
+    }
+    return Status::success();
+}
+
+}  // namespace
+
+Status MaterialSettings::set(std::string_view name, std::string_view value) {
+    Material& m = material;
+    const auto dot = name.find('.');
+    const std::string_view head = name.substr(0, dot);
+    const std::string_view field = dot == std::string_view::npos ? std::string_view() : name.substr(dot + 1);
+    if (head == "enamel" && field == "scattering") {
+        if (value == "paper") m.enamel_scattering = EnamelScattering::Paper;
+        else if (value == "kubelka-munk") m.enamel_scattering = EnamelScattering::KubelkaMunk;
+        else return makeError("enamel.scattering: \"" + std::string(value) + "\" is not paper or kubelka-munk");
+        return Status::success();
+    }
+    if (head == "enamel" && (field == "t_min" || field == "t_max")) {
+        auto v = scalar(name, value);
+        if (!v) return makeError(v.error());
+        if (*v < 0.0) return makeError(std::string(name) + " must not be negative");
+        (field == "t_min" ? t_min_mm : t_max_mm) = *v;
+        if (t_min_mm && t_max_mm && *t_min_mm > *t_max_mm) return makeError("enamel.t_min must not exceed enamel.t_max");
+        return Status::success();
+    }
+    if (head == "enamel") return setLayer(m.enamel, "enamel", field, name, value);
+    if (head == "dentine") return setLayer(m.dentine, "dentine", field, name, value);
+    if (name == "saliva") {
+        if (value == "on" || value == "true" || value == "1") m.saliva = true;
+        else if (value == "off" || value == "false" || value == "0") m.saliva = false;
+        else return makeError("saliva: \"" + std::string(value) + "\" is not on or off");
+        return Status::success();
+    }
+    if (name == "saliva.eta") {
+        auto v = scalar(name, value);
+        if (!v) return makeError(v.error());
+        if (*v < 1.0) return makeError("saliva.eta must be at least 1");
+        m.saliva_eta = *v;
+        return Status::success();
+    }
+    if (name == "p_t" || name == "roughness_exponent") {
+        auto v = scalar(name, value);
+        if (!v) return makeError(v.error());
+        if (name == "p_t" && (*v < 0.0 || *v > 1.0)) return makeError("p_t must lie in [0, 1] (section 2.4)");
+        if (name == "roughness_exponent" && *v <= 0.0) return makeError("roughness_exponent must be positive");
+        (name == "p_t" ? m.p_t : m.fresnel_roughness_exponent) = *v;
+        return Status::success();
+    }
+    return makeError("unknown parameter \"" + std::string(name) +
+                     "\" (known: enamel.*, dentine.*, saliva, saliva.eta, p_t, roughness_exponent)");
+}
+
+Status MaterialSettings::setAssignment(std::string_view assignment) {
+    const auto equals = assignment.find('=');
+    if (equals == std::string_view::npos || equals == 0)
+        return makeError("\"" + std::string(assignment) + "\" is not NAME=VALUE");
+    return set(assignment.substr(0, equals), assignment.substr(equals + 1));
+}
+
+namespace {
+std::string jsonValueText(const QJsonValue& value) {
+    if (value.isDouble()) return std::to_string(value.toDouble());
+    if (value.isBool()) return value.toBool() ? "on" : "off";
+    if (value.isString()) return value.toString().toStdString();
+    if (value.isArray()) {
+        std::string text;
+        for (const QJsonValue& item : value.toArray()) {
+            if (!item.isDouble()) return "?";
+            text += (text.empty() ? "" : ",") + std::to_string(item.toDouble());
+        }
+        return text;
+    }
+    return "?";
+}
+}  // namespace
+
+Status MaterialSettings::applyJsonFile(const std::filesystem::path& file) {
+    const std::string name = displayName(file);
+    if (auto readable = checkReadableFile(file); !readable) return makeError(readable.error());
+    QFile in(QString::fromStdString(file.string()));
+    if (!in.open(QIODevice::ReadOnly)) return makeError(name + ": " + in.errorString().toStdString());
+    QJsonParseError parse_error;
+    const QJsonDocument document = QJsonDocument::fromJson(in.readAll(), &parse_error);
+    if (document.isNull())
+        return makeError(name + ": not valid JSON at offset " + std::to_string(parse_error.offset) + ": " +
+                         parse_error.errorString().toStdString());
+    if (!document.isObject()) return makeError(name + ": the top level must be an object");
+    MaterialSettings changed = *this;
+    const QJsonObject root = document.object();
+    for (auto it = root.begin(); it != root.end(); ++it) {
+        const std::string key = it.key().toStdString();
+        if (it.value().isObject()) {
+            const QJsonObject group = it.value().toObject();
+            for (auto field = group.begin(); field != group.end(); ++field) {
+                const std::string full = key + "." + field.key().toStdString();
+                if (const Status ok = changed.set(full, jsonValueText(field.value())); !ok)
+                    return makeError(name + ": " + ok.error());
+            }
+        } else if (const Status ok = changed.set(key, jsonValueText(it.value())); !ok) {
+            return makeError(name + ": " + ok.error());
+        }
+    }
+    *this = changed;
+    return Status::success();
+}
+
+void MaterialSettings::applyThickness(Tooth& tooth) const {
+    EnamelThickness range = tooth.enamelThickness();
+    if (t_min_mm) range.t_min_mm = *t_min_mm;
+    if (t_max_mm) range.t_max_mm = *t_max_mm;
+    if (range.t_min_mm > range.t_max_mm) range.t_max_mm = range.t_min_mm;
+    tooth.setEnamelThickness(range);
+}
+
+}  // namespace opal

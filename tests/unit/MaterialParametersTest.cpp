@@ -1,0 +1,68 @@
+#include "TestPaths.h"
+
+#include "opal/scene/MaterialParameters.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+using namespace opal;
+
+TEST(MaterialParameters, SetsEveryParameterByName) {
+    MaterialSettings s;
+    ASSERT_TRUE(s.setAssignment("enamel.sigma_s=0.60,1.05,1.86"));
+    EXPECT_EQ(s.material.enamel.sigma_s, glm::dvec3(0.60, 1.05, 1.86));
+    ASSERT_TRUE(s.set("dentine.sigma_a", "0.4"));
+    EXPECT_EQ(s.material.dentine.sigma_a, glm::dvec3(0.4));
+    ASSERT_TRUE(s.set("enamel.g", "0.95"));
+    ASSERT_TRUE(s.set("dentine.eta", "1.5"));
+    ASSERT_TRUE(s.set("saliva", "off"));
+    ASSERT_TRUE(s.set("saliva.eta", "1.34"));
+    ASSERT_TRUE(s.set("p_t", "0.25"));
+    ASSERT_TRUE(s.set("roughness_exponent", "1.5"));
+    ASSERT_TRUE(s.set("enamel.scattering", "paper"));
+    ASSERT_TRUE(s.set("enamel.t_max", "1.8"));
+    EXPECT_DOUBLE_EQ(s.material.enamel.g, 0.95);
+    EXPECT_DOUBLE_EQ(s.material.dentine.eta, 1.5);
+    EXPECT_FALSE(s.material.saliva);
+    EXPECT_DOUBLE_EQ(s.material.saliva_eta, 1.34);
+    EXPECT_DOUBLE_EQ(s.material.p_t, 0.25);
+    EXPECT_DOUBLE_EQ(s.material.fresnel_roughness_exponent, 1.5);
+    EXPECT_EQ(s.material.enamel_scattering, EnamelScattering::Paper);
+    EXPECT_EQ(s.t_max_mm, 1.8);
+}
+
+TEST(MaterialParameters, RefusesTyposAndImpossibleValues) {
+    MaterialSettings s;
+    EXPECT_EQ(s.set("enamel.sigma_q", "1").error(),
+              "unknown parameter \"enamel.sigma_q\" (enamel has eta, sigma_a, sigma_s, g, scattering, t_min, t_max)");
+    EXPECT_EQ(s.set("enamel.g", "1.0").error(), "enamel.g must lie strictly between -1 and 1");
+    EXPECT_EQ(s.set("enamel.sigma_s", "1,2").error(), "enamel.sigma_s takes one number (all channels) or three (R,G,B)");
+    EXPECT_EQ(s.set("dentine.sigma_a", "-1").error(), "dentine.sigma_a must not be negative");
+    EXPECT_EQ(s.set("p_t", "abc").error(), "p_t: \"abc\" is not a number");
+    EXPECT_EQ(s.setAssignment("p_t").error(), "\"p_t\" is not NAME=VALUE");
+    EXPECT_EQ(s.set("gloss", "1").error(),
+              "unknown parameter \"gloss\" (known: enamel.*, dentine.*, saliva, saliva.eta, p_t, roughness_exponent)");
+    EXPECT_EQ(s.material.enamel.g, Material::paperDefaults().enamel.g) << "a refused value changes nothing";
+}
+
+TEST(MaterialParameters, ReadsJsonAndLeavesEverythingAsItWasOnError) {
+    const auto dir = test::scratchDir("material-json");
+    {
+        std::ofstream good(dir / "good.json");
+        good << R"({"enamel": {"sigma_s": [6, 10, 18], "t_min": 0.4}, "saliva": false, "p_t": 0.3})";
+        std::ofstream bad(dir / "bad.json");
+        bad << R"({"enamel": {"g": 0.9}, "dentine": {"sigma_s": "lots"}})";
+    }
+    MaterialSettings s;
+    ASSERT_TRUE(s.applyJsonFile(dir / "good.json"));
+    EXPECT_EQ(s.material.enamel.sigma_s, glm::dvec3(6, 10, 18));
+    EXPECT_EQ(s.t_min_mm, 0.4);
+    EXPECT_FALSE(s.material.saliva);
+    EXPECT_DOUBLE_EQ(s.material.p_t, 0.3);
+    const Status bad = s.applyJsonFile(dir / "bad.json");
+    ASSERT_FALSE(bad);
+    EXPECT_EQ(bad.error(), (dir / "bad.json").string() + ": dentine.sigma_s: \"lots\" is not a number");
+    EXPECT_DOUBLE_EQ(s.material.enamel.g, Material::paperDefaults().enamel.g) << "the good part of a bad file is not applied";
+    EXPECT_EQ(s.applyJsonFile(dir / "missing.json").error(), (dir / "missing.json").string() + ": no such file");
+}
