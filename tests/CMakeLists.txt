@@ -2,7 +2,7 @@ include(GoogleTest)
 add_subdirectory(plugin_host/fixtures)
 
 set(test_definitions OPAL_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}" OPAL_TEST_BUILD_DIR="${CMAKE_BINARY_DIR}")
-set(opal_plugins opal-importer-openmesh opal-dentine-scaling opal-pass-layers opal-pass-tooth-shading opal-environment-openimageio opal-display-srgb)
+set(opal_plugins opal-importer-openmesh opal-dentine-scaling opal-pass-layers opal-pass-tooth-shading opal-environment-openimageio opal-display-srgb opal-display-ocio)
 
 function(opal_add_test name)
   cmake_parse_arguments(ARG "GL" "" "SOURCES;LIBRARIES" ${ARGN})
@@ -27,7 +27,7 @@ opal_add_test(opal-optics-tests SOURCES optics/OpticsTest.cpp LIBRARIES GTest::g
 opal_add_test(opal-importer-tests SOURCES importer/ImporterTest.cpp LIBRARIES GTest::gtest_main)
 opal_add_test(opal-plugin-host-tests SOURCES plugin_host/PluginHostTest.cpp LIBRARIES GTest::gtest_main)
 add_dependencies(opal-plugin-host-tests ${OPAL_FIXTURE_PLUGINS})
-opal_add_test(opal-gl-tests GL SOURCES gl/GlTestMain.cpp gl/RenderTest.cpp gl/ShaderOpticsTest.cpp gl/AppearanceTest.cpp LIBRARIES PkgConfig::OIIO Qt6::Gui)
+opal_add_test(opal-gl-tests GL SOURCES gl/GlTestMain.cpp gl/RenderTest.cpp gl/ShaderOpticsTest.cpp gl/AppearanceTest.cpp gl/DisplayTransformTest.cpp LIBRARIES PkgConfig::OIIO Qt6::Gui)
 opal_add_test(opal-gui-tests GL SOURCES gui/GuiTest.cpp LIBRARIES opal-gui Qt6::Test)
 
 # The command-line tools, as a user runs them.
@@ -60,3 +60,8 @@ set_tests_properties(opal-render.set-refuses-unknown-names PROPERTIES
 add_test(NAME opal-render.set-reports-values-outside-table-1 COMMAND opal-render --set enamel.g=0.5 -o ${CMAKE_BINARY_DIR}/tests/g05.png --size 64x48)
 set_tests_properties(opal-render.set-reports-values-outside-table-1 PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb" LABELS gl
   PASS_REGULAR_EXPRESSION "note: enamel.g = 0.5 is outside the measured 0.94 .. 0.98 \\(Table 1\\)")
+add_test(NAME opal-render.display-p3-filmic COMMAND opal-render --display "Display P3" --display-view Filmic -o ${CMAKE_BINARY_DIR}/tests/p3.png --size 64x48)
+set_tests_properties(opal-render.display-p3-filmic PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb" LABELS gl PASS_REGULAR_EXPRESSION "p3.png")
+add_test(NAME opal-render.unknown-display-view COMMAND opal-render --display-view Punchy -o ${CMAKE_BINARY_DIR}/tests/never.png)
+set_tests_properties(opal-render.unknown-display-view PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb" LABELS gl
+  PASS_REGULAR_EXPRESSION "the display \"sRGB\" has no view \"Punchy\" \\(views: Standard, Filmic\\)")

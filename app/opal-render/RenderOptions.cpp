@@ -43,6 +43,8 @@ void addOptions(QCommandLineParser& parser) {
     parser.addOption({"target", "Point the camera looks at (overrides --view).", "X,Y,Z"});
     parser.addOption({"up", "Camera up direction.", "X,Y,Z"});
     parser.addOption({"fov", "Vertical field of view in degrees, default 30.", "DEG"});
+    parser.addOption({"display", "Display for PNG, JPEG and TIFF output: sRGB, Display P3, Rec.709 (OpenColorIO; $OCIO's displays when it is set). Default: sRGB.", "NAME"});
+    parser.addOption({"display-view", "The display's view: Standard (Opal's tone mapping, then the display encoding) or Filmic (the ACES SDR video output transform instead). Default: Standard.", "NAME"});
     parser.addOption({"alpha", "Write an alpha channel: the coverage of the teeth (transparent background)."});
     parser.addOption({"frames", "Render N timed frames after one untimed warm-up frame, default 1.", "N"});
     parser.addOption({"stats", "Write timings as JSON: GL renderer, triangles, per-pass and per-frame min/median/max ms.", "FILE.json"});
@@ -116,6 +118,8 @@ Result<ParseOutcome> parseRenderOptions(const QStringList& arguments) {
         if (!view) return makeError("--view: \"" + parser.value("view").toStdString() + "\" is not one of front, occlusal, buccal, lingual, mesial, distal");
         o.view = *view;
     }
+    if (parser.isSet("display")) o.display = parser.value("display").toStdString();
+    if (parser.isSet("display-view")) o.display_view = parser.value("display-view").toStdString();
     for (const char* name : {"eye", "target", "up"}) {
         if (!parser.isSet(name)) continue;
         auto v = parseVector(name, parser.value(name));

@@ -113,13 +113,16 @@ int main(int argc, char** argv) {
     if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY") && !std::getenv("QT_QPA_PLATFORM"))
         return fail("no display to create an OpenGL context on: run it under 'xvfb-run -a opal-render ...'");
     setDefaultSurfaceFormat();
-    QGuiApplication app(argc, argv);
+    // Qt reads options of its own from the command line (-display, -platform); ours, such as
+    // --display, must not reach it.
+    int qt_argc = 1;
+    QGuiApplication app(qt_argc, argv);
     auto context = OffscreenContext::create();
     if (!context) return fail(context.error());
     QOpenGLFunctions_4_5_Core& gl = (*context)->gl();
 
     const auto pipeline_start = std::chrono::steady_clock::now();
-    auto renderer = createRenderer(gl, plugins);
+    auto renderer = createRenderer(gl, plugins, {options.display, options.display_view});
     if (!renderer) return fail(renderer.error());
     const double pipeline_ms = msSince(pipeline_start);
     if (options.print_graph) std::cout << (*renderer)->describeGraph();
@@ -127,6 +130,8 @@ int main(int argc, char** argv) {
     FrameSettings settings;
     settings.transparent_background = options.alpha;
     settings.shading_terms = options.shading_terms;
+    // The Filmic view tone-maps by itself (ACES); the paper's tone mapping serves the Standard one.
+    settings.tone_mapping = options.display_view == "Standard";
     RunStats stats;
     stats.gl_renderer = openGlRendererString();
     stats.teeth = scene.teeth.size();
@@ -160,10 +165,11 @@ int main(int argc, char** argv) {
     if (!image) return fail(image.error());
     if (!options.aov.empty() && !scene_linear) {
         // A term alone, for looking at: exposure and the display transform on the CPU.
-        const DisplayTransform& display = *plugins.displayTransforms().front();
+        const DisplayTransform* display = displayTransformFor(plugins, options.display);
         const float scale = static_cast<float>(std::exp2(options.exposure_stops));
         for (std::size_t i = 0; i < image->pixels.size(); i += 4) {
-            const glm::vec3 encoded = display.apply("sRGB", "Standard", scale * glm::vec3(image->pixels[i], image->pixels[i + 1], image->pixels[i + 2]));
+            const glm::vec3 encoded = display->apply(options.display, options.display_view,
+                                                     scale * glm::vec3(image->pixels[i], image->pixels[i + 1], image->pixels[i + 2]));
             for (int c = 0; c < 3; ++c) image->pixels[i + c] = encoded[c];
         }
     }

@@ -9,6 +9,7 @@ Result<DisplayTransformShader> SrgbDisplayTransform::doShader(const std::string&
     if (display != "sRGB" || view != "Standard")
         return makeError("the sRGB display transform has only display \"sRGB\" with view \"Standard\"");
     return DisplayTransformShader{
+        "#include \"include/colour.glsl\"\n"
         "vec3 opalDisplayTransform(vec3 sceneLinear) { return opalSrgbEncode(sceneLinear); }\n"};
 }
 

@@ -34,7 +34,8 @@ TEST_F(PluginHostTest, LoadsTheBundledPluginsOfEveryKind) {
     EXPECT_EQ(loaded[PluginKind::ScanImporter], 1);
     EXPECT_EQ(loaded[PluginKind::RenderPass], 2);
     EXPECT_EQ(loaded[PluginKind::Environment], 1);
-    EXPECT_EQ(loaded[PluginKind::DisplayTransform], 1);
+    EXPECT_EQ(loaded[PluginKind::DisplayTransform], 2);
+    EXPECT_EQ(loaded[PluginKind::DentineBuilder], 1);
     const PluginRecord& importer = recordFor(registry_, "opal-importer-openmesh");
     EXPECT_EQ(importer.id, "org.opal.importer.openmesh");
     EXPECT_EQ(importer.api, "1.0");

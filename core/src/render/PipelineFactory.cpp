@@ -8,19 +8,26 @@
 
 namespace opal {
 
+const DisplayTransform* displayTransformFor(const PluginRegistry& plugins, const std::string& display) {
+    for (const DisplayTransform* transform : plugins.displayTransforms()) {
+        const auto displays = transform->displays();
+        if (std::find(displays.begin(), displays.end(), display) != displays.end()) return transform;
+    }
+    return nullptr;
+}
+
 Result<std::unique_ptr<Renderer>> createRenderer(QOpenGLFunctions_4_5_Core& gl, const PluginRegistry& plugins,
                                                  const PipelineChoice& choice) {
     auto renderer = std::make_unique<Renderer>(gl, ShaderLibrary());
     for (const RenderPassPlugin* plugin : plugins.renderPasses()) renderer->addPass(plugin->createPass());
-    const DisplayTransform* chosen = nullptr;
-    for (const DisplayTransform* transform : plugins.displayTransforms()) {
-        const auto displays = transform->displays();
-        if (std::find(displays.begin(), displays.end(), choice.display) != displays.end()) {
-            chosen = transform;
-            break;
-        }
-    }
+    const DisplayTransform* chosen = displayTransformFor(plugins, choice.display);
     if (!chosen) return makeError("no display-transform plugin offers the display \"" + choice.display + "\"");
+    const auto views = chosen->views(choice.display);
+    if (std::find(views.begin(), views.end(), choice.view) == views.end()) {
+        std::string known;
+        for (const auto& view : views) known += (known.empty() ? "" : ", ") + view;
+        return makeError("the display \"" + choice.display + "\" has no view \"" + choice.view + "\" (views: " + known + ")");
+    }
     if (const Status display = renderer->setDisplayTransform(*chosen, choice.display, choice.view); !display)
         return makeError(display.error());
     const Status initialised = renderer->initialise();

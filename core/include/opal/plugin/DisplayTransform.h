@@ -16,7 +16,7 @@ namespace opal {
 
 struct DisplayTransformShader {
     // GLSL that defines `vec3 opalDisplayTransform(vec3 sceneLinear)`; it may declare helper
-    // functions but no uniforms or textures.
+    // functions and #include Opal's shared shader files, but no uniforms or textures.
     std::string glsl;
 };
 

@@ -14,6 +14,10 @@ struct PipelineChoice {
     std::string view = "Standard";
 };
 
+// The first display-transform plugin that offers the display (OpenColorIO's comes before the
+// plain sRGB one), or nullptr.
+const DisplayTransform* displayTransformFor(const PluginRegistry& plugins, const std::string& display);
+
 Result<std::unique_ptr<Renderer>> createRenderer(QOpenGLFunctions_4_5_Core& gl, const PluginRegistry& plugins,
                                                  const PipelineChoice& choice = {});
 
