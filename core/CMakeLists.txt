@@ -11,6 +11,7 @@ add_library(opal-core SHARED
   src/layers/ToothFrame.cpp
   src/layers/EnamelThickness.cpp
   src/layers/DentineScaling.cpp
+  src/layers/DentineMap.cpp
   src/optics/Fresnel.cpp
   src/optics/PhaseFunction.cpp
   src/optics/SlabScattering.cpp

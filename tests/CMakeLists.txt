@@ -65,3 +65,8 @@ set_tests_properties(opal-render.display-p3-filmic PROPERTIES ENVIRONMENT "QT_QP
 add_test(NAME opal-render.unknown-display-view COMMAND opal-render --display-view Punchy -o ${CMAKE_BINARY_DIR}/tests/never.png)
 set_tests_properties(opal-render.unknown-display-view PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb" LABELS gl
   PASS_REGULAR_EXPRESSION "the display \"sRGB\" has no view \"Punchy\" \\(views: Standard, Filmic\\)")
+add_test(NAME opal-render.dentine-mesh COMMAND opal-render --dentine-mesh ${CMAKE_SOURCE_DIR}/resources/samples/incisor_upper_central_lowpoly.obj
+  -o ${CMAKE_BINARY_DIR}/tests/dentine-mesh.png --size 64x48)
+set_tests_properties(opal-render.dentine-mesh PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb" LABELS gl PASS_REGULAR_EXPRESSION "dentine-mesh.png")
+add_test(NAME opal-render.dentine-mesh-missing COMMAND opal-render --dentine-mesh /nonexistent/dentine.ply -o ${CMAKE_BINARY_DIR}/tests/never.png)
+set_tests_properties(opal-render.dentine-mesh-missing PROPERTIES PASS_REGULAR_EXPRESSION "opal-render: /nonexistent/dentine.ply: no such file")

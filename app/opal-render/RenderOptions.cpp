@@ -58,6 +58,7 @@ void addOptions(QCommandLineParser& parser) {
                              "Example: --set enamel.sigma_s=0.60,1.05,1.86", "NAME=VALUE"});
     parser.addOption({"params", "Read material parameters from a JSON file with the names of --set, grouped: "
                                 "{\"enamel\": {\"g\": 0.95}, \"p_t\": 0.4}. --set is applied after it.", "FILE.json"});
+    parser.addOption({"dentine-mesh", "Use this surface as the dentine (for instance segmented from a CT scan), in the scan's coordinates; the scan must hold one tooth.", "FILE"});
     parser.addOption({"list-plugins", "List the plugins found, loaded and failed (with the reason), and exit."});
     parser.addOption({"print-graph", "Print the render graph: the passes in order, with what each reads and writes."});
     parser.addHelpOption();
@@ -159,6 +160,7 @@ Result<ParseOutcome> parseRenderOptions(const QStringList& arguments) {
     }
     if (parser.isSet("params")) o.params_file = parser.value("params").toStdString();
     for (const QString& assignment : parser.values("set")) o.assignments.push_back(assignment.toStdString());
+    if (parser.isSet("dentine-mesh")) o.dentine_mesh = parser.value("dentine-mesh").toStdString();
     if (parser.isSet("dentine")) o.dentine_method = parser.value("dentine").toStdString();
     o.list_plugins = parser.isSet("list-plugins");
     o.print_graph = parser.isSet("print-graph");

@@ -34,6 +34,7 @@ struct RenderOptions {
     std::string aov;              // write this term alone: "dentine_multiple", ...
     unsigned shading_terms = 0x3f;  // AllShadingTerms
     std::string dentine_method = "scaling";
+    std::optional<std::filesystem::path> dentine_mesh;
     std::string display = "sRGB", display_view = "Standard";
     std::optional<std::filesystem::path> params_file;
     std::vector<std::string> assignments;  // --set NAME=VALUE, in order

@@ -94,7 +94,14 @@ int main(int argc, char** argv) {
     const double import_ms = msSince(import_start);
     for (Tooth& tooth : scene.teeth) material.applyThickness(tooth);
     const auto dentine_start = std::chrono::steady_clock::now();
-    if (const Status dentine = buildDentine(plugins, scene.teeth, options.dentine_method); !dentine) return fail(dentine.error());
+    if (options.dentine_mesh) {
+        if (scene.teeth.size() != 1)
+            return fail("--dentine-mesh needs a scan with one tooth; this one has " + std::to_string(scene.teeth.size()));
+        if (const Status dentine = loadDentineMesh(plugins, *options.dentine_mesh, scene.teeth.front()); !dentine)
+            return fail(dentine.error());
+    } else if (const Status dentine = buildDentine(plugins, scene.teeth, options.dentine_method); !dentine) {
+        return fail(dentine.error());
+    }
     const double dentine_ms = msSince(dentine_start);
     for (const ImportSummary& summary : *imported)
         std::cerr << summary.file.string() << ": " << summary.format << ", " << summary.cleanup.summary() << " ("

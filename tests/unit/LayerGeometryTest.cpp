@@ -1,3 +1,4 @@
+#include "opal/layers/DentineMap.h"
 #include "opal/layers/DentineScaling.h"
 #include "opal/layers/EnamelThickness.h"
 #include "opal/mesh/MeshGeometry.h"
@@ -92,5 +93,25 @@ TEST(DentineScaling, ALayerThickerThanHalfTheToothLeavesNoDentineThereRatherThan
     for (const auto v : dentine.vertices()) {
         const auto p = dentine.point(v);
         EXPECT_NEAR(std::hypot(p[0], p[2]), 0.0, 1e-4);
+    }
+}
+
+TEST(DentineMap, MapsEachEnamelVertexToTheNearestDentineVertex) {
+    const ToothMesh enamel = cylinder({0, 0, 0}, {0, 1, 0});
+    // A dentine of another topology: a thinner, shorter cylinder, shifted.
+    ToothMesh dentine = cylinder({0.3, 0.5, 0.0}, {0, 1, 0});
+    for (const auto v : dentine.vertices()) {
+        auto p = dentine.point(v);
+        p[0] *= 0.5f, p[2] *= 0.5f, p[1] *= 0.8f;
+        dentine.set_point(v, p);
+    }
+    const auto mapped = nearestDentinePositions(enamel, dentine);
+    ASSERT_EQ(mapped.size(), enamel.n_vertices());
+    for (const auto v : enamel.vertices()) {
+        const glm::vec3 p(enamel.point(v)[0], enamel.point(v)[1], enamel.point(v)[2]);
+        float brute = std::numeric_limits<float>::max();
+        for (const auto d : dentine.vertices())
+            brute = std::min(brute, glm::length(glm::vec3(dentine.point(d)[0], dentine.point(d)[1], dentine.point(d)[2]) - p));
+        ASSERT_NEAR(glm::length(mapped[v.idx()] - p), brute, 1e-5f);
     }
 }

@@ -51,7 +51,23 @@ Status buildDentine(const PluginRegistry& plugins, std::vector<Tooth>& teeth, co
         if (!dentine) return makeError(tooth.name() + ": " + dentine.error());
         built.push_back(std::make_shared<const ToothMesh>(std::move(dentine).value()));
     }
-    for (std::size_t i = 0; i < teeth.size(); ++i) teeth[i].setDentine(built[i]);
+    // A builder that keeps the enamel's vertex count keeps its vertices in order (the scaling);
+    // one that remeshes gives a surface of its own.
+    for (std::size_t i = 0; i < teeth.size(); ++i)
+        teeth[i].setDentine(built[i], built[i]->n_vertices() == teeth[i].enamel().n_vertices()
+                                          ? Tooth::DentineCorrespondence::VertexForVertex
+                                          : Tooth::DentineCorrespondence::Separate);
+    return Status::success();
+}
+
+Status loadDentineMesh(const PluginRegistry& plugins, const std::filesystem::path& file, Tooth& tooth) {
+    auto importer = plugins.importerFor(file);
+    if (!importer) return makeError(importer.error());
+    auto scan = (*importer)->import(file);
+    if (!scan) return makeError(scan.error());
+    // Components come largest first.
+    tooth.setDentine(std::make_shared<const ToothMesh>(std::move(scan->scan.components.front())),
+                     Tooth::DentineCorrespondence::Separate);
     return Status::success();
 }
 

@@ -1,5 +1,6 @@
 #include "opal/render/GpuScene.h"
 
+#include "opal/layers/DentineMap.h"
 #include "opal/layers/EnamelThickness.h"
 
 #include <QOpenGLFunctions_4_5_Core>
@@ -74,13 +75,18 @@ void GpuScene::update(QOpenGLFunctions_4_5_Core& gl, const Scene& scene) {
         const layers::ToothFrame frame = layers::toothFrame(mesh, tooth.heightAxis());
         const bool mapped = tooth.dentineMatchesEnamel();
         const ToothMesh* dentine = tooth.hasDentine() ? tooth.dentineShared().get() : nullptr;
+        // A dentine of its own topology (from a CT scan) maps by nearest vertex.
+        const std::vector<glm::vec3> nearest =
+            dentine && !mapped ? layers::nearestDentinePositions(mesh, *dentine) : std::vector<glm::vec3>();
         std::vector<Vertex> vertices(mesh.n_vertices());
         for (const auto v : mesh.vertices()) {
             const auto& p = mesh.point(v);
             const auto& n = mesh.normal(v);
             const auto& c = mesh.color(v);
-            // Without a matching dentine, a vertex maps onto itself: all enamel.
-            const auto& d = mapped ? dentine->point(v) : p;
+            // Without any dentine, a vertex maps onto itself: all enamel.
+            const OpenMesh::Vec3f d = mapped ? dentine->point(v)
+                                      : !nearest.empty() ? OpenMesh::Vec3f(nearest[v.idx()].x, nearest[v.idx()].y, nearest[v.idx()].z)
+                                                         : p;
             const double thickness = layers::enamelThicknessAt(frame, tooth.enamelThickness(), toGlm(p));
             vertices[v.idx()] = {{p[0], p[1], p[2]}, {n[0], n[1], n[2]}, {c[0], c[1], c[2], c[3]}, {d[0], d[1], d[2]},
                                  static_cast<float>(thickness)};

@@ -20,7 +20,8 @@ Tooth::Tooth(std::string name, std::shared_ptr<const ToothMesh> enamel, ToothTyp
 }
 
 bool Tooth::dentineMatchesEnamel() const {
-    return dentine_ && dentine_->n_vertices() == enamel_->n_vertices() && dentine_->n_faces() == enamel_->n_faces();
+    return dentine_ && dentine_correspondence_ == DentineCorrespondence::VertexForVertex &&
+           dentine_->n_vertices() == enamel_->n_vertices();
 }
 
 void Tooth::overrideHeightAxis(const glm::dvec3& axis) {

@@ -32,6 +32,10 @@ Result<std::vector<ImportSummary>> importScans(const PluginRegistry& plugins,
 // On failure no tooth is changed.
 Status buildDentine(const PluginRegistry& plugins, std::vector<Tooth>& teeth, const std::string& method = "scaling");
 
+// Gives the tooth a dentine read from a file (for instance segmented from a CT scan, section
+// 1.1), in the same coordinates as the enamel. The file's largest connected part is used.
+Status loadDentineMesh(const PluginRegistry& plugins, const std::filesystem::path& file, Tooth& tooth);
+
 // Loads an environment map and computes its irradiance.
 Result<Environment> loadEnvironment(const PluginRegistry& plugins, const std::filesystem::path& file);
 

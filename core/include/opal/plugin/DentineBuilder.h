@@ -12,6 +12,9 @@
 
 namespace opal {
 
+// A builder that returns a mesh with the enamel's vertex count promises that vertex i of the
+// dentine is the image of vertex i of the enamel; any other vertex count means a surface of
+// its own, mapped to the enamel by nearest point.
 class DentineBuilder : public PluginInterface {
 public:
     // The method's short name, as given to --dentine: "scaling", "robust".

@@ -46,13 +46,18 @@ public:
     const EnamelThickness& enamelThickness() const { return enamel_thickness_; }
     void setEnamelThickness(const EnamelThickness& thickness) { enamel_thickness_ = thickness; }
 
-    // The inner surface. When it is the image of the enamel under the dentine builder, vertex i
-    // of the dentine belongs to vertex i of the enamel (dentineMatchesEnamel()), which is the
-    // enamel-to-dentine map of the first render pass. Empty until a dentine has been built.
+    // The inner surface. When it is the image of the enamel (the paper's scaling), vertex i of
+    // the dentine belongs to vertex i of the enamel, which is the enamel-to-dentine map of the
+    // first render pass; a dentine of its own (from a CT scan) is mapped by nearest point.
+    // Empty until a dentine has been built or loaded.
+    enum class DentineCorrespondence { VertexForVertex = 1, Separate };
     std::shared_ptr<const ToothMesh> dentineShared() const { return dentine_; }
     bool hasDentine() const { return dentine_ != nullptr; }
     bool dentineMatchesEnamel() const;
-    void setDentine(std::shared_ptr<const ToothMesh> dentine) { dentine_ = std::move(dentine); }
+    void setDentine(std::shared_ptr<const ToothMesh> dentine, DentineCorrespondence correspondence) {
+        dentine_ = std::move(dentine);
+        dentine_correspondence_ = correspondence;
+    }
 
     bool hasVertexColours() const { return has_vertex_colours_; }
     bool hasFaceColours() const { return has_face_colours_; }
@@ -62,6 +67,7 @@ private:
     std::string name_;
     std::shared_ptr<const ToothMesh> enamel_;
     std::shared_ptr<const ToothMesh> dentine_;
+    DentineCorrespondence dentine_correspondence_ = DentineCorrespondence::Separate;
     EnamelThickness enamel_thickness_;
     ToothType type_;
     Jaw jaw_;
