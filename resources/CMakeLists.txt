@@ -6,6 +6,7 @@ set(OPAL_RESOURCE_FILES
   samples/ATTRIBUTION.md
   envmaps/studio.exr
   envmaps/courtyard.exr
+  envmaps/sunset.exr
   envmaps/ATTRIBUTION.md)
 foreach(file IN LISTS OPAL_RESOURCE_FILES)
   configure_file(${file} "${OPAL_DATA_DIR}/${file}" COPYONLY)

@@ -153,6 +153,7 @@ int main(int argc, char** argv) {
         return fail(first.error());
     gl.glFinish();
     stats.setup_ms.emplace_back("first_frame", msSince(first_start));
+    stats.setup_ms.emplace_back("environment_prefilter", (*renderer)->environmentPrefilterMs());
     for (int frame = 0; frame < options.frames; ++frame) {
         const auto frame_start = std::chrono::steady_clock::now();
         auto timing = (*renderer)->render(scene, options.width, options.height, settings);

@@ -78,7 +78,6 @@ Result<Environment> loadEnvironment(const PluginRegistry& plugins, const std::fi
     if (!image) return makeError(image.error());
     Environment environment;
     environment.source = file.string();
-    environment.irradiance = projectIrradiance(*image);
     environment.image = std::make_shared<const EnvironmentImage>(std::move(image).value());
     return environment;
 }

@@ -5,7 +5,10 @@
 
 #include <QOpenGLFunctions_4_5_Core>
 
+#include "opal/render/ShaderLibrary.h"
+
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 namespace opal {
@@ -143,28 +146,91 @@ void GpuScene::update(QOpenGLFunctions_4_5_Core& gl, const Scene& scene) {
 GpuEnvironment::~GpuEnvironment() { release(); }
 
 void GpuEnvironment::release() {
-    if (gl_ && texture_) gl_->glDeleteTextures(1, &texture_);
-    texture_ = 0;
-    source_.reset();
+    if (gl_) {
+        for (unsigned* texture : {&source_, &prefiltered_, &irradiance_})
+            if (*texture) gl_->glDeleteTextures(1, texture);
+        for (unsigned* program : {&prefilter_program_, &irradiance_program_})
+            if (*program) gl_->glDeleteProgram(*program);
+    }
+    source_ = prefiltered_ = irradiance_ = prefilter_program_ = irradiance_program_ = 0;
+    source_image_.reset();
 }
 
-void GpuEnvironment::update(QOpenGLFunctions_4_5_Core& gl, const Environment& environment) {
-    if (environment.image == source_ && texture_) return;
+double GpuEnvironment::phongExponentOfLevel(int level) { return std::pow(4.0, 7 - level); }
+
+Status GpuEnvironment::update(QOpenGLFunctions_4_5_Core& gl, const Environment& environment, const ShaderLibrary& shaders) {
+    if (environment.image == source_image_ && prefiltered_) return Status::success();
     release();
     gl_ = &gl;
-    source_ = environment.image;
-    irradiance_ = environment.irradiance;
-    if (!source_ || source_->width <= 0) return;
-    const EnvironmentImage& image = *source_;
-    mip_levels_ = 1 + static_cast<int>(std::floor(std::log2(std::max(image.width, image.height))));
-    gl.glCreateTextures(GL_TEXTURE_2D, 1, &texture_);
-    gl.glTextureStorage2D(texture_, mip_levels_, GL_RGB16F, image.width, image.height);
-    gl.glTextureSubImage2D(texture_, 0, 0, 0, image.width, image.height, GL_RGB, GL_FLOAT, image.rgb.data());
-    gl.glGenerateTextureMipmap(texture_);
-    gl.glTextureParameteri(texture_, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-    gl.glTextureParameteri(texture_, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    gl.glTextureParameteri(texture_, GL_TEXTURE_WRAP_S, GL_REPEAT);
-    gl.glTextureParameteri(texture_, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    source_image_ = environment.image;
+    if (!source_image_ || source_image_->width <= 0) return Status::success();
+    const auto start = std::chrono::steady_clock::now();
+    auto prefilter = shaders.buildProgram(gl, "fullscreen.vert", "environment_prefilter.frag");
+    if (!prefilter) return makeError("environment prefilter: " + prefilter.error());
+    prefilter_program_ = *prefilter;
+    auto irradiance = shaders.buildProgram(gl, "fullscreen.vert", "environment_irradiance.frag");
+    if (!irradiance) return makeError("environment prefilter: " + irradiance.error());
+    irradiance_program_ = *irradiance;
+
+    const EnvironmentImage& image = *source_image_;
+    levels_ = 1 + static_cast<int>(std::floor(std::log2(std::max(image.width, image.height))));
+    auto makeTexture = [&](unsigned& texture, GLenum format, int width, int height, int levels) {
+        gl.glCreateTextures(GL_TEXTURE_2D, 1, &texture);
+        gl.glTextureStorage2D(texture, levels, format, width, height);
+        gl.glTextureParameteri(texture, GL_TEXTURE_MIN_FILTER, levels > 1 ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
+        gl.glTextureParameteri(texture, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        gl.glTextureParameteri(texture, GL_TEXTURE_WRAP_S, GL_REPEAT);
+        gl.glTextureParameteri(texture, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    };
+    // The source with its box-filtered mips. The image's row 0 (top, +Y) goes to the texture's
+    // row 0, so the map's v is the texture's t (shaders/include/environment.glsl).
+    // RGBA, so that level 0 copies into the prefiltered texture (glCopyImageSubData needs formats of one size).
+    makeTexture(source_, GL_RGBA16F, image.width, image.height, levels_);
+    gl.glTextureSubImage2D(source_, 0, 0, 0, image.width, image.height, GL_RGB, GL_FLOAT, image.rgb.data());
+    gl.glGenerateTextureMipmap(source_);
+    makeTexture(prefiltered_, GL_RGBA16F, image.width, image.height, levels_);
+    const int irradiance_width = 64, irradiance_height = 32;
+    makeTexture(irradiance_, GL_RGBA16F, irradiance_width, irradiance_height, 1);
+
+    GLint previous_framebuffer = 0, previous_viewport[4] = {0, 0, 0, 0};
+    gl.glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous_framebuffer);
+    gl.glGetIntegerv(GL_VIEWPORT, previous_viewport);
+    unsigned framebuffer = 0, vertex_array = 0;
+    gl.glCreateFramebuffers(1, &framebuffer);
+    gl.glCreateVertexArrays(1, &vertex_array);
+    gl.glBindVertexArray(vertex_array);
+    gl.glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+    gl.glDisable(GL_DEPTH_TEST);
+    gl.glBindTextureUnit(0, source_);
+
+    // Level 0: the map itself.
+    gl.glCopyImageSubData(source_, GL_TEXTURE_2D, 0, 0, 0, 0, prefiltered_, GL_TEXTURE_2D, 0, 0, 0, 0, image.width,
+                          image.height, 1);
+    gl.glUseProgram(prefilter_program_);
+    gl.glUniform1i(gl.glGetUniformLocation(prefilter_program_, "samples"), 64);
+    for (int level = 1; level < levels_; ++level) {
+        const int width = std::max(1, image.width >> level), height = std::max(1, image.height >> level);
+        gl.glNamedFramebufferTexture(framebuffer, GL_COLOR_ATTACHMENT0, prefiltered_, level);
+        gl.glViewport(0, 0, width, height);
+        gl.glUniform1f(gl.glGetUniformLocation(prefilter_program_, "exponent"), static_cast<float>(phongExponentOfLevel(level)));
+        gl.glDrawArrays(GL_TRIANGLES, 0, 3);
+    }
+    // The irradiance, from the source level nearest 64 texels wide.
+    int source_level = 0;
+    while ((image.width >> (source_level + 1)) >= irradiance_width && source_level + 1 < levels_) ++source_level;
+    gl.glNamedFramebufferTexture(framebuffer, GL_COLOR_ATTACHMENT0, irradiance_, 0);
+    gl.glViewport(0, 0, irradiance_width, irradiance_height);
+    gl.glUseProgram(irradiance_program_);
+    gl.glUniform1i(gl.glGetUniformLocation(irradiance_program_, "sourceLevel"), source_level);
+    gl.glDrawArrays(GL_TRIANGLES, 0, 3);
+
+    gl.glBindFramebuffer(GL_FRAMEBUFFER, static_cast<unsigned>(previous_framebuffer));
+    gl.glViewport(previous_viewport[0], previous_viewport[1], previous_viewport[2], previous_viewport[3]);
+    gl.glDeleteFramebuffers(1, &framebuffer);
+    gl.glDeleteVertexArrays(1, &vertex_array);
+    gl.glFinish();
+    prefilter_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return Status::success();
 }
 
 }  // namespace opal

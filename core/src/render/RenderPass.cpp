@@ -45,11 +45,9 @@ void FrameContext::drawFullscreenTriangle() {
 
 void FrameContext::bindEnvironment(unsigned program) {
     gl_.glBindTextureUnit(8, environment_.radianceTexture());
-    gl_.glUniform1i(gl_.glGetUniformLocation(program, "opalEnvironmentMipLevels"), environment_.mipLevels());
+    gl_.glBindTextureUnit(9, environment_.irradianceTexture());
     gl_.glUniform1f(gl_.glGetUniformLocation(program, "opalEnvironmentRotation"),
                     static_cast<float>(glm::radians(scene_.environment.rotation_degrees)));
-    const auto& sh = environment_.irradiance().coefficients;
-    gl_.glUniform3fv(gl_.glGetUniformLocation(program, "opalIrradianceSH"), 9, &sh[0].x);
 }
 
 }  // namespace opal

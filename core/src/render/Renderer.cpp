@@ -58,7 +58,8 @@ Result<FrameTiming> Renderer::render(const Scene& scene, int width, int height, 
     if (!initialised_) return makeError("the renderer is not initialised");
     if (width <= 0 || height <= 0) return makeError("the frame size must be positive");
     gpu_scene_.update(gl_, scene);
-    gpu_environment_.update(gl_, scene.environment);
+    if (const Status environment = gpu_environment_.update(gl_, scene.environment, shaders_); !environment)
+        return makeError(environment.error());
     resources_.prepare(compiled_.textures, width, height);
 
     FrameContext frame(gl_, resources_, scene, gpu_scene_, gpu_environment_, settings, width, height);

@@ -58,6 +58,24 @@ IrradianceSH projectIrradiance(const EnvironmentImage& image) {
     return sh;
 }
 
+glm::vec3 irradianceAt(const EnvironmentImage& image, const glm::vec3& normal) {
+    const glm::vec3 n = glm::normalize(normal);
+    glm::dvec3 sum(0.0);
+    const double pixel = (glm::two_pi<double>() / image.width) * (glm::pi<double>() / image.height);
+    for (int y = 0; y < image.height; ++y) {
+        const float v = (y + 0.5f) / image.height;
+        const double weight = pixel * std::sin(glm::pi<double>() * v);
+        for (int x = 0; x < image.width; ++x) {
+            const glm::vec3 w = equirectToDirection({(x + 0.5f) / image.width, v});
+            const double cosine = glm::dot(n, w);
+            if (cosine <= 0.0) continue;
+            const float* p = &image.rgb[(static_cast<std::size_t>(y) * image.width + x) * 3];
+            sum += glm::dvec3(p[0], p[1], p[2]) * (cosine * weight);
+        }
+    }
+    return glm::vec3(sum / glm::pi<double>());
+}
+
 glm::vec3 IrradianceSH::evaluate(const glm::vec3& normal) const {
     const auto basis = shBasis(glm::normalize(normal));
     glm::vec3 result(0.f);

@@ -3,6 +3,7 @@
 // mesh is immutable once shared, so its address identifies its contents).
 
 #include "opal/scene/Scene.h"
+#include "opal/util/Result.h"
 
 #include <glm/vec3.hpp>
 
@@ -44,24 +45,35 @@ private:
     std::vector<GpuMesh> meshes_;
 };
 
-// The environment as OpenGL state: the equirectangular radiance with a full mip chain (glossy
-// lookups pick a level by roughness) and the irradiance coefficients for diffuse lookups.
+// The environment as OpenGL state, prefiltered on the GPU when a map is loaded:
+//  - the radiance map with a box-filtered mip chain (the source of the filtering);
+//  - glossy levels: a texture of the same size whose level k (k >= 1) is the map convolved with a
+//    normalised Phong lobe of exponent 4^(7 - k) (4096 at level 1, a lobe of about 1 degree, down
+//    to 1 at level 7), by filtered importance sampling; level 0 is the map itself (a mirror);
+//  - the irradiance map: E(n)/pi on a 64x32 equirectangular grid, integrated over the 64x32 mip
+//    of the radiance.
+class ShaderLibrary;
+
 class GpuEnvironment {
 public:
     ~GpuEnvironment();
-    void update(QOpenGLFunctions_4_5_Core& gl, const Environment& environment);
+    Status update(QOpenGLFunctions_4_5_Core& gl, const Environment& environment, const ShaderLibrary& shaders);
     void release();
-    unsigned radianceTexture() const { return texture_; }
-    int mipLevels() const { return mip_levels_; }
-    const IrradianceSH& irradiance() const { return irradiance_; }
-    bool valid() const { return texture_ != 0; }
+    unsigned radianceTexture() const { return prefiltered_; }
+    unsigned irradianceTexture() const { return irradiance_; }
+    int levels() const { return levels_; }
+    bool valid() const { return prefiltered_ != 0; }
+    double prefilterMs() const { return prefilter_ms_; }
+
+    static double phongExponentOfLevel(int level);  // 4^(7 - level)
 
 private:
     QOpenGLFunctions_4_5_Core* gl_ = nullptr;
-    std::shared_ptr<const EnvironmentImage> source_;
-    unsigned texture_ = 0;
-    int mip_levels_ = 1;
-    IrradianceSH irradiance_;
+    std::shared_ptr<const EnvironmentImage> source_image_;
+    unsigned source_ = 0, prefiltered_ = 0, irradiance_ = 0;
+    unsigned prefilter_program_ = 0, irradiance_program_ = 0;
+    int levels_ = 1;
+    double prefilter_ms_ = 0.0;
 };
 
 }  // namespace opal

@@ -53,6 +53,9 @@ public:
     // Reads a texture of the last frame back, top row first.
     Result<FloatImage> read(const std::string& name);
 
+    // How long the last environment map took to prefilter (ms, on the GL clock of this thread).
+    double environmentPrefilterMs() const { return gpu_environment_.prefilterMs(); }
+
     void release();
 
 private:

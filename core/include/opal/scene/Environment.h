@@ -28,6 +28,10 @@ struct IrradianceSH {
 
 IrradianceSH projectIrradiance(const EnvironmentImage& image);
 
+// E(n) / pi by summing over every pixel: exact for the image, slow; the reference the GPU
+// prefilter is tested against.
+glm::vec3 irradianceAt(const EnvironmentImage& image, const glm::vec3& normal);
+
 // Equirectangular mapping: u = atan2(x, -z) / 2pi in [0,1) (u = 0 is -Z, 0.25 is +X, 0.5 is +Z),
 // v = acos(y) / pi in [0,1] runs from +Y (top row) to -Y. shaders/include/environment.glsl
 // implements the same mapping and is tested against this one.
@@ -36,8 +40,7 @@ glm::vec3 equirectToDirection(const glm::vec2& uv);
 
 struct Environment {
     std::string source;  // file it came from
-    std::shared_ptr<const EnvironmentImage> image;
-    IrradianceSH irradiance;
+    std::shared_ptr<const EnvironmentImage> image;  // prefiltered on the GPU (render/GpuScene.h)
     double rotation_degrees = 0.0;  // about +Y
     double exposure_stops = 0.0;
 };
