@@ -74,15 +74,15 @@ Entry enterTooth(float cosI) {
 // (core/optics/EnamelTransport.h). Eq. 4 there takes the phase function over the forward
 // hemisphere rather than at its peak (p(0) = 97 per steradian for g = 0.96 would let more light
 // through than came in).
-vec3 enamelTransport(float t, float mu) {
-    float path = t / max(mu, 0.05);
-    // Texel centres: sample i holds the path i / (n - 1) * max.
-    float n = float(textureSize(enamelTransportTable, 0));
-    float coordinate = (clamp(path / transportMaxPath, 0.0, 1.0) * (n - 1.0) + 0.5) / n;
-    return texture(enamelTransportTable, coordinate).rgb;
+// A table whose sample i holds the value at x = i / (n - 1) * range: read between texel centres.
+vec3 lookUpTable(sampler1D table, float x, float range) {
+    float n = float(textureSize(table, 0));
+    return texture(table, (clamp(x / range, 0.0, 1.0) * (n - 1.0) + 0.5) / n).rgb;
 }
 
-vec3 profile(float r) { return texture(dentineProfile, clamp(r / profileRadius, 0.0, 1.0)).rgb; }
+vec3 enamelTransport(float t, float mu) { return lookUpTable(enamelTransportTable, t / max(mu, 0.05), transportMaxPath); }
+
+vec3 profile(float r) { return lookUpTable(dentineProfile, r, profileRadius); }
 
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);

@@ -15,6 +15,19 @@ namespace {
 constexpr double max_transport_path_mm = 32.0;
 constexpr int transport_samples = 512;
 
+// A 1D RGB table as a linearly filtered texture, made on first use and refilled after.
+void uploadTable(QOpenGLFunctions_4_5_Core& gl, unsigned& texture, const std::vector<glm::vec3>& table) {
+    const auto samples = static_cast<GLsizei>(table.size());
+    if (!texture) {
+        gl.glCreateTextures(GL_TEXTURE_1D, 1, &texture);
+        gl.glTextureStorage1D(texture, 1, GL_RGB32F, samples);
+        gl.glTextureParameteri(texture, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        gl.glTextureParameteri(texture, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        gl.glTextureParameteri(texture, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    }
+    gl.glTextureSubImage1D(texture, 0, 0, samples, GL_RGB, GL_FLOAT, table.data());
+}
+
 const char* const aov_names[] = {"aov.saliva_reflection", "aov.enamel_reflection", "aov.enamel_single",
                                  "aov.enamel_multiple",  "aov.dentine_multiple",  "aov.backlit"};
 }  // namespace
@@ -90,15 +103,8 @@ void ToothShadingPass::updateProfile(QOpenGLFunctions_4_5_Core& gl, const Materi
                       material.enamel.eta == profile_enamel_eta_ && radius_mm == profile_radius_mm_;
     if (same) return;
     constexpr int samples = 256;
-    const auto table = optics::diffuseReflectanceTable(optics::dipolesFor(d, material.enamel.eta), radius_mm, samples);
-    if (!profile_texture_) {
-        gl.glCreateTextures(GL_TEXTURE_1D, 1, &profile_texture_);
-        gl.glTextureStorage1D(profile_texture_, 1, GL_RGB32F, samples);
-        gl.glTextureParameteri(profile_texture_, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-        gl.glTextureParameteri(profile_texture_, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-        gl.glTextureParameteri(profile_texture_, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    }
-    gl.glTextureSubImage1D(profile_texture_, 0, 0, samples, GL_RGB, GL_FLOAT, table.data());
+    uploadTable(gl, profile_texture_,
+                optics::diffuseReflectanceTable(optics::dipolesFor(d, material.enamel.eta), radius_mm, samples));
     profile_dentine_ = d;
     profile_enamel_eta_ = material.enamel.eta;
     profile_radius_mm_ = radius_mm;
@@ -109,15 +115,8 @@ void ToothShadingPass::updateTransportTable(QOpenGLFunctions_4_5_Core& gl, const
     const bool same = transport_texture_ && e.sigma_a == transport_enamel_.sigma_a && e.sigma_s == transport_enamel_.sigma_s &&
                       e.g == transport_enamel_.g && material.enamel_scattering == transport_model_;
     if (same) return;
-    const auto table = optics::enamelTransportTable(e, material.enamel_scattering, max_transport_path_mm, transport_samples);
-    if (!transport_texture_) {
-        gl.glCreateTextures(GL_TEXTURE_1D, 1, &transport_texture_);
-        gl.glTextureStorage1D(transport_texture_, 1, GL_RGB32F, transport_samples);
-        gl.glTextureParameteri(transport_texture_, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-        gl.glTextureParameteri(transport_texture_, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-        gl.glTextureParameteri(transport_texture_, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    }
-    gl.glTextureSubImage1D(transport_texture_, 0, 0, transport_samples, GL_RGB, GL_FLOAT, table.data());
+    uploadTable(gl, transport_texture_,
+                optics::enamelTransportTable(e, material.enamel_scattering, max_transport_path_mm, transport_samples));
     transport_enamel_ = e;
     transport_model_ = material.enamel_scattering;
 }
