@@ -50,38 +50,45 @@ void LayersPass::doExecute(FrameContext& frame) {
     gl.glDisable(GL_CULL_FACE);
     gl.glDepthMask(GL_TRUE);
 
-    auto drawSurfaces = [&](unsigned program, bool dentine) {
+    // The scans' winding is outward (the importer orients closed parts), so a closed surface's
+    // nearest layer is front-facing and its farthest back-facing: culling the other half halves
+    // the fragments of every draw. The winding convention is counter-clockwise.
+    auto drawSurfaces = [&](unsigned program, bool dentine, bool farthest) {
         gl.glUseProgram(program);
         gl.glUniformMatrix4fv(gl.glGetUniformLocation(program, "viewProjection"), 1, GL_FALSE, &view_projection[0][0]);
         const int tooth_index = gl.glGetUniformLocation(program, "toothIndex");
+        gl.glCullFace(farthest ? GL_FRONT : GL_BACK);
         for (const GpuMesh& mesh : frame.gpuScene().meshes()) {
             const int count = dentine ? mesh.dentine_index_count : mesh.index_count;
             if (count == 0) continue;
+            if (dentine ? mesh.dentine_closed : mesh.enamel_closed) gl.glEnable(GL_CULL_FACE);
+            else gl.glDisable(GL_CULL_FACE);
             gl.glUniform1f(tooth_index, static_cast<float>(mesh.tooth_index));
             gl.glBindVertexArray(dentine ? mesh.dentine_vertex_array : mesh.vertex_array);
             gl.glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, nullptr);
         }
+        gl.glDisable(GL_CULL_FACE);
     };
 
     // (a) The enamel: nearest surface, then farthest.
     frame.bindTargets({"enamel.front.position", "enamel.front.normal", "enamel.map"}, "depth.enamel.front");
     clearTargets(gl, 3, 1.f);
     gl.glDepthFunc(GL_LESS);
-    drawSurfaces(enamel_program_, false);
+    drawSurfaces(enamel_program_, false, false);
     frame.bindTargets({"enamel.back.position", "enamel.back.normal"}, "depth.enamel.back");
     clearTargets(gl, 2, 0.f);
     gl.glDepthFunc(GL_GREATER);
-    drawSurfaces(enamel_program_, false);
+    drawSurfaces(enamel_program_, false, true);
 
     // (b) The dentine, the same two ways.
     frame.bindTargets({"dentine.front.position"}, "depth.dentine.front");
     clearTargets(gl, 1, 1.f);
     gl.glDepthFunc(GL_LESS);
-    drawSurfaces(dentine_program_, true);
+    drawSurfaces(dentine_program_, true, false);
     frame.bindTargets({"dentine.back.position", "dentine.back.normal"}, "depth.dentine.back");
     clearTargets(gl, 2, 0.f);
     gl.glDepthFunc(GL_GREATER);
-    drawSurfaces(dentine_program_, true);
+    drawSurfaces(dentine_program_, true, true);
     gl.glDepthFunc(GL_LESS);
     gl.glDisable(GL_DEPTH_TEST);
 

@@ -36,6 +36,12 @@ std::vector<std::uint32_t> triangleIndices(const ToothMesh& mesh) {
     return indices;
 }
 
+bool closed(const ToothMesh& mesh) {
+    for (const auto h : mesh.halfedges())
+        if (mesh.is_boundary(h)) return false;
+    return true;
+}
+
 void attribute(QOpenGLFunctions_4_5_Core& gl, unsigned vertex_array, unsigned location, int size, unsigned type,
                bool normalised, std::size_t offset) {
     gl.glEnableVertexArrayAttrib(vertex_array, location);
@@ -102,6 +108,8 @@ void GpuScene::update(QOpenGLFunctions_4_5_Core& gl, const Scene& scene) {
         gpu.thickness = tooth.enamelThickness();
         gpu.tooth_index = static_cast<int>(t);
         gpu.index_count = static_cast<int>(indices.size());
+        gpu.enamel_closed = closed(mesh);
+        gpu.dentine_closed = dentine && closed(*dentine);
         gl.glCreateVertexArrays(1, &gpu.vertex_array);
         gl.glCreateBuffers(1, &gpu.vertex_buffer);
         gl.glCreateBuffers(1, &gpu.index_buffer);
