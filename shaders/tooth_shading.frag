@@ -4,7 +4,8 @@
 //       weighted by the dipole over the tap's annulus (corrected by the precomputed profile
 //       Rd(r) for the distance between the mapped dentine points), carried back out to the eye,
 //       and attenuated near the edges by a = p_t t^2;
-//   (b) outward single scattering in the enamel (eq. 3), lit from the mirror direction;
+//   (b) outward single scattering in the enamel and in the dentine under it (eq. 3), lit from
+//       the mirror direction;
 //       and, beyond the paper, the enamel's multiple scattering as a Kubelka-Munk layer;
 //   (c) back-lit transmission through the whole tooth (eq. 1);
 //   (d) reflection in the saliva coat and in the enamel under it (Fresnel, roughness exponent).
@@ -20,6 +21,7 @@ layout(location = 3) out vec4 aovEnamelSingle;
 layout(location = 4) out vec4 aovEnamelMultiple;
 layout(location = 5) out vec4 aovDentineMultiple;
 layout(location = 6) out vec4 aovBacklit;
+layout(location = 7) out vec4 aovDentineSingle;
 
 layout(binding = 0) uniform sampler2D enamelFrontPosition;
 layout(binding = 1) uniform sampler2D enamelFrontNormal;
@@ -35,7 +37,7 @@ uniform vec2 frameSize;
 uniform vec3 enamelSigmaA, enamelSigmaS;
 uniform float enamelG, enamelEta;
 uniform vec3 dentineSigmaA, dentineSigmaS;
-uniform float dentineG;
+uniform float dentineG, dentineEta;
 uniform bool saliva;
 uniform float salivaEta;
 uniform float pT;
@@ -49,7 +51,7 @@ uniform float profileRadius;
 uniform float transportMaxPath;
 
 const uint SALIVA_REFLECTION = 1u, ENAMEL_REFLECTION = 2u, ENAMEL_SINGLE = 4u, ENAMEL_MULTIPLE = 8u,
-           DENTINE_MULTIPLE = 16u, BACKLIT = 32u;
+           DENTINE_MULTIPLE = 16u, BACKLIT = 32u, DENTINE_SINGLE = 64u;
 
 struct Entry {
     float salivaReflectance;
@@ -87,7 +89,7 @@ vec3 profile(float r) { return lookUpTable(dentineProfile, r, profileRadius); }
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
     radiance = aovSalivaReflection = aovEnamelReflection = aovEnamelSingle = vec4(0.0);
-    aovEnamelMultiple = aovDentineMultiple = aovBacklit = vec4(0.0);
+    aovEnamelMultiple = aovDentineMultiple = aovBacklit = aovDentineSingle = vec4(0.0);
     vec4 front = texelFetch(enamelFrontPosition, pixel, 0);
     if (front.w <= 0.0) return;
 
@@ -166,6 +168,23 @@ void main() {
     float attenuation = clamp(pT * viewThickness.x * viewThickness.x, 0.0, 1.0);
     vec3 dentineMultiple = scattered * enamelTransport(t, muView) * view.transmittance * attenuation;
 
+    // (b) continued: outward single scattering in the dentine (eq. 3, the dentine semi-infinite),
+    // under the enamel: through the enamel and the enamel-dentine interface both ways, with the
+    // directions refracted once more at that interface. Attenuated near the edges like the
+    // dentine's other light.
+    vec3 dentineSingle = vec3(0.0);
+    if (muView > 0.0) {
+        vec3 inwardDentine = refract(inward, n, enamelEta / dentineEta);
+        vec3 outwardDentine = -refract(-outward, n, enamelEta / dentineEta);
+        float muDentine = opalRefractedCosine(muView, enamelEta, dentineEta);
+        float acrossInterface = 1.0 - opalFresnel(muView, enamelEta, dentineEta);
+        vec3 throughEnamel = enamelTransport(t, muView);
+        dentineSingle = opalOutwardSingleScattering(view.transmittance * acrossInterface, view.transmittance * acrossInterface,
+                                                    dentineSigmaA, dentineSigmaS, dentineG, 1e3, muDentine, muDentine,
+                                                    dot(inwardDentine, outwardDentine)) *
+                        throughEnamel * throughEnamel * attenuation * mirrored;
+    }
+
     // (c) Back-lit transmission through the whole tooth: enamel, then dentine. The paper's eq. 1
     // carries the radiance from straight behind, unscattered. With the enamel's multiple
     // scattering, what comes through is diffuse: the irradiance on the back surface, through the
@@ -191,6 +210,7 @@ void main() {
     aovEnamelMultiple = vec4(enamelMultiple, 1.0);
     aovDentineMultiple = vec4(dentineMultiple, 1.0);
     aovBacklit = vec4(backlit, 1.0);
+    aovDentineSingle = vec4(dentineSingle, 1.0);
     vec3 total = vec3(0.0);
     if ((terms & SALIVA_REFLECTION) != 0u) total += salivaReflection;
     if ((terms & ENAMEL_REFLECTION) != 0u) total += enamelReflection;
@@ -198,5 +218,6 @@ void main() {
     if ((terms & ENAMEL_MULTIPLE) != 0u) total += enamelMultiple;
     if ((terms & DENTINE_MULTIPLE) != 0u) total += dentineMultiple;
     if ((terms & BACKLIT) != 0u) total += backlit;
+    if ((terms & DENTINE_SINGLE) != 0u) total += dentineSingle;
     radiance = vec4(total, 1.0);
 }

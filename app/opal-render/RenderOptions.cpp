@@ -48,7 +48,7 @@ void addOptions(QCommandLineParser& parser) {
     parser.addOption({"alpha", "Write an alpha channel: the coverage of the teeth (transparent background)."});
     parser.addOption({"frames", "Render N timed frames after one untimed warm-up frame, default 1.", "N"});
     parser.addOption({"stats", "Write timings as JSON: GL renderer, triangles, per-pass and per-frame min/median/max ms.", "FILE.json"});
-    parser.addOption({"aov", "Write one term of the shading model alone (scene-linear): saliva_reflection, enamel_reflection, enamel_single, enamel_multiple, dentine_multiple, backlit.", "NAME"});
+    parser.addOption({"aov", "Write one term of the shading model alone (scene-linear): saliva_reflection, enamel_reflection, enamel_single, enamel_multiple, dentine_single, dentine_multiple, backlit.", "NAME"});
     parser.addOption({"terms", "The terms that make up the image, ','-separated (default: all of them, the names of --aov).", "LIST"});
     parser.addOption({"dentine", "How the dentine is made: scaling (the paper's eqs. 6-8). Default: scaling.", "METHOD"});
     parser.addOption({"set", "Set a material parameter (repeatable), coefficients in mm^-1, colours as one value or R,G,B: "
@@ -143,8 +143,9 @@ Result<ParseOutcome> parseRenderOptions(const QStringList& arguments) {
         if (!ok || o.frames < 1) return makeError("--frames needs a positive whole number");
     }
     if (parser.isSet("stats")) o.stats = parser.value("stats").toStdString();
+    // In the order of the ShadingTerm bits.
     const QStringList term_names = {"saliva_reflection", "enamel_reflection", "enamel_single", "enamel_multiple",
-                                    "dentine_multiple", "backlit"};
+                                    "dentine_multiple", "backlit", "dentine_single"};
     if (parser.isSet("aov")) {
         o.aov = parser.value("aov").toStdString();
         if (!term_names.contains(parser.value("aov")))

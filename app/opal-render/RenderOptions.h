@@ -32,7 +32,7 @@ struct RenderOptions {
     int frames = 1;
     std::optional<std::filesystem::path> stats;
     std::string aov;              // write this term alone: "dentine_multiple", ...
-    unsigned shading_terms = 0x3f;  // AllShadingTerms
+    unsigned shading_terms = 0x7f;  // AllShadingTerms
     std::string dentine_method = "scaling";
     std::optional<std::filesystem::path> dentine_mesh;
     std::string display = "sRGB", display_view = "Standard";

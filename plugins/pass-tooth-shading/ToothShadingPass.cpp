@@ -29,7 +29,8 @@ void uploadTable(QOpenGLFunctions_4_5_Core& gl, unsigned& texture, const std::ve
 }
 
 const char* const aov_names[] = {"aov.saliva_reflection", "aov.enamel_reflection", "aov.enamel_single",
-                                 "aov.enamel_multiple",  "aov.dentine_multiple",  "aov.backlit"};
+                                 "aov.enamel_multiple",  "aov.dentine_multiple",  "aov.backlit",
+                                 "aov.dentine_single"};
 }  // namespace
 
 PassDeclaration ToothShadingPass::doDeclare() const {
@@ -42,7 +43,8 @@ PassDeclaration ToothShadingPass::doDeclare() const {
 
 void ToothShadingPass::doExecute(FrameContext& frame) {
     auto& gl = frame.gl();
-    frame.bindTargets({"radiance", aov_names[0], aov_names[1], aov_names[2], aov_names[3], aov_names[4], aov_names[5]});
+    frame.bindTargets(
+        {"radiance", aov_names[0], aov_names[1], aov_names[2], aov_names[3], aov_names[4], aov_names[5], aov_names[6]});
     const unsigned program = this->program();
     gl.glUseProgram(program);
     gl.glBindTextureUnit(0, frame.texture("enamel.front.position"));
@@ -77,6 +79,7 @@ void ToothShadingPass::doExecute(FrameContext& frame) {
     vec3("dentineSigmaA", m.dentine.sigma_a);
     vec3("dentineSigmaS", m.dentine.sigma_s);
     gl.glUniform1f(uniform("dentineG"), static_cast<float>(m.dentine.g));
+    gl.glUniform1f(uniform("dentineEta"), static_cast<float>(m.dentine.eta));
     const optics::ScatteringKernel kernel = optics::buildScatteringKernel(optics::dipolesFor(m.dentine, m.enamel.eta));
     updateProfile(gl, m, 2.0 * kernel.radius_mm);
     gl.glBindTextureUnit(4, profile_texture_);

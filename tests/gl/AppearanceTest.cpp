@@ -125,3 +125,13 @@ TEST_F(AppearanceTest, EveryTermCanBeSwitchedOff) {
             }
     EXPECT_EQ(mismatches, 0);
 }
+
+TEST_F(AppearanceTest, DentineSingleScatteringIsThereButSmall) {
+    // Section 3: outward single scattering from the dentine (step 2b) is often omitted for
+    // efficiency; with g = 0.93 little is scattered back once. It must be positive, and far
+    // below the dentine's multiple scattering.
+    const Stats single = meanWhere(term("dentine_single"), thickness_, 2.0, 1e9);
+    const Stats multiple = meanWhere(term("dentine_multiple"), thickness_, 2.0, 1e9);
+    EXPECT_GT(luminance(single.mean), 0.0);
+    EXPECT_LT(luminance(single.mean), 0.05 * luminance(multiple.mean));
+}

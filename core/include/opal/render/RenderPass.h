@@ -31,7 +31,8 @@ enum ShadingTerm : unsigned {
     EnamelMultipleScattering = 1u << 3,  // beyond the paper: optics/KubelkaMunk.h
     DentineMultipleScattering = 1u << 4, // the 12-tap dipole kernel
     BacklitTransmission = 1u << 5,       // eq. 1 through the whole tooth
-    AllShadingTerms = (1u << 6) - 1,
+    DentineSingleScattering = 1u << 6,   // eq. 3 in the dentine, under the enamel
+    AllShadingTerms = (1u << 7) - 1,
 };
 
 struct FrameSettings {
