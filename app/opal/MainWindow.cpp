@@ -56,6 +56,11 @@ void MainWindow::buildMenus() {
         const QString path = QFileDialog::getOpenFileName(this, "Open environment map", {}, "HDR images (*.exr *.hdr)");
         if (!path.isEmpty()) loadEnvironmentFile(path);
     });
+    file->addAction("Open &dentine surface…", this, [this] {
+        const QString path = QFileDialog::getOpenFileName(this, "Open a dentine surface (e.g. from a CT scan)", {},
+                                                          "Surfaces (*.stl *.ply *.obj *.off)");
+        if (!path.isEmpty()) openDentineSurface(path);
+    });
     file->addSeparator();
     QAction* quit = file->addAction("&Quit", this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
@@ -117,6 +122,22 @@ bool MainWindow::openFiles(const QStringList& files) {
     const auto& first = imported->front();
     statusBar()->showMessage(QString::fromStdString(first.format + ": " + first.cleanup.summary()), 15000);
     refreshTeeth();
+    viewport_->update();
+    return true;
+}
+
+bool MainWindow::openDentineSurface(const QString& file) {
+    if (scene_.teeth.size() != 1) {
+        showError(QString("A dentine surface belongs to one tooth; this scan has %1.").arg(scene_.teeth.size()));
+        return false;
+    }
+    Tooth tooth = scene_.teeth.front();
+    if (const Status loaded = loadDentineMesh(plugins_, file.toStdString(), tooth); !loaded) {
+        showError(QString::fromStdString(loaded.error()));
+        return false;
+    }
+    scene_.teeth.front() = std::move(tooth);
+    statusBar()->showMessage(QString("Dentine from %1").arg(file), 10000);
     viewport_->update();
     return true;
 }

@@ -25,6 +25,8 @@ public:
     // file fails; the scene is then unchanged.
     bool openFiles(const QStringList& files);
     bool loadEnvironmentFile(const QString& file);
+    // Gives the (single) tooth a dentine read from a file, for instance segmented from a CT scan.
+    bool openDentineSurface(const QString& file);
 
     const Scene& scene() const { return scene_; }
     Viewport& viewport() { return *viewport_; }

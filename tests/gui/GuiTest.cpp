@@ -77,6 +77,19 @@ TEST_F(GuiTest, AFailedOpenLeavesTheSceneAsItWas) {
     EXPECT_EQ(window_->toothList().count(), 1);
 }
 
+TEST_F(GuiTest, ADentineSurfaceFromAFileReplacesTheBuiltOne) {
+    ASSERT_TRUE(window_->openFiles({QString::fromStdString(sampleMolar().string())}));
+    const auto built = window_->scene().teeth.front().dentineShared();
+    ASSERT_NE(built, nullptr);
+    const auto missing = scratchDir("gui-dentine") / "dentine.ply";
+    EXPECT_FALSE(window_->openDentineSurface(QString::fromStdString(missing.string())));
+    EXPECT_EQ(window_->scene().teeth.front().dentineShared(), built) << "a failed load leaves the dentine as it was";
+    ASSERT_TRUE(window_->openDentineSurface(QString::fromStdString(sampleIncisor().string())));
+    EXPECT_NE(window_->scene().teeth.front().dentineShared(), built);
+    EXPECT_FALSE(window_->scene().teeth.front().dentineMatchesEnamel());
+    waitForFrame();
+}
+
 TEST_F(GuiTest, StandardViewsAndFitMoveTheCamera) {
     ASSERT_TRUE(window_->openFiles({QString::fromStdString(sampleMolar().string())}));
     const glm::dvec3 front = window_->scene().camera.eye();
