@@ -118,19 +118,18 @@ TEST(Environment, MappingFollowsThePathTracersConvention) {
 }
 
 TEST(Environment, IrradianceOfAUniformSkyIsItsRadianceAndOfAHalfSkyFollowsTheCosine) {
-    EnvironmentImage image{256, 128, std::vector<float>(256 * 128 * 3, 0.5f)};
-    const IrradianceSH uniform = projectIrradiance(image);
+    EnvironmentImage image{128, 64, std::vector<float>(128 * 64 * 3, 0.5f)};
     for (const glm::vec3& n : {glm::vec3(0, 1, 0), glm::vec3(1, 0, 0), glm::vec3(0, -0.6f, 0.8f)})
-        EXPECT_NEAR(uniform.evaluate(n).g, 0.5f, 2e-3f);
-    // Light only from the upper hemisphere: E(n)/pi = L (1 + cos theta) / 2 exactly; order-2
-    // harmonics carry it to within a few percent.
-    for (int y = 64; y < 128; ++y)
-        for (int x = 0; x < 256; ++x)
-            for (int c = 0; c < 3; ++c) image.rgb[(y * 256 + x) * 3 + c] = 0.f;
-    const IrradianceSH half = projectIrradiance(image);
-    EXPECT_NEAR(half.evaluate({0, 1, 0}).r, 0.5f, 0.03f);
-    EXPECT_NEAR(half.evaluate({1, 0, 0}).r, 0.25f, 0.02f);
-    EXPECT_NEAR(half.evaluate({0, -1, 0}).r, 0.0f, 0.03f);
+        EXPECT_NEAR(irradianceAt(image, n).g, 0.5f, 2e-3f);
+    // Light only from the upper hemisphere: E(n)/pi = L (1 + cos theta) / 2 for the angle theta
+    // between n and +Y.
+    for (int y = 32; y < 64; ++y)
+        for (int x = 0; x < 128; ++x)
+            for (int c = 0; c < 3; ++c) image.rgb[(y * 128 + x) * 3 + c] = 0.f;
+    EXPECT_NEAR(irradianceAt(image, {0, 1, 0}).r, 0.5f, 3e-3f);
+    EXPECT_NEAR(irradianceAt(image, {1, 0, 0}).r, 0.25f, 3e-3f);
+    EXPECT_NEAR(irradianceAt(image, {0, -1, 0}).r, 0.0f, 3e-3f);
+    EXPECT_NEAR(irradianceAt(image, glm::normalize(glm::vec3(0, 1, 1))).r, 0.25f * (1.f + std::sqrt(0.5f)), 3e-3f);
 }
 
 TEST(Material, PaperDefaultsAreTableOneInPerMillimetre) {

@@ -6,7 +6,6 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
-#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -18,15 +17,6 @@ struct EnvironmentImage {
     int height = 0;
     std::vector<float> rgb;  // width * height * 3, row 0 at the top (up, +Y)
 };
-
-// Irradiance as nine spherical-harmonic coefficients per channel (Ramamoorthi and Hanrahan
-// 2001): the diffuse light for every normal at the cost of a few multiply-adds.
-struct IrradianceSH {
-    std::array<glm::vec3, 9> coefficients{};
-    glm::vec3 evaluate(const glm::vec3& normal) const;  // irradiance E(n) / pi, i.e. radiance units
-};
-
-IrradianceSH projectIrradiance(const EnvironmentImage& image);
 
 // E(n) / pi by summing over every pixel: exact for the image, slow; the reference the GPU
 // prefilter is tested against.
