@@ -70,3 +70,14 @@ add_test(NAME opal-render.dentine-mesh COMMAND opal-render --dentine-mesh ${CMAK
 set_tests_properties(opal-render.dentine-mesh PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb" LABELS gl PASS_REGULAR_EXPRESSION "dentine-mesh.png")
 add_test(NAME opal-render.dentine-mesh-missing COMMAND opal-render --dentine-mesh /nonexistent/dentine.ply -o ${CMAKE_BINARY_DIR}/tests/never.png)
 set_tests_properties(opal-render.dentine-mesh-missing PROPERTIES PASS_REGULAR_EXPRESSION "opal-render: /nonexistent/dentine.ply: no such file")
+
+# An installed tree finds its plugins, shaders and data relative to the executable.
+set(test_prefix "${CMAKE_BINARY_DIR}/tests/installed")
+add_test(NAME install.tree COMMAND ${CMAKE_COMMAND} --install ${CMAKE_BINARY_DIR} --prefix ${test_prefix})
+set_tests_properties(install.tree PROPERTIES FIXTURES_SETUP installed)
+add_test(NAME install.opal-render-lists-plugins COMMAND ${test_prefix}/bin/opal-render --list-plugins)
+set_tests_properties(install.opal-render-lists-plugins PROPERTIES FIXTURES_REQUIRED installed
+  PASS_REGULAR_EXPRESSION "loaded  render-pass  org.opal.pass.tooth-shading 1.0.0 \\(api 1.0\\)  ${test_prefix}/lib/opal/plugins/")
+add_test(NAME install.opal-render-renders COMMAND ${test_prefix}/bin/opal-render -o ${CMAKE_BINARY_DIR}/tests/installed.png --size 64x48)
+set_tests_properties(install.opal-render-renders PROPERTIES FIXTURES_REQUIRED installed ENVIRONMENT "QT_QPA_PLATFORM=xcb" LABELS gl
+  PASS_REGULAR_EXPRESSION "installed.png")
