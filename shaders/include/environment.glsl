@@ -16,7 +16,7 @@ vec3 opalToEnvironmentFrame(vec3 d) {
 }
 
 // Radiance arriving from a direction, through the glossy level `lod` (0 = mirror; level k is a
-// Phong lobe of exponent 4^(6 - k), see GpuEnvironment).
+// Phong lobe of exponent 4^(7 - k), see GpuEnvironment).
 vec3 opalEnvironment(vec3 direction, float lod) {
     // Texture row 0 holds the map's top row (+Y), so v is the texture's t as it stands.
     return textureLod(opalEnvironmentRadiance, opalDirectionToEquirect(opalToEnvironmentFrame(direction)), lod).rgb;

@@ -38,7 +38,7 @@ public:
 
     Result<CompiledGraph> compile(const std::vector<std::string>& wanted_outputs) const;
 
-    // A readable listing: one line per pass, "gbuffer: -> enamel.front.position, depth".
+    // A readable listing: one line per pass, "layers: -> enamel.front.position (rgba32f), ...".
     std::string describe(const CompiledGraph& compiled) const;
 
 private:

@@ -23,8 +23,8 @@ struct EnvironmentImage {
 glm::vec3 irradianceAt(const EnvironmentImage& image, const glm::vec3& normal);
 
 // Equirectangular mapping: u = atan2(x, -z) / 2pi in [0,1) (u = 0 is -Z, 0.25 is +X, 0.5 is +Z),
-// v = acos(y) / pi in [0,1] runs from +Y (top row) to -Y. shaders/include/environment.glsl
-// implements the same mapping and is tested against this one.
+// v = acos(y) / pi in [0,1] runs from +Y (top row) to -Y. shaders/include/environment_mapping.glsl
+// implements the same mapping; tests/gl/EnvironmentPrefilterTest.cpp checks the GPU lookups.
 glm::vec2 directionToEquirect(const glm::vec3& direction);
 glm::vec3 equirectToDirection(const glm::vec2& uv);
 
