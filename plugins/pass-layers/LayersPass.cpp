@@ -53,7 +53,11 @@ void LayersPass::doExecute(FrameContext& frame) {
     // The scans' winding is outward (the importer orients closed parts), so a closed surface's
     // nearest layer is front-facing and its farthest back-facing: culling the other half halves
     // the fragments of every draw. The winding convention is counter-clockwise.
-    auto drawSurfaces = [&](unsigned program, bool dentine, bool farthest) {
+    // Draws into the bound targets the nearest surface (depth cleared to 1, LESS) or the farthest
+    // (cleared to 0, GREATER).
+    auto drawSurfaces = [&](unsigned program, int colour_targets, bool dentine, bool farthest) {
+        clearTargets(gl, colour_targets, farthest ? 0.f : 1.f);
+        gl.glDepthFunc(farthest ? GL_GREATER : GL_LESS);
         gl.glUseProgram(program);
         gl.glUniformMatrix4fv(gl.glGetUniformLocation(program, "viewProjection"), 1, GL_FALSE, &view_projection[0][0]);
         const int tooth_index = gl.glGetUniformLocation(program, "toothIndex");
@@ -72,23 +76,15 @@ void LayersPass::doExecute(FrameContext& frame) {
 
     // (a) The enamel: nearest surface, then farthest.
     frame.bindTargets({"enamel.front.position", "enamel.front.normal", "enamel.map"}, "depth.enamel.front");
-    clearTargets(gl, 3, 1.f);
-    gl.glDepthFunc(GL_LESS);
-    drawSurfaces(enamel_program_, false, false);
+    drawSurfaces(enamel_program_, 3, false, false);
     frame.bindTargets({"enamel.back.position", "enamel.back.normal"}, "depth.enamel.back");
-    clearTargets(gl, 2, 0.f);
-    gl.glDepthFunc(GL_GREATER);
-    drawSurfaces(enamel_program_, false, true);
+    drawSurfaces(enamel_program_, 2, false, true);
 
     // (b) The dentine, the same two ways.
     frame.bindTargets({"dentine.front.position"}, "depth.dentine.front");
-    clearTargets(gl, 1, 1.f);
-    gl.glDepthFunc(GL_LESS);
-    drawSurfaces(dentine_program_, true, false);
+    drawSurfaces(dentine_program_, 1, true, false);
     frame.bindTargets({"dentine.back.position", "dentine.back.normal"}, "depth.dentine.back");
-    clearTargets(gl, 2, 0.f);
-    gl.glDepthFunc(GL_GREATER);
-    drawSurfaces(dentine_program_, true, true);
+    drawSurfaces(dentine_program_, 2, true, true);
     gl.glDepthFunc(GL_LESS);
     gl.glDisable(GL_DEPTH_TEST);
 
