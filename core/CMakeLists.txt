@@ -5,6 +5,7 @@ add_library(opal-core SHARED
   src/io/Image.cpp
   src/mesh/MeshGeometry.cpp
   src/mesh/MeshCleanup.cpp
+  src/mesh/BoundaryLoops.cpp
   src/scene/ToothKind.cpp
   src/scene/Material.cpp
   src/scene/MaterialParameters.cpp

@@ -6,12 +6,10 @@ layout(location = 4) in float enamelThickness;
 
 uniform mat4 viewProjection;
 
-out vec3 worldPosition;
 out vec3 worldNormal;
 out vec4 mapped;  // dentine position, enamel thickness
 
 void main() {
-    worldPosition = position;
     worldNormal = normal;
     mapped = vec4(dentinePosition, enamelThickness);
     gl_Position = viewProjection * vec4(position, 1.0);

@@ -23,15 +23,18 @@ PassDeclaration LayersPass::doDeclare() const {
 }
 
 Status LayersPass::doInitialise(GpuContext& gpu) {
-    auto enamel = gpu.shaders.buildProgram(gpu.gl, "layers_enamel.vert", "layers_surface.frag");
-    if (!enamel) return makeError(enamel.error());
-    enamel_program_ = *enamel;
-    auto dentine = gpu.shaders.buildProgram(gpu.gl, "layers_dentine.vert", "layers_surface.frag");
-    if (!dentine) return makeError(dentine.error());
-    dentine_program_ = *dentine;
-    auto thickness = gpu.shaders.buildProgram(gpu.gl, "fullscreen.vert", "layers_thickness.frag");
-    if (!thickness) return makeError(thickness.error());
-    thickness_program_ = *thickness;
+    const std::pair<unsigned*, std::pair<const char*, const char*>> programs[] = {
+        {&enamel_front_program_, {"layers_enamel.vert", "layers_enamel_front.frag"}},
+        {&enamel_back_program_, {"layers_enamel.vert", "layers_normal.frag"}},
+        {&dentine_front_program_, {"layers_dentine.vert", "layers_depth.frag"}},
+        {&dentine_back_program_, {"layers_dentine.vert", "layers_normal.frag"}},
+        {&resolve_program_, {"fullscreen.vert", "layers_resolve.frag"}},
+    };
+    for (const auto& [program, sources] : programs) {
+        auto built = gpu.shaders.buildProgram(gpu.gl, sources.first, sources.second);
+        if (!built) return makeError(built.error());
+        *program = *built;
+    }
     return Status::success();
 }
 
@@ -50,9 +53,10 @@ void LayersPass::doExecute(FrameContext& frame) {
     gl.glDisable(GL_CULL_FACE);
     gl.glDepthMask(GL_TRUE);
 
-    // The scans' winding is outward (the importer orients closed parts), so a closed surface's
-    // nearest layer is front-facing and its farthest back-facing: culling the other half halves
-    // the fragments of every draw. The winding convention is counter-clockwise.
+    // The scans' winding is outward (the importer orients every part) and the surfaces arrive
+    // closed (GpuScene caps their holes), so the nearest layer is front-facing and the farthest
+    // back-facing: culling the other half halves the triangles each draw rasterises, and the
+    // triangles are what this pass's time grows with. The winding is counter-clockwise.
     // Draws into the bound targets the nearest surface (depth cleared to 1, LESS) or the farthest
     // (cleared to 0, GREATER).
     auto drawSurfaces = [&](unsigned program, int colour_targets, bool dentine, bool farthest) {
@@ -61,12 +65,11 @@ void LayersPass::doExecute(FrameContext& frame) {
         gl.glUseProgram(program);
         gl.glUniformMatrix4fv(gl.glGetUniformLocation(program, "viewProjection"), 1, GL_FALSE, &view_projection[0][0]);
         const int tooth_index = gl.glGetUniformLocation(program, "toothIndex");
+        gl.glEnable(GL_CULL_FACE);
         gl.glCullFace(farthest ? GL_FRONT : GL_BACK);
         for (const GpuMesh& mesh : frame.gpuScene().meshes()) {
             const int count = dentine ? mesh.dentine_index_count : mesh.index_count;
             if (count == 0) continue;
-            if (dentine ? mesh.dentine_closed : mesh.enamel_closed) gl.glEnable(GL_CULL_FACE);
-            else gl.glDisable(GL_CULL_FACE);
             gl.glUniform1f(tooth_index, static_cast<float>(mesh.tooth_index));
             gl.glBindVertexArray(dentine ? mesh.dentine_vertex_array : mesh.vertex_array);
             gl.glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, nullptr);
@@ -74,32 +77,42 @@ void LayersPass::doExecute(FrameContext& frame) {
         gl.glDisable(GL_CULL_FACE);
     };
 
+    // The geometry draws write depth and as few targets as the later passes need: on a software
+    // rasteriser their cost grows with the bytes each fragment writes, and it is the only part
+    // of the frame that grows with the triangle count.
     // (a) The enamel: nearest surface, then farthest.
-    frame.bindTargets({"enamel.front.position", "enamel.front.normal", "enamel.map"}, "depth.enamel.front");
-    drawSurfaces(enamel_program_, 3, false, false);
-    frame.bindTargets({"enamel.back.position", "enamel.back.normal"}, "depth.enamel.back");
-    drawSurfaces(enamel_program_, 2, false, true);
+    frame.bindTargets({"enamel.front.normal", "enamel.map"}, "depth.enamel.front");
+    drawSurfaces(enamel_front_program_, 2, false, false);
+    frame.bindTargets({"enamel.back.normal"}, "depth.enamel.back");
+    drawSurfaces(enamel_back_program_, 1, false, true);
 
     // (b) The dentine, the same two ways.
-    frame.bindTargets({"dentine.front.position"}, "depth.dentine.front");
-    drawSurfaces(dentine_program_, 1, true, false);
-    frame.bindTargets({"dentine.back.position", "dentine.back.normal"}, "depth.dentine.back");
-    drawSurfaces(dentine_program_, 2, true, true);
+    frame.bindTargets({}, "depth.dentine.front");
+    drawSurfaces(dentine_front_program_, 0, true, false);
+    frame.bindTargets({"dentine.back.normal"}, "depth.dentine.back");
+    drawSurfaces(dentine_back_program_, 1, true, true);
     gl.glDepthFunc(GL_LESS);
     gl.glDisable(GL_DEPTH_TEST);
 
-    // Thicknesses in the view direction, from the four surfaces.
-    frame.bindTargets({"thickness"});
-    gl.glUseProgram(thickness_program_);
-    gl.glBindTextureUnit(0, frame.texture("enamel.front.position"));
-    gl.glBindTextureUnit(1, frame.texture("enamel.back.position"));
-    gl.glBindTextureUnit(2, frame.texture("dentine.front.position"));
-    gl.glBindTextureUnit(3, frame.texture("dentine.back.position"));
+    // Positions from the depths, and the thicknesses in the view direction from the positions.
+    // The inverse is taken in double precision: positions a few tenths of a micrometre off would
+    // show as noise in the thicknesses.
+    const glm::mat4 inverse_view_projection(glm::inverse(glm::dmat4(view_projection)));
+    frame.bindTargets({"enamel.front.position", "enamel.back.position", "dentine.front.position",
+                       "dentine.back.position", "thickness"});
+    gl.glUseProgram(resolve_program_);
+    gl.glUniformMatrix4fv(gl.glGetUniformLocation(resolve_program_, "inverseViewProjection"), 1, GL_FALSE,
+                          &inverse_view_projection[0][0]);
+    gl.glBindTextureUnit(0, frame.texture("depth.enamel.front"));
+    gl.glBindTextureUnit(1, frame.texture("depth.enamel.back"));
+    gl.glBindTextureUnit(2, frame.texture("depth.dentine.front"));
+    gl.glBindTextureUnit(3, frame.texture("depth.dentine.back"));
     frame.drawFullscreenTriangle();
 }
 
 void LayersPass::doRelease(QOpenGLFunctions_4_5_Core& gl) {
-    for (unsigned* program : {&enamel_program_, &dentine_program_, &thickness_program_}) {
+    for (unsigned* program : {&enamel_front_program_, &enamel_back_program_, &dentine_front_program_,
+                              &dentine_back_program_, &resolve_program_}) {
         if (*program) gl.glDeleteProgram(*program);
         *program = 0;
     }

@@ -14,7 +14,8 @@ namespace opal::passes {
 //  (b) dentine front positions, dentine back positions and normals;
 // and the thicknesses in the view direction: "thickness" r = through the whole tooth,
 // g = through the dentine. Back surfaces are the farthest ones (depth test GREATER), so a ray's
-// thickness spans every layer it crosses.
+// thickness spans every layer it crosses. The draws write depth, normals and the map; the
+// positions are reconstructed from the depths in a full-screen resolve.
 class LayersPass final : public RenderPass {
 private:
     PassDeclaration doDeclare() const override;
@@ -22,9 +23,11 @@ private:
     void doExecute(FrameContext& frame) override;
     void doRelease(QOpenGLFunctions_4_5_Core& gl) override;
 
-    unsigned enamel_program_ = 0;
-    unsigned dentine_program_ = 0;
-    unsigned thickness_program_ = 0;
+    unsigned enamel_front_program_ = 0;
+    unsigned enamel_back_program_ = 0;
+    unsigned dentine_front_program_ = 0;
+    unsigned dentine_back_program_ = 0;
+    unsigned resolve_program_ = 0;
 };
 
 class LayersPassPlugin final : public QObject, public RenderPassPlugin {

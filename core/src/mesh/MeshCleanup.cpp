@@ -1,5 +1,7 @@
 #include "opal/mesh/MeshCleanup.h"
 
+#include "opal/mesh/BoundaryLoops.h"
+
 #include "opal/mesh/MeshGeometry.h"
 
 #include <glm/geometric.hpp>
@@ -148,17 +150,6 @@ bool isClosed(const ToothMesh& mesh) {
     return true;
 }
 
-// Positive when the winding is counter-clockwise seen from outside (for a closed surface).
-double signedVolume(const ToothMesh& mesh) {
-    double volume = 0.0;
-    for (const auto f : mesh.faces()) {
-        auto fv = mesh.cfv_iter(f);
-        const glm::dvec3 a = toGlm(mesh.point(*fv)), b = toGlm(mesh.point(*++fv)), c = toGlm(mesh.point(*++fv));
-        volume += glm::dot(a, glm::cross(b, c)) / 6.0;
-    }
-    return volume;
-}
-
 // For open scans the file's own normals, when it has them, say which side is outside.
 double agreementWithStoredNormals(const TriangleSoup& soup,
                                   const std::vector<std::size_t>& triangles, const std::vector<Triangle>& welded) {
@@ -251,9 +242,12 @@ Result<CleanedScan> cleanScan(const TriangleSoup& soup, const CleanupOptions& op
         }
         ComponentBuild build = buildComponent(soup, part, welded, false, local);
         const bool closed = isClosed(build.mesh);
-        const bool inside_out = closed ? signedVolume(build.mesh) < 0.0
-                                       : (!soup.normals.empty() &&
-                                          agreementWithStoredNormals(soup, part, welded) < 0.0);
+        // A closed part is inside out when it encloses a negative volume; an open one when the
+        // file's normals disagree with its winding or, without normals, when it encloses a
+        // negative volume once its holes are capped (a crown shell wound inward).
+        const bool inside_out = closed || soup.normals.empty()
+                                    ? cappedSignedVolume(build.mesh) < 0.0
+                                    : agreementWithStoredNormals(soup, part, welded) < 0.0;
         if (inside_out) {
             build = buildComponent(soup, part, welded, true, local);
             ++report.components_reversed;

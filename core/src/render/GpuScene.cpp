@@ -2,6 +2,7 @@
 
 #include "opal/layers/DentineMap.h"
 #include "opal/layers/EnamelThickness.h"
+#include "opal/mesh/BoundaryLoops.h"
 
 #include <QOpenGLFunctions_4_5_Core>
 
@@ -36,10 +37,33 @@ std::vector<std::uint32_t> triangleIndices(const ToothMesh& mesh) {
     return indices;
 }
 
-bool closed(const ToothMesh& mesh) {
-    for (const auto h : mesh.halfedges())
-        if (mesh.is_boundary(h)) return false;
-    return true;
+// Closes every hole of the surface with a flat-shaded cap triangulated by capTriangles: each
+// cap triangle gets vertices of its own with its own normal, so the cap neither takes the
+// walls' normals nor, where a ragged loop folds in projection and a cap triangle turns over,
+// faces the viewer with a normal that points away. The caps share the walls' positions
+// exactly, so the closed surface is watertight for the rasteriser.
+template <class V>
+int appendCaps(const ToothMesh& mesh, std::vector<V>& vertices, std::vector<std::uint32_t>& indices) {
+    const std::vector<BoundaryLoop> loops = boundaryLoops(mesh);
+    for (const BoundaryLoop& loop : loops) {
+        for (const auto& triangle : capTriangles(mesh, loop)) {
+            V corners[3] = {vertices[loop.vertices[triangle[0]].idx()], vertices[loop.vertices[triangle[1]].idx()],
+                            vertices[loop.vertices[triangle[2]].idx()]};
+            auto at = [&](int i) { return glm::vec3(corners[i].position[0], corners[i].position[1], corners[i].position[2]); };
+            const glm::vec3 cross = glm::cross(at(1) - at(0), at(2) - at(0));
+            const float length = glm::length(cross);
+            const glm::vec3 normal = length > 0.f ? cross / length : glm::vec3(0.f);
+            const auto first = static_cast<std::uint32_t>(vertices.size());
+            for (V& corner : corners) {
+                corner.normal[0] = normal.x;
+                corner.normal[1] = normal.y;
+                corner.normal[2] = normal.z;
+                vertices.push_back(corner);
+            }
+            indices.insert(indices.end(), {first, first + 1, first + 2});
+        }
+    }
+    return static_cast<int>(loops.size());
 }
 
 void attribute(QOpenGLFunctions_4_5_Core& gl, unsigned vertex_array, unsigned location, int size, unsigned type,
@@ -100,7 +124,8 @@ void GpuScene::update(QOpenGLFunctions_4_5_Core& gl, const Scene& scene) {
             vertices[v.idx()] = {{p[0], p[1], p[2]}, {n[0], n[1], n[2]}, {c[0], c[1], c[2], c[3]}, {d[0], d[1], d[2]},
                                  static_cast<float>(thickness)};
         }
-        const std::vector<std::uint32_t> indices = triangleIndices(mesh);
+        std::vector<std::uint32_t> indices = triangleIndices(mesh);
+        const int caps = appendCaps(mesh, vertices, indices);
 
         GpuMesh gpu;
         gpu.source = tooth.enamelShared();
@@ -108,8 +133,7 @@ void GpuScene::update(QOpenGLFunctions_4_5_Core& gl, const Scene& scene) {
         gpu.thickness = tooth.enamelThickness();
         gpu.tooth_index = static_cast<int>(t);
         gpu.index_count = static_cast<int>(indices.size());
-        gpu.enamel_closed = closed(mesh);
-        gpu.dentine_closed = dentine && closed(*dentine);
+        gpu.cap_count = caps;
         gl.glCreateVertexArrays(1, &gpu.vertex_array);
         gl.glCreateBuffers(1, &gpu.vertex_buffer);
         gl.glCreateBuffers(1, &gpu.index_buffer);
@@ -132,7 +156,8 @@ void GpuScene::update(QOpenGLFunctions_4_5_Core& gl, const Scene& scene) {
                 const auto& n = dentine->normal(v);
                 surface[v.idx()] = {{p[0], p[1], p[2]}, {n[0], n[1], n[2]}};
             }
-            const std::vector<std::uint32_t> dentine_indices = triangleIndices(*dentine);
+            std::vector<std::uint32_t> dentine_indices = triangleIndices(*dentine);
+            appendCaps(*dentine, surface, dentine_indices);
             gpu.dentine_index_count = static_cast<int>(dentine_indices.size());
             gl.glCreateVertexArrays(1, &gpu.dentine_vertex_array);
             gl.glCreateBuffers(1, &gpu.dentine_vertex_buffer);

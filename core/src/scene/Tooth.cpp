@@ -1,6 +1,7 @@
 #include "opal/scene/Tooth.h"
 
 #include "opal/layers/EnamelThickness.h"
+#include "opal/mesh/BoundaryLoops.h"
 
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
@@ -36,36 +37,6 @@ void Tooth::resetHeightAxis() {
 }
 
 namespace {
-
-struct BoundaryLoop {
-    glm::dvec3 centroid{0.0};
-    glm::dvec3 newell_normal{0.0};  // length is twice the enclosed area
-    double length = 0.0;
-};
-
-std::vector<BoundaryLoop> boundaryLoops(const ToothMesh& mesh) {
-    std::vector<BoundaryLoop> loops;
-    std::vector<bool> visited(mesh.n_halfedges(), false);
-    for (const auto start : mesh.halfedges()) {
-        if (!mesh.is_boundary(start) || visited[start.idx()]) continue;
-        BoundaryLoop loop;
-        std::size_t count = 0;
-        auto h = start;
-        do {
-            visited[h.idx()] = true;
-            const glm::dvec3 a = toGlm(mesh.point(mesh.from_vertex_handle(h)));
-            const glm::dvec3 b = toGlm(mesh.point(mesh.to_vertex_handle(h)));
-            loop.centroid += a;
-            loop.newell_normal += glm::cross(a, b);
-            loop.length += glm::length(b - a);
-            ++count;
-            h = mesh.next_halfedge_handle(h);
-        } while (h != start && count <= mesh.n_halfedges());
-        loop.centroid /= static_cast<double>(count);
-        loops.push_back(loop);
-    }
-    return loops;
-}
 
 // Largest eigenvector of the covariance of the vertex positions, by power iteration.
 glm::dvec3 principalAxis(const ToothMesh& mesh, const glm::dvec3& mean) {

@@ -1,6 +1,6 @@
 #pragma once
 // Turns the raw triangles of a scan into clean tooth meshes: weld coincident vertices, drop
-// degenerate and non-manifold faces and tiny floating islands, orient closed parts outward,
+// degenerate and non-manifold faces and tiny floating islands, orient every part outward,
 // recompute normals, and split into connected components. The positions themselves are never
 // moved, so the meshes stay in the scanner's coordinates.
 
@@ -29,7 +29,7 @@ struct CleanupReport {
     std::size_t non_manifold_faces_removed = 0;
     std::size_t islands_removed = 0;
     std::size_t island_faces_removed = 0;
-    std::size_t components_reversed = 0;  // closed parts whose winding pointed inward
+    std::size_t components_reversed = 0;  // parts whose winding pointed inward
     std::size_t components = 0;
 
     // One line for logs and the status bar: "16000 triangles; welded 12 vertices; ...".

@@ -31,10 +31,10 @@ struct GpuMesh {
     unsigned dentine_index_buffer = 0;
     int dentine_index_count = 0;  // 0: no dentine
     int tooth_index = 0;
-    // Closed surfaces can be drawn one-sided: front faces for the nearest surface, back faces for
-    // the farthest. Open shells (crowns cut at the margin) show their inside and are two-sided.
-    bool enamel_closed = false;
-    bool dentine_closed = false;
+    // Every surface is uploaded closed, its holes capped with flat fans (a crown shell is cut
+    // at its margin), so the layer draws can be one-sided: front faces for the nearest surface,
+    // back faces for the farthest. index_count and dentine_index_count include the caps.
+    int cap_count = 0;
 };
 
 class GpuScene {
