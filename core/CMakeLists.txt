@@ -3,6 +3,7 @@ add_library(opal-core SHARED
   src/util/Paths.cpp
   src/io/FileChecks.cpp
   src/io/Image.cpp
+  src/io/MeshFile.cpp
   src/mesh/MeshGeometry.cpp
   src/mesh/MeshCleanup.cpp
   src/mesh/BoundaryLoops.cpp

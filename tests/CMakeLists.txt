@@ -2,7 +2,7 @@ include(GoogleTest)
 add_subdirectory(plugin_host/fixtures)
 
 set(test_definitions OPAL_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}" OPAL_TEST_BUILD_DIR="${CMAKE_BINARY_DIR}")
-set(opal_plugins opal-importer-openmesh opal-dentine-scaling opal-pass-layers opal-pass-tooth-shading opal-environment-openimageio opal-display-srgb opal-display-ocio)
+set(opal_plugins opal-importer-openmesh opal-dentine-scaling opal-dentine-robust opal-pass-layers opal-pass-tooth-shading opal-environment-openimageio opal-display-srgb opal-display-ocio)
 
 function(opal_add_test name)
   cmake_parse_arguments(ARG "GL" "" "SOURCES;LIBRARIES" ${ARGN})
@@ -81,3 +81,10 @@ set_tests_properties(install.opal-render-lists-plugins PROPERTIES FIXTURES_REQUI
 add_test(NAME install.opal-render-renders COMMAND ${test_prefix}/bin/opal-render -o ${CMAKE_BINARY_DIR}/tests/installed.png --size 64x48)
 set_tests_properties(install.opal-render-renders PROPERTIES FIXTURES_REQUIRED installed ENVIRONMENT "QT_QPA_PLATFORM=xcb" LABELS gl
   PASS_REGULAR_EXPRESSION "installed.png")
+
+# The robust dentine's guarantees, checked with CGAL (one slow translation unit).
+opal_add_test(opal-dentine-tests SOURCES dentine/DentineGuaranteesTest.cpp LIBRARIES GTest::gtest_main CGAL::CGAL)
+add_test(NAME opal-render.export-dentine COMMAND opal-render --dentine robust --export-dentine ${CMAKE_BINARY_DIR}/tests/dentine
+  -o ${CMAKE_BINARY_DIR}/tests/robust.png --size 64x48)
+set_tests_properties(opal-render.export-dentine PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb" LABELS gl
+  PASS_REGULAR_EXPRESSION "tests/dentine/molar_lower_with_roots_dentine.ply")

@@ -50,7 +50,8 @@ void addOptions(QCommandLineParser& parser) {
     parser.addOption({"stats", "Write timings as JSON: GL renderer, triangles, per-pass and per-frame min/median/max ms.", "FILE.json"});
     parser.addOption({"aov", "Write one term of the shading model alone (scene-linear): saliva_reflection, enamel_reflection, enamel_single, enamel_multiple, dentine_single, dentine_multiple, backlit.", "NAME"});
     parser.addOption({"terms", "The terms that make up the image, ','-separated (default: all of them, the names of --aov).", "LIST"});
-    parser.addOption({"dentine", "How the dentine is made: scaling (the paper's eqs. 6-8). Default: scaling.", "METHOD"});
+    parser.addOption({"dentine", "How the dentine is made: scaling (the paper's eqs. 6-8) or robust (the enamel offset inward on CGAL, repaired where it folds; see docs/dentine.md for what it guarantees so far). Default: scaling.", "METHOD"});
+    parser.addOption({"export-dentine", "Write each tooth's dentine as DIR/NAME_dentine.ply (the folder is created).", "DIR"});
     parser.addOption({"set", "Set a material parameter (repeatable), coefficients in mm^-1, colours as one value or R,G,B: "
                              "enamel.{eta,sigma_a,sigma_s,g,scattering,t_min,t_max}, dentine.{eta,sigma_a,sigma_s,g}, "
                              "saliva=on|off, saliva.eta, p_t, roughness_exponent. enamel.scattering is paper (single "
@@ -162,6 +163,7 @@ Result<ParseOutcome> parseRenderOptions(const QStringList& arguments) {
     if (parser.isSet("params")) o.params_file = parser.value("params").toStdString();
     for (const QString& assignment : parser.values("set")) o.assignments.push_back(assignment.toStdString());
     if (parser.isSet("dentine-mesh")) o.dentine_mesh = parser.value("dentine-mesh").toStdString();
+    if (parser.isSet("export-dentine")) o.export_dentine = parser.value("export-dentine").toStdString();
     if (parser.isSet("dentine")) o.dentine_method = parser.value("dentine").toStdString();
     o.list_plugins = parser.isSet("list-plugins");
     o.print_graph = parser.isSet("print-graph");

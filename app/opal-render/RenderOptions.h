@@ -34,6 +34,7 @@ struct RenderOptions {
     std::string aov;              // write this term alone: "dentine_multiple", ...
     unsigned shading_terms = 0x7f;  // AllShadingTerms
     std::string dentine_method = "scaling";
+    std::optional<std::filesystem::path> export_dentine;  // folder for each tooth's dentine
     std::optional<std::filesystem::path> dentine_mesh;
     std::string display = "sRGB", display_view = "Standard";
     std::optional<std::filesystem::path> params_file;

@@ -103,6 +103,11 @@ int main(int argc, char** argv) {
         return fail(dentine.error());
     }
     const double dentine_ms = msSince(dentine_start);
+    if (options.export_dentine) {
+        auto written = exportDentine(scene.teeth, *options.export_dentine);
+        if (!written) return fail(written.error());
+        for (const auto& file : *written) std::cout << file.string() << "\n";
+    }
     for (const ImportSummary& summary : *imported)
         std::cerr << summary.file.string() << ": " << summary.format << ", " << summary.cleanup.summary() << " ("
                   << summary.read_ms << " ms read, " << summary.cleanup_ms << " ms clean-up)\n";

@@ -3,12 +3,14 @@
 
 #include "TestPaths.h"
 
+#include "opal/plugin/DentineBuilder.h"
 #include "opal/plugin/PluginRegistry.h"
 #include "opal/plugin/ScanImporter.h"
 
 #include <gtest/gtest.h>
 
 #include <map>
+#include <set>
 
 using namespace opal;
 using namespace opal::test;
@@ -35,7 +37,10 @@ TEST_F(PluginHostTest, LoadsTheBundledPluginsOfEveryKind) {
     EXPECT_EQ(loaded[PluginKind::RenderPass], 2);
     EXPECT_EQ(loaded[PluginKind::Environment], 1);
     EXPECT_EQ(loaded[PluginKind::DisplayTransform], 2);
-    EXPECT_EQ(loaded[PluginKind::DentineBuilder], 1);
+    EXPECT_EQ(loaded[PluginKind::DentineBuilder], 2);
+    std::set<std::string> methods;
+    for (const DentineBuilder* builder : registry_.dentineBuilders()) methods.insert(builder->method());
+    EXPECT_EQ(methods, (std::set<std::string>{"robust", "scaling"}));
     const PluginRecord& importer = recordFor(registry_, "opal-importer-openmesh");
     EXPECT_EQ(importer.id, "org.opal.importer.openmesh");
     EXPECT_EQ(importer.api, "1.0");

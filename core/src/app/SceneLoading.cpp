@@ -1,8 +1,11 @@
 #include "opal/app/SceneLoading.h"
 
+#include "opal/io/MeshFile.h"
 #include "opal/plugin/DentineBuilder.h"
 #include "opal/plugin/EnvironmentLoader.h"
 #include "opal/util/Paths.h"
+
+#include <cctype>
 
 namespace opal {
 
@@ -33,6 +36,24 @@ Result<std::vector<ImportSummary>> importScans(const PluginRegistry& plugins,
     }
     for (auto& tooth : imported) teeth.push_back(std::move(tooth));
     return summaries;
+}
+
+Result<std::vector<std::filesystem::path>> exportDentine(const std::vector<Tooth>& teeth, const std::filesystem::path& folder) {
+    std::error_code error;
+    std::filesystem::create_directories(folder, error);
+    if (error) return makeError(folder.string() + ": cannot create the folder: " + error.message());
+    std::vector<std::filesystem::path> written;
+    for (const Tooth& tooth : teeth) {
+        if (!tooth.hasDentine()) continue;
+        // Tooth names come from file names and may carry characters a file name should not.
+        std::string name = tooth.name();
+        for (char& c : name)
+            if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '.') c = '_';
+        const std::filesystem::path file = folder / (name + "_dentine.ply");
+        if (const Status status = writeMesh(file, *tooth.dentineShared()); !status) return makeError(status.error());
+        written.push_back(file);
+    }
+    return written;
 }
 
 Status buildDentine(const PluginRegistry& plugins, std::vector<Tooth>& teeth, const std::string& method) {

@@ -28,9 +28,13 @@ Result<std::vector<ImportSummary>> importScans(const PluginRegistry& plugins,
                                                const std::vector<std::filesystem::path>& files,
                                                std::vector<Tooth>& teeth, const ImportOptions& options = {});
 
-// Builds every tooth's dentine with the dentine-builder plugin of the given method ("scaling").
-// On failure no tooth is changed.
+// Builds every tooth's dentine with the dentine-builder plugin of the given method (the paper's
+// "scaling", or "robust"). On failure no tooth is changed.
 Status buildDentine(const PluginRegistry& plugins, std::vector<Tooth>& teeth, const std::string& method = "scaling");
+
+// Writes each tooth's dentine as `folder`/NAME_dentine.ply, creating the folder; returns the
+// files written.
+Result<std::vector<std::filesystem::path>> exportDentine(const std::vector<Tooth>& teeth, const std::filesystem::path& folder);
 
 // Gives the tooth a dentine read from a file (for instance segmented from a CT scan, section
 // 1.1), in the same coordinates as the enamel. The file's largest connected part is used.

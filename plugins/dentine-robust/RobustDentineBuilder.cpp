@@ -1,0 +1,18 @@
+#include "RobustDentineBuilder.h"
+
+#include "RobustOffset.h"
+
+#include <QtGlobal>
+
+namespace opal::dentine {
+
+Result<ToothMesh> RobustDentineBuilder::doBuild(const Tooth& tooth, const EnamelThickness& thickness) const {
+    RobustOffsetReport report;
+    auto dentine = offsetDentine(tooth.enamel(), tooth.heightAxis(), thickness, {}, &report);
+    if (dentine && report.scan_crossings > 0)
+        qWarning("%s: the scan intersects itself in %zu places; its dentine keeps %zu crossings",
+                 tooth.name().c_str(), report.scan_crossings, report.inherited_crossings);
+    return dentine;
+}
+
+}  // namespace opal::dentine

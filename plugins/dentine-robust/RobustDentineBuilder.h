@@ -1,0 +1,20 @@
+#pragma once
+
+#include "opal/plugin/DentineBuilder.h"
+
+#include <QObject>
+
+namespace opal::dentine {
+
+// Opal's default dentine: the enamel offset inward on CGAL (RobustOffset.h does the work).
+class RobustDentineBuilder final : public QObject, public DentineBuilder {
+    Q_OBJECT
+    Q_PLUGIN_METADATA(IID OPAL_DENTINE_BUILDER_IID FILE "plugin.json")
+    Q_INTERFACES(opal::DentineBuilder)
+
+private:
+    std::string doMethod() const override { return "robust"; }
+    Result<ToothMesh> doBuild(const Tooth& tooth, const EnamelThickness& thickness) const override;
+};
+
+}  // namespace opal::dentine
