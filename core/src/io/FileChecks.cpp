@@ -31,4 +31,15 @@ std::string lowerExtension(const std::filesystem::path& file) {
     return extension;
 }
 
+Status replaceWithTemporary(const std::filesystem::path& temporary, const std::filesystem::path& file) {
+    std::error_code rename_error;
+    std::filesystem::rename(temporary, file, rename_error);
+    if (rename_error) {
+        std::error_code ignored;
+        std::filesystem::remove(temporary, ignored);
+        return makeError(displayName(file) + ": cannot replace the file: " + rename_error.message());
+    }
+    return Status::success();
+}
+
 }  // namespace opal

@@ -45,13 +45,7 @@ Status writeImage(const std::filesystem::path& file, const FloatImage& image) {
         std::filesystem::remove(temporary, ignored);
         return makeError(name + ": " + error);
     }
-    std::error_code rename_error;
-    std::filesystem::rename(temporary, file, rename_error);
-    if (rename_error) {
-        std::filesystem::remove(temporary, ignored);
-        return makeError(name + ": cannot replace the file: " + rename_error.message());
-    }
-    return Status::success();
+    return replaceWithTemporary(temporary, file);
 }
 
 Result<FloatImage> readImage(const std::filesystem::path& file) {

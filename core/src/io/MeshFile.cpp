@@ -22,13 +22,7 @@ Status writeMesh(const std::filesystem::path& file, const ToothMesh& mesh) {
         std::filesystem::remove(temporary, ignored);
         return makeError(name + ": cannot write the mesh (is the folder writable?)");
     }
-    std::error_code rename_error;
-    std::filesystem::rename(temporary, file, rename_error);
-    if (rename_error) {
-        std::filesystem::remove(temporary, ignored);
-        return makeError(name + ": cannot replace the file: " + rename_error.message());
-    }
-    return Status::success();
+    return replaceWithTemporary(temporary, file);
 }
 
 }  // namespace opal

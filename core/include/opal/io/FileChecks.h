@@ -17,4 +17,8 @@ Result<std::uintmax_t> checkReadableFile(const std::filesystem::path& file);
 
 std::string lowerExtension(const std::filesystem::path& file);  // "stl", no dot
 
+// The last step of an atomic save: renames the finished `temporary` over `file`, or removes it
+// and says why (naming `file`).
+Status replaceWithTemporary(const std::filesystem::path& temporary, const std::filesystem::path& file);
+
 }  // namespace opal
