@@ -1,4 +1,7 @@
-# CGAL stays in RobustOffset.cpp: one translation unit of about 20 s and 1 GB to compile.
+# CGAL stays in EnamelQueries.cpp and MeshIntersections.cpp: each a translation unit of about
+# 20 s and 1 GB to compile; the offset itself (RobustOffset.cpp) uses them through small headers.
 opal_add_plugin(opal-dentine-robust
   SOURCES RobustDentineBuilder.cpp RobustDentineBuilder.h RobustOffset.cpp RobustOffset.h
-  LIBRARIES CGAL::CGAL)
+          EnamelQueries.cpp EnamelQueries.h MeshIntersections.cpp MeshIntersections.h
+          SmoothedNormals.cpp SmoothedNormals.h
+  LIBRARIES CGAL::CGAL Threads::Threads)

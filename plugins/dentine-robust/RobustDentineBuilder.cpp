@@ -12,6 +12,9 @@ Result<ToothMesh> RobustDentineBuilder::doBuild(const Tooth& tooth, const Enamel
     if (dentine && report.scan_crossings > 0)
         qWarning("%s: the scan intersects itself in %zu places; its dentine keeps %zu crossings",
                  tooth.name().c_str(), report.scan_crossings, report.inherited_crossings);
+    if (dentine && report.enamel_crossings > 0)
+        qWarning("%s: %zu dentine faces cross the enamel, which has no inside there (an open sheet)", tooth.name().c_str(),
+                 report.enamel_crossings);
     return dentine;
 }
 

@@ -1,51 +1,70 @@
 #include "RobustOffset.h"
 
+#include "EnamelQueries.h"
+#include "MeshIntersections.h"
+#include "SmoothedNormals.h"
+
 #include "opal/layers/EnamelThickness.h"
 #include "opal/layers/ToothFrame.h"
 #include "opal/mesh/BoundaryLoops.h"
 #include "opal/mesh/MeshGeometry.h"
-
-#include <CGAL/AABB_face_graph_triangle_primitive.h>
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
-#include <CGAL/AABB_triangle_primitive.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Polygon_mesh_processing/self_intersections.h>
-#include <CGAL/boost/graph/graph_traits_TriMesh_ArrayKernelT.h>
+#include "opal/util/ParallelFor.h"
 
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
-#include <iterator>
 #include <limits>
-#include <optional>
+#include <string>
 #include <vector>
 
 namespace opal::dentine {
 
 namespace {
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Point = Kernel::Point_3;
-using Vector = Kernel::Vector_3;
-using Ray = Kernel::Ray_3;
-using Triangle = Kernel::Triangle_3;
+using VertexHandle = ToothMesh::VertexHandle;
+using FaceHandle = ToothMesh::FaceHandle;
 
-// The enamel itself, through CGAL's OpenMesh graph traits (no copy of the mesh).
-using SurfacePrimitive = CGAL::AABB_face_graph_triangle_primitive<ToothMesh>;
-using SurfaceTree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, SurfacePrimitive>>;
-// The caps over its holes, which the mesh does not hold.
-using CapPrimitive = CGAL::AABB_triangle_primitive<Kernel, std::vector<Triangle>::const_iterator>;
-using CapTree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, CapPrimitive>>;
+OpenMesh::Vec3f toVec3f(const glm::dvec3& p) { return {float(p.x), float(p.y), float(p.z)}; }
 
-Point toPoint(const glm::dvec3& p) { return {p.x, p.y, p.z}; }
+// The direction of `d` within the margin's plane (perpendicular to the height axis), where
+// there is one.
+glm::dvec3 inMarginPlane(const glm::dvec3& d, const glm::dvec3& axis) {
+    const glm::dvec3 flat = d - glm::dot(d, axis) * axis;
+    const double length = glm::length(flat);
+    return length > 1e-6 ? flat / length : d;
+}
 
-template <class Tree>
-std::optional<double> firstHit(const Tree& tree, const Ray& ray) {
-    const auto hit = tree.first_intersection(ray);
-    if (!hit) return std::nullopt;
-    if (const Point* p = boost::get<Point>(&hit->first)) return std::sqrt(CGAL::squared_distance(ray.source(), *p));
-    return std::nullopt;  // a segment: the ray runs inside a face; take it as no hit
+// Moves each vertex of `region` towards the centroid of its neighbours, `passes` times. A margin
+// vertex follows its margin neighbours only and keeps its height along the axis, so that the
+// margin stays in the cervical plane.
+void smoothRegion(const ToothMesh& mesh, const std::vector<VertexHandle>& region, const std::vector<char>& margin,
+                  const glm::dvec3& axis, int passes, std::vector<glm::dvec3>& position) {
+    std::vector<glm::dvec3> smoothed(region.size());
+    for (int pass = 0; pass < passes; ++pass) {
+        for (std::size_t k = 0; k < region.size(); ++k) {
+            const VertexHandle v = region[k];
+            glm::dvec3 sum(0.0);
+            int count = 0;
+            for (const auto w : mesh.vv_range(v)) {
+                if (margin[v.idx()] && !margin[w.idx()]) continue;
+                sum += position[w.idx()], ++count;
+            }
+            smoothed[k] = count ? sum / double(count) : position[v.idx()];
+            if (margin[v.idx()]) smoothed[k] -= glm::dot(smoothed[k] - position[v.idx()], axis) * axis;
+        }
+        for (std::size_t k = 0; k < region.size(); ++k) position[region[k].idx()] = smoothed[k];
+    }
+}
+
+// Adds the neighbours of `region` to it, `rings` times.
+void growRegion(const ToothMesh& mesh, int rings, std::vector<char>& in_region, std::vector<VertexHandle>& region) {
+    for (int ring = 0; ring < rings; ++ring) {
+        const std::size_t size = region.size();
+        for (std::size_t k = 0; k < size; ++k)
+            for (const auto w : mesh.vv_range(region[k]))
+                if (!in_region[w.idx()]) in_region[w.idx()] = 1, region.push_back(w);
+    }
 }
 }  // namespace
 
@@ -59,94 +78,152 @@ Result<ToothMesh> offsetDentine(const ToothMesh& enamel, const glm::dvec3& heigh
 
     const layers::ToothFrame frame = layers::toothFrame(enamel, height_axis);
     const std::vector<double> target = layers::enamelThickness(enamel, frame, thickness);
-    const double diagonal = boundingBox(enamel).diagonal();
     const glm::dvec3 axis = glm::normalize(height_axis);
+    std::vector<glm::dvec3> enamel_point(n);
+    std::vector<char> margin(n, 0);
+    for (const auto v : enamel.vertices()) {
+        enamel_point[v.idx()] = toGlm(enamel.point(v));
+        margin[v.idx()] = enamel.is_boundary(v);
+    }
 
-    // The inward direction of each vertex: the reversed area-weighted normal; on a margin, in
-    // the margin's plane.
+    // 1. The inward directions: the reversed normals at the scale of the enamel thickness
+    // (SmoothedNormals.h says why); on a margin, in the margin's plane.
+    double mean_target = 0.0;
+    for (double t : target) mean_target += t / double(n);
+    const std::vector<glm::dvec3> smooth = smoothedNormals(enamel, options.direction_scale * mean_target);
     std::vector<glm::dvec3> inward(n);
     for (const auto v : enamel.vertices()) {
-        glm::dvec3 d = -toGlm(enamel.normal(v));
-        if (enamel.is_boundary(v)) {
-            const glm::dvec3 flat = d - glm::dot(d, axis) * axis;
-            if (glm::length(flat) > 1e-6) d = flat;
-        }
+        const std::size_t i = v.idx();
+        const glm::dvec3 own = -glm::normalize(toGlm(enamel.normal(v)));
+        glm::dvec3 d = -smooth[i];
+        // Where the smoothed direction turned far from the vertex's own (a sharp edge, the two
+        // sides of a thin wall) it would leave the tooth sideways: the vertex keeps its own.
+        if (!(glm::dot(d, own) >= 0.5)) d = own;
+        if (margin[i]) d = inMarginPlane(d, axis);
         const double length = glm::length(d);
-        inward[v.idx()] = length > 0.0 ? d / length : glm::dvec3(0.0);
+        inward[i] = length > 0.0 ? d / length : glm::dvec3(0.0);
     }
 
-    // 1. The room along each inward direction, against the enamel closed by its caps.
-    SurfaceTree surface_tree(faces(enamel).first, faces(enamel).second, enamel);
-    std::vector<Triangle> caps;
-    for (const BoundaryLoop& loop : boundaryLoops(enamel))
+    // 2. The room along each direction, against the enamel closed by its caps (a crown shell is
+    // closed at its margin).
+    std::vector<std::array<glm::dvec3, 3>> caps;
+    const std::vector<BoundaryLoop> loops = boundaryLoops(enamel);
+    // The enamel has an inside when its caps close it: no margin vertex is on two loops or twice
+    // on one (an intraoral scan's ragged gum line is not closable, nor is a sheet's inside
+    // defined).
+    std::vector<int> on_loops(n, 0);
+    bool closable = true;
+    for (const BoundaryLoop& loop : loops)
+        for (const auto v : loop.vertices) closable = closable && ++on_loops[v.idx()] == 1;
+    for (const BoundaryLoop& loop : loops)
         for (const auto& t : capTriangles(enamel, loop))
-            caps.emplace_back(toPoint(toGlm(enamel.point(loop.vertices[t[0]]))),
-                              toPoint(toGlm(enamel.point(loop.vertices[t[1]]))),
-                              toPoint(toGlm(enamel.point(loop.vertices[t[2]]))));
-    CapTree cap_tree(caps.begin(), caps.end());
+            caps.push_back({enamel_point[loop.vertices[t[0]].idx()], enamel_point[loop.vertices[t[1]].idx()],
+                            enamel_point[loop.vertices[t[2]].idx()]});
+    const EnamelQueries queries(enamel, std::move(caps));
     // The ray starts a little inside, so that it does not hit the faces around its own vertex.
-    const double start = 1e-5 * diagonal;
+    const double start = 1e-5 * boundingBox(enamel).diagonal();
     std::vector<double> room(n, std::numeric_limits<double>::infinity());
-    for (const auto v : enamel.vertices()) {
-        const glm::dvec3 d = inward[v.idx()];
-        if (glm::length(d) == 0.0) continue;
-        const glm::dvec3 origin = toGlm(enamel.point(v)) + start * d;
-        const Ray ray(toPoint(origin), Vector(d.x, d.y, d.z));
-        std::optional<double> hit = firstHit(surface_tree, ray);
-        if (!caps.empty()) {
-            const std::optional<double> cap_hit = firstHit(cap_tree, ray);
-            if (cap_hit && (!hit || *cap_hit < *hit)) hit = cap_hit;
+    parallelFor(n, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i) {
+            if (glm::length(inward[i]) == 0.0) continue;
+            if (const auto hit = queries.room(enamel_point[i] + start * inward[i], inward[i])) room[i] = *hit + start;
         }
-        if (hit) room[v.idx()] = *hit + start;
-    }
+    });
 
-    // 2. and 3. The offsets, limited by the room and smoothed under that limit.
-    std::vector<double> limit(n), offset(n);
+    // 3. The offsets o = min(t, κ·room), the thinned ones smoothed under that limit.
+    std::vector<double> limit(n), offset(n), smoothed(n);
     for (std::size_t i = 0; i < n; ++i) {
         limit[i] = std::min(target[i], options.room_fraction * room[i]);
         offset[i] = limit[i];
         if (limit[i] < target[i]) ++out.thinned_vertices;
     }
-    std::vector<double> next(n);
     for (int round = 0; round < options.smoothing_rounds; ++round) {
         for (const auto v : enamel.vertices()) {
             // Where there is room for t the offset is t, already smooth (eq. 5 is linear); only
             // the thinned vertices, whose room follows the scan's noise, are smoothed.
-            next[v.idx()] = offset[v.idx()];
+            smoothed[v.idx()] = offset[v.idx()];
             if (limit[v.idx()] >= target[v.idx()]) continue;
             double sum = 0.0;
             int count = 0;
-            for (const auto w : enamel.vv_range(v)) {
-                sum += offset[w.idx()];
-                ++count;
-            }
+            for (const auto w : enamel.vv_range(v)) sum += offset[w.idx()], ++count;
             const double mean = count ? sum / count : offset[v.idx()];
-            next[v.idx()] = std::min(limit[v.idx()], 0.5 * (offset[v.idx()] + mean));
+            smoothed[v.idx()] = std::min(limit[v.idx()], 0.5 * (offset[v.idx()] + mean));
         }
-        offset.swap(next);
+        offset.swap(smoothed);
+    }
+
+    // 4. Onto the offset surface. A point moved by o along its direction is nearer than o to the
+    // enamel wherever the surface is concave (a fissure's walls, the furcation): it moves on
+    // along its own direction, so that neighbours keep their order, until it lies at o from the
+    // enamel (Newton steps on the distance to the closest enamel point), but no further than
+    // twice o and half the room.
+    // Moves point i on along its direction from `s` until it lies at o from the enamel.
+    auto alongToOffset = [&](std::size_t i, double s) {
+        const double s_max = std::min(2.0 * offset[i], 0.5 * room[i]);
+        for (int step = 0; step < options.distance_steps; ++step) {
+            const glm::dvec3 p = enamel_point[i] + s * inward[i];
+            const glm::dvec3 to_point = p - queries.closestPoint(p);
+            const double distance = glm::length(to_point);
+            if (distance >= 0.98 * offset[i] || distance <= 0.0) break;
+            const double rate = std::max(0.25, glm::dot(inward[i], to_point / distance));
+            s = std::min(s_max, s + (offset[i] - distance) / rate);
+        }
+        return s;
+    };
+    std::vector<glm::dvec3> position(n);
+    parallelFor(n, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i) {
+            const double s = !margin[i] && offset[i] > 0.0 ? alongToOffset(i, offset[i]) : offset[i];
+            position[i] = enamel_point[i] + s * inward[i];
+        }
+    });
+
+    // 5. Untangling. Where the directions still converge within the offset (a cusp or ridge
+    // sharper than t), neighbouring points pass one another and their triangles flip over. The
+    // points of each flipped triangle and a ring around it are smoothed towards their
+    // neighbours' centroid, which undoes a fold as it does a wrinkle; the offset surface of such
+    // a ridge is a crease, and the smoothed points spread along it. No CGAL here.
+    // A triangle is flipped when it faces against the smoothed directions of its corners (it
+    // may well turn away from its enamel triangle: under a fissure the steep walls' triangles
+    // lie flat).
+    auto flipped = [&](FaceHandle f) {
+        std::array<glm::dvec3, 3> p;
+        glm::dvec3 outward(0.0);
+        int k = 0;
+        for (const auto v : enamel.fv_range(f)) p[k++] = position[v.idx()], outward -= inward[v.idx()];
+        const glm::dvec3 cross = glm::cross(p[1] - p[0], p[2] - p[0]);
+        return !(glm::dot(cross, outward) > 0.0);
+    };
+    for (int round = 0; round < options.untangle_rounds; ++round) {
+        std::vector<char> in_region(n, 0);
+        std::vector<VertexHandle> region;
+        for (const auto f : enamel.faces())
+            if (flipped(f))
+                for (const auto v : enamel.fv_range(f))
+                    if (!in_region[v.idx()]) in_region[v.idx()] = 1, region.push_back(v);
+        if (region.empty()) break;
+        growRegion(enamel, 2, in_region, region);
+        smoothRegion(enamel, region, margin, axis, 2, position);
     }
 
     ToothMesh dentine = enamel;
-    auto place = [&](ToothMesh::VertexHandle v) {
-        const glm::dvec3 p = toGlm(enamel.point(v)) + offset[v.idx()] * inward[v.idx()];
-        dentine.set_point(v, OpenMesh::Vec3f(static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.z)));
-    };
-    for (const auto v : enamel.vertices()) place(v);
+    for (std::size_t i = 0; i < n; ++i) dentine.set_point(VertexHandle(int(i)), toVec3f(position[i]));
 
-    // 4. Repair. Where the offset surface crosses itself, shrink the offsets around the crossing
-    // (inward normals that converge over a sharp cusp); where a few rounds of that are not
-    // enough (the scan itself folds there, which offsetting copies), also smooth the dentine's
-    // positions over the region, which untangles a fold. After the first full check only the faces around the
-    // last repairs are checked again, and the whole surface once more at the end.
+    // 6. Repair. Where the offset surface still crosses itself (sheets that meet from two sides
+    // of a fissure, a scan that folds, which an offset copies), the region around the crossing
+    // is smoothed, and after a few rounds its displacements are also shrunk. After the first
+    // full check (CGAL, exact predicates) only the faces around the last repairs are checked
+    // again, and the whole surface once more at the end.
     std::vector<char> repaired(n, 0);
-    std::vector<ToothMesh::FaceHandle> all_faces(dentine.faces_begin(), dentine.faces_end());
-    std::vector<ToothMesh::FaceHandle> checked = all_faces;
+    std::vector<FaceHandle> all_faces(dentine.faces_begin(), dentine.faces_end());
+    std::vector<FaceHandle> checked = all_faces;
     bool checking_all = true;
     int round = 0;
     for (;;) {
-        std::vector<std::pair<ToothMesh::FaceHandle, ToothMesh::FaceHandle>> crossings;
-        CGAL::Polygon_mesh_processing::self_intersections(checked, dentine, std::back_inserter(crossings));
-        if (crossings.empty()) {
+        std::vector<FacePair> crossings = selfIntersections(dentine, checked);
+        const std::vector<FaceHandle> through_enamel =
+            closable ? facesCrossing(dentine, checked, enamel) : std::vector<FaceHandle>();
+        if (crossings.empty() && through_enamel.empty()) {
             if (checking_all) break;
             checked = all_faces;
             checking_all = true;
@@ -157,13 +234,10 @@ Result<ToothMesh> offsetDentine(const ToothMesh& enamel, const glm::dvec3& heigh
             // an offset that crosses itself around the same places, and the local repair cannot
             // always separate them. Such a dentine is kept, with its crossings reported; on a
             // scan that does not cross itself, a crossing left is a failure.
-            if (!checking_all) {
-                crossings.clear();
-                CGAL::Polygon_mesh_processing::self_intersections(all_faces, dentine, std::back_inserter(crossings));
-            }
-            std::vector<std::pair<ToothMesh::FaceHandle, ToothMesh::FaceHandle>> own;
-            CGAL::Polygon_mesh_processing::self_intersections(faces(enamel), enamel, std::back_inserter(own));
-            if (own.empty())
+            if (!checking_all) crossings = selfIntersections(dentine);
+            out.enamel_crossings = through_enamel.size();
+            const std::vector<FacePair> own = crossings.empty() ? std::vector<FacePair>() : selfIntersections(enamel);
+            if (!crossings.empty() && own.empty())
                 return makeError("the dentine offset still intersects itself in " + std::to_string(crossings.size()) +
                                  " places after " + std::to_string(round) + " rounds of repair");
             out.inherited_crossings = crossings.size();
@@ -174,43 +248,25 @@ Result<ToothMesh> offsetDentine(const ToothMesh& enamel, const glm::dvec3& heigh
         out.repair_rounds = round;
         // The region: the crossing faces' vertices and, growing with the rounds, their rings.
         std::vector<char> in_region(n, 0);
-        std::vector<ToothMesh::VertexHandle> region;
-        auto add = [&](ToothMesh::VertexHandle v) {
+        std::vector<VertexHandle> region;
+        auto add = [&](VertexHandle v) {
             if (!in_region[v.idx()]) in_region[v.idx()] = 1, region.push_back(v);
         };
         for (const auto& [f, g] : crossings)
             for (const auto face : {f, g})
                 for (const auto v : dentine.fv_range(face)) add(v);
-        const int rings = 1 + round / 4;
-        for (int ring = 0; ring < rings; ++ring) {
-            const std::size_t size = region.size();
-            for (std::size_t i = 0; i < size; ++i)
-                for (const auto w : dentine.vv_range(region[i])) add(w);
-        }
-        for (const auto v : region) {
-            offset[v.idx()] *= 0.7;
-            place(v);
-        }
-        if (round > 1) {
-            for (int pass = 0; pass < 3; ++pass) {
-                std::vector<OpenMesh::Vec3f> smoothed;
-                smoothed.reserve(region.size());
-                // A margin vertex is smoothed along the margin only, so that the margin keeps its
-                // place in the cervical plane.
-                for (const auto v : region) {
-                    const bool margin = dentine.is_boundary(v);
-                    OpenMesh::Vec3f sum(0.f);
-                    int count = 0;
-                    for (const auto w : dentine.vv_range(v)) {
-                        if (margin && !dentine.is_boundary(w)) continue;
-                        sum += dentine.point(w);
-                        ++count;
-                    }
-                    smoothed.push_back(count ? sum / static_cast<float>(count) : dentine.point(v));
-                }
-                for (std::size_t i = 0; i < region.size(); ++i) dentine.set_point(region[i], smoothed[i]);
+        // Through the enamel (a wall thinner than the room along the directions said): back
+        // towards the enamel's own side at once.
+        for (const auto face : through_enamel)
+            for (const auto v : dentine.fv_range(face)) {
+                add(v);
+                position[v.idx()] = enamel_point[v.idx()] + 0.7 * (position[v.idx()] - enamel_point[v.idx()]);
             }
-        }
+        growRegion(dentine, 1 + round / 4, in_region, region);
+        if (round > options.smoothing_only_repairs)
+            for (const auto v : region) position[v.idx()] = enamel_point[v.idx()] + 0.8 * (position[v.idx()] - enamel_point[v.idx()]);
+        smoothRegion(dentine, region, margin, axis, 3, position);
+        for (const auto v : region) dentine.set_point(v, toVec3f(position[v.idx()]));
         for (const auto v : region) repaired[v.idx()] = 1;
         // Check again the faces of the region and a ring around it.
         std::vector<char> face_seen(dentine.n_faces(), 0);
@@ -220,6 +276,9 @@ Result<ToothMesh> offsetDentine(const ToothMesh& enamel, const glm::dvec3& heigh
                 if (!face_seen[f.idx()]) face_seen[f.idx()] = 1, checked.push_back(f);
         checking_all = false;
     }
+    // An enamel without an inside (an open sheet: an intraoral scan's teeth and gums in one
+    // surface) is not repaired against: the dentine faces through it are counted only.
+    if (!closable) out.enamel_crossings = facesCrossing(dentine, all_faces, enamel).size();
     out.repaired_vertices = static_cast<std::size_t>(std::count(repaired.begin(), repaired.end(), 1));
     recomputeNormals(dentine);
     return dentine;

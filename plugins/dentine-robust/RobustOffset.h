@@ -4,18 +4,20 @@
 // offset folds. Unlike the paper's scaling towards the barycentre it follows the tooth's own
 // shape, so deep fissures, lingual hollows and merged arches keep their dentine inside.
 //
-// 1. Each vertex's room: a ray from the vertex along its inward normal, cast against the enamel
-//    closed by caps over its holes (a crown shell is closed at its margin), gives the distance h
-//    to the opposite wall.
-// 2. The offset o = min(t, κ·h) with κ = 0.4: where the tooth is thicker than 2.5 t the dentine
-//    lies at t; where it is thinner the dentine thins out with it (its own thickness is
-//    (1 - 2κ) h), which gives the paper's all-enamel edges (§2.4).
-// 3. The thinned offsets are smoothed over the surface (never above κ·h), so that the dentine
-//    does not copy the noise of the scan's thickness.
-// 4. Repair: where the offset surface intersects itself (inward normals converge over cusps
-//    sharper than t), the offsets of the faces involved and their neighbours are shrunk, and
-//    after a few rounds the region is also smoothed (scans that fold themselves, which an offset
-//    copies), until CGAL finds no self-intersection.
+// 1. Directions: the inward normals seen at the scale of t (SmoothedNormals.h), so that
+//    neighbours' offsets do not cross over one another where the scan is noisy.
+// 2. Room: a ray along each direction, cast against the enamel closed by caps over its holes
+//    (a crown shell is closed at its margin), finds the distance h to the opposite wall.
+// 3. Offsets o = min(t, κ·h), κ = 0.4: where the tooth is thicker than 2.5 t the dentine lies at
+//    t; where it is thinner it thins out with it (its own thickness is (1 - 2κ) h), which gives
+//    the paper's all-enamel edges (§2.4). The thinned offsets are smoothed under that limit.
+// 4. Onto the offset surface: each point moves on along its direction until it lies at o from
+//    the enamel (under a fissure or in a furcation, o along the direction is nearer than o).
+// 5. Untangling: triangles that flipped over a cusp or ridge sharper than t are smoothed with
+//    their surroundings.
+// 6. Repair (CGAL, exact predicates): where the offset still crosses itself or the enamel, the
+//    region is smoothed and, after a few rounds, its displacements shrunk, until no crossing is
+//    left.
 // Vertices of a margin (boundary) move in the margin's plane, perpendicular to the height axis,
 // so that the dentine's margin stays aligned with the enamel's.
 
@@ -33,11 +35,18 @@ struct RobustOffsetReport {
     // the repair could not separate them.
     std::size_t scan_crossings = 0;
     std::size_t inherited_crossings = 0;
+    // Dentine faces left crossing the enamel: where its holes do not cap into a closed surface
+    // (an open sheet), or where the repair ran out of rounds.
+    std::size_t enamel_crossings = 0;
 };
 
 struct RobustOffsetOptions {
-    double room_fraction = 0.4;  // κ
-    int smoothing_rounds = 4;
+    double room_fraction = 0.4;     // κ
+    double direction_scale = 1.0;   // of the directions' smoothing, in mean enamel thicknesses
+    int smoothing_rounds = 4;       // of the thinned offsets
+    int distance_steps = 3;         // Newton steps onto the offset surface
+    int untangle_rounds = 30;       // smoothing of flipped triangles (the most)
+    int smoothing_only_repairs = 4;  // repair rounds that smooth before any also shrinks
     int max_repair_rounds = 40;
 };
 

@@ -63,10 +63,20 @@ Guarantees check(const Tooth& tooth, const ToothMesh& dentine) {
     g.crosses_enamel = CGAL::Polygon_mesh_processing::do_intersect(dentine, enamel);
 
     const ToothMesh closed = capped(enamel);
-    // A sheet whose holes do not cap into a closed surface (an intraoral scan's ragged edges
-    // meet at single vertices) has no inside: count every vertex as outside.
+    // A sheet whose holes do not cap into a closed surface (an intraoral scan's ragged gum line
+    // meets itself at single vertices) has no inside; there a vertex is outside when it lies on
+    // the outer side of its closest enamel face.
     if (!CGAL::is_closed(closed)) {
-        g.outside = dentine.n_vertices();
+        Tree sheet(faces(enamel).first, faces(enamel).second, enamel);
+        sheet.accelerate_distance_queries();
+        for (const auto v : dentine.vertices()) {
+            if (dentine.is_boundary(v)) continue;
+            const auto& p = dentine.point(v);
+            const auto [closest, face] = sheet.closest_point_and_primitive(Kernel::Point_3(p[0], p[1], p[2]));
+            const auto& n = enamel.normal(face);
+            const double side = (p[0] - closest.x()) * n[0] + (p[1] - closest.y()) * n[1] + (p[2] - closest.z()) * n[2];
+            if (side >= 0.0) ++g.outside;
+        }
     } else {
         CGAL::Side_of_triangle_mesh<ToothMesh, Kernel> inside(closed);
         for (const auto v : dentine.vertices()) {
@@ -80,8 +90,11 @@ Guarantees check(const Tooth& tooth, const ToothMesh& dentine) {
     // the inward normal finds the tooth thicker than 2t.
     const layers::ToothFrame frame = layers::toothFrame(enamel, tooth.heightAxis());
     const std::vector<double> t = layers::enamelThickness(enamel, frame, tooth.enamelThickness());
+    // The room is found against the capped enamel; the distance is to the enamel itself (a cap
+    // over a crown's margin is no enamel).
     Tree surface(faces(closed).first, faces(closed).second, closed);
-    surface.accelerate_distance_queries();
+    Tree enamel_surface(faces(enamel).first, faces(enamel).second, enamel);
+    enamel_surface.accelerate_distance_queries();
     std::size_t within = 0;
     const double start = 1e-5 * boundingBox(enamel).diagonal();
     for (const auto v : enamel.vertices()) {
@@ -94,7 +107,7 @@ Guarantees check(const Tooth& tooth, const ToothMesh& dentine) {
         if (!p || std::sqrt(CGAL::squared_distance(*p, Kernel::Point_3(o.x, o.y, o.z))) <= 2.0 * t[v.idx()]) continue;
         ++g.checked_for_distance;
         const auto& d = dentine.point(v);
-        const double distance = std::sqrt(surface.squared_distance(Kernel::Point_3(d[0], d[1], d[2])));
+        const double distance = std::sqrt(enamel_surface.squared_distance(Kernel::Point_3(d[0], d[1], d[2])));
         if (std::abs(distance - t[v.idx()]) <= 0.25 * t[v.idx()]) ++within;
 
     }
@@ -165,17 +178,27 @@ protected:
     PluginRegistry plugins_;
 };
 
-// What is asserted: (a) and (d) everywhere, (b) where `inside` says so. (c) is measured and
-// recorded, not yet asserted: the offsets come out thinner than t over much of the surface
-// (docs/dentine.md gives the figures); asserting it waits on the fix.
-void expectGuarantees(const Tooth& tooth, bool inside) {
+// What is asserted: (a) and (d) everywhere; (b) where the enamel has an inside (`inside`), and on
+// an open sheet at most `sheet_outside` vertices outside; (c) at least `within` of the vertices
+// within ±25% of t (95% is the goal; docs/dentine.md says where it is not met yet).
+struct Expected {
+    bool inside = true;
+    double within = 0.95;
+    std::size_t sheet_outside = 0;
+};
+
+void expectGuarantees(const Tooth& tooth, const Expected& expected) {
     ASSERT_TRUE(tooth.hasDentine());
     const Guarantees g = check(tooth, *tooth.dentineShared());
     EXPECT_FALSE(g.self_intersects) << tooth.name() << " (a)";
-    if (inside) {
+    if (expected.inside) {
         EXPECT_FALSE(g.crosses_enamel) << tooth.name() << " (b)";
         EXPECT_EQ(g.outside, 0u) << tooth.name() << " (b)";
+    } else {
+        EXPECT_LE(g.outside, expected.sheet_outside) << tooth.name() << " (b)";
     }
+    EXPECT_GE(g.within_quarter_fraction, expected.within) << tooth.name() << " (c)";
+    EXPECT_GT(g.checked_for_distance, tooth.enamel().n_vertices() / 4) << tooth.name() << " (c) checks too few vertices";
     EXPECT_TRUE(g.same_connectivity) << tooth.name() << " (d)";
     EXPECT_TRUE(g.outward) << tooth.name() << " (d)";
     std::printf("%s: (b) %zu vertices outside%s; (c) %.1f%% of %zu within 25%% of t\n", tooth.name().c_str(), g.outside,
@@ -183,30 +206,32 @@ void expectGuarantees(const Tooth& tooth, bool inside) {
 }
 }  // namespace
 
-TEST_F(DentineGuarantees, RobustDentineOfTheBundledSamplesNeitherCrossesItselfNorLeavesTheMolar) {
-    // The low-poly incisor still has 2 dentine vertices outside, where its own surface folds.
-    for (const auto& [sample, inside] : {std::pair{"molar_lower_with_roots.ply", true},
-                                         std::pair{"incisor_upper_central_lowpoly.obj", false}}) {
+TEST_F(DentineGuarantees, RobustDentineOfTheBundledSamplesStaysInsideAtTheIntendedThickness) {
+    for (const char* sample : {"molar_lower_with_roots.ply", "incisor_upper_central_lowpoly.obj"}) {
         auto teeth = import(sourceDir() / "resources" / "samples" / sample);
         ASSERT_TRUE(buildDentine(plugins_, teeth, "robust"));
-        for (const Tooth& tooth : teeth) expectGuarantees(tooth, inside);
+        for (const Tooth& tooth : teeth) expectGuarantees(tooth, {});
     }
 }
 
-TEST_F(DentineGuarantees, RobustDentineOfTheSharedScansNeitherCrossesItselfNorLeavesTheCrowns) {
+TEST_F(DentineGuarantees, RobustDentineOfTheSharedScansStaysInsideAtTheIntendedThickness) {
     if (!std::filesystem::exists(sharedScans())) GTEST_SKIP() << "no shared scans at " << sharedScans();
     // The stone-model arch is left out: the scan intersects itself in 125 places (its cast base),
-    // which its dentine inherits; docs/dentine.md gives its figures.
-    // (b) does not hold yet on the intraoral arch (an open sheet: its cap is a poor "inside")
-    // and the low-poly incisor.
-    for (const auto& [scan, inside] : {std::pair{"molar_upper_first_crown_U3_bluesky.stl", true},
-                                       std::pair{"incisor_upper_central_crown_U8_bluesky.stl", true},
-                                       std::pair{"molar_mandibular_with_roots_sgldbench.ply", true},
-                                       std::pair{"arch_lower_intraoral_iosseg_027_L_16k.ply", false},
-                                       std::pair{"incisor_upper_central_crown_lowpoly_molars_t8.obj", false}}) {
+    // which its dentine inherits; docs/dentine.md gives its figures. Below the goal of 95% in (c):
+    // the U3 crown (the dentine under its deep fissures is drawn nearer than 0.75 t where the
+    // repair smooths it) and the intraoral arch, an open sheet whose dentine crosses it in a few
+    // places between the teeth.
+    const std::pair<const char*, Expected> scans[] = {
+        {"molar_upper_first_crown_U3_bluesky.stl", {true, 0.88}},
+        {"incisor_upper_central_crown_U8_bluesky.stl", {}},
+        {"molar_mandibular_with_roots_sgldbench.ply", {}},
+        {"arch_lower_intraoral_iosseg_027_L_16k.ply", {false, 0.89, 40}},
+        {"incisor_upper_central_crown_lowpoly_molars_t8.obj", {}},
+    };
+    for (const auto& [scan, expected] : scans) {
         auto teeth = import(sharedScans() / scan);
         ASSERT_TRUE(buildDentine(plugins_, teeth, "robust")) << scan;
-        for (const Tooth& tooth : teeth) expectGuarantees(tooth, inside);
+        for (const Tooth& tooth : teeth) expectGuarantees(tooth, expected);
     }
 }
 
@@ -225,5 +250,5 @@ TEST_F(DentineGuarantees, HoldOnAConcaveShapeWhereTheScalingLeavesTheTooth) {
     EXPECT_GT(paper.outside, 0u) << "the scaling should leave the C's inner wall";
 
     ASSERT_TRUE(buildDentine(plugins_, teeth, "robust"));
-    expectGuarantees(teeth.front(), true);
+    expectGuarantees(teeth.front(), {});
 }

@@ -1,0 +1,37 @@
+#pragma once
+// The geometric questions the dentine offset asks of the enamel, answered by CGAL AABB trees
+// over the OpenMesh mesh itself (through CGAL's graph traits, no copy) and over the caps that
+// close its holes. Built once per enamel; the queries are const and safe from several threads.
+
+#include "opal/mesh/ToothMesh.h"
+
+#include <glm/vec3.hpp>
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace opal::dentine {
+
+class EnamelQueries {
+public:
+    // `caps`: triangles over the enamel's holes (positions), counted as walls by `room` only.
+    EnamelQueries(const ToothMesh& enamel, std::vector<std::array<glm::dvec3, 3>> caps);
+    ~EnamelQueries();
+    EnamelQueries(const EnamelQueries&) = delete;
+    EnamelQueries& operator=(const EnamelQueries&) = delete;
+
+    // The distance along the unit direction from `origin` to the first wall (enamel or cap);
+    // nullopt when the ray leaves without hitting one.
+    std::optional<double> room(const glm::dvec3& origin, const glm::dvec3& direction) const;
+
+    // The closest point of the enamel surface (caps excluded) to `p`.
+    glm::dvec3 closestPoint(const glm::dvec3& p) const;
+
+private:
+    struct Trees;
+    std::unique_ptr<Trees> trees_;
+};
+
+}  // namespace opal::dentine

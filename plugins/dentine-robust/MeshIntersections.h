@@ -1,0 +1,23 @@
+#pragma once
+// Which faces of a mesh intersect one another, or another mesh (other than along the edges and
+// corners they share), by CGAL with exact predicates.
+
+#include "opal/mesh/ToothMesh.h"
+
+#include <utility>
+#include <vector>
+
+namespace opal::dentine {
+
+using FacePair = std::pair<ToothMesh::FaceHandle, ToothMesh::FaceHandle>;
+
+// Among `faces` only (a pair is reported when both faces are in the set).
+std::vector<FacePair> selfIntersections(const ToothMesh& mesh, const std::vector<ToothMesh::FaceHandle>& faces);
+
+std::vector<FacePair> selfIntersections(const ToothMesh& mesh);
+
+// The faces among `faces` of `inner` that intersect or touch a face of `outer`.
+std::vector<ToothMesh::FaceHandle> facesCrossing(const ToothMesh& inner, const std::vector<ToothMesh::FaceHandle>& faces,
+                                                 const ToothMesh& outer);
+
+}  // namespace opal::dentine

@@ -1,0 +1,117 @@
+#include "SmoothedNormals.h"
+
+#include "opal/mesh/MeshGeometry.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace opal::dentine {
+
+namespace {
+// A regular grid of vectors with trilinear splatting and reading.
+class VectorGrid {
+public:
+    VectorGrid(const Aabb& box, double spacing) : spacing_(spacing) {
+        // Two cells of margin on each side, for the blur.
+        origin_ = box.min - 2.0 * spacing;
+        const glm::dvec3 extent = box.extent() + 4.0 * spacing;
+        for (int a = 0; a < 3; ++a) size_[a] = std::max(2, int(std::ceil(extent[a] / spacing)) + 1);
+        cells_.assign(std::size_t(size_[0]) * size_[1] * size_[2], glm::dvec3(0.0));
+    }
+
+    void splat(const glm::dvec3& p, const glm::dvec3& value) {
+        visit(p, [&](std::size_t index, double weight) { cells_[index] += weight * value; });
+    }
+
+    glm::dvec3 read(const glm::dvec3& p) const {
+        glm::dvec3 sum(0.0);
+        visit(p, [&](std::size_t index, double weight) { sum += weight * cells_[index]; });
+        return sum;
+    }
+
+    // One pass of the binomial kernel [1 2 1]/4 along each axis.
+    void blur() {
+        std::vector<glm::dvec3> line;
+        for (int a = 0; a < 3; ++a) {
+            const int b = (a + 1) % 3, c = (a + 2) % 3;
+            line.resize(size_[a]);
+            for (int j = 0; j < size_[b]; ++j)
+                for (int k = 0; k < size_[c]; ++k) {
+                    std::array<int, 3> at{};
+                    at[b] = j, at[c] = k;
+                    for (int i = 0; i < size_[a]; ++i) at[a] = i, line[i] = cells_[index(at)];
+                    for (int i = 0; i < size_[a]; ++i) {
+                        const glm::dvec3 before = i > 0 ? line[i - 1] : glm::dvec3(0.0);
+                        const glm::dvec3 after = i + 1 < size_[a] ? line[i + 1] : glm::dvec3(0.0);
+                        at[a] = i;
+                        cells_[index(at)] = 0.25 * before + 0.5 * line[i] + 0.25 * after;
+                    }
+                }
+        }
+    }
+
+private:
+    std::size_t index(const std::array<int, 3>& at) const {
+        return (std::size_t(at[2]) * size_[1] + at[1]) * size_[0] + at[0];
+    }
+
+    template <class Visit>
+    void visit(const glm::dvec3& p, Visit&& visit_cell) const {
+        const glm::dvec3 u = (p - origin_) / spacing_;
+        std::array<int, 3> base{};
+        glm::dvec3 fraction(0.0);
+        for (int a = 0; a < 3; ++a) {
+            base[a] = std::clamp(int(std::floor(u[a])), 0, size_[a] - 2);
+            fraction[a] = std::clamp(u[a] - base[a], 0.0, 1.0);
+        }
+        for (int corner = 0; corner < 8; ++corner) {
+            std::array<int, 3> at{};
+            double weight = 1.0;
+            for (int a = 0; a < 3; ++a) {
+                const int bit = (corner >> a) & 1;
+                at[a] = base[a] + bit;
+                weight *= bit ? fraction[a] : 1.0 - fraction[a];
+            }
+            visit_cell(index(at), weight);
+        }
+    }
+
+    double spacing_;
+    glm::dvec3 origin_{0.0};
+    std::array<int, 3> size_{};
+    std::vector<glm::dvec3> cells_;
+};
+}  // namespace
+
+std::vector<glm::dvec3> smoothedNormals(const ToothMesh& mesh, double scale) {
+    const Aabb box = boundingBox(mesh);
+    // Four blur passes of the binomial kernel and the trilinear splat and read give a standard
+    // deviation of about 1.5 cells; the grid is kept under about 8 million cells.
+    constexpr double kCellsPerScale = 1.0 / 1.5;
+    double spacing = std::max(scale * kCellsPerScale, 1e-9);
+    const glm::dvec3 extent = box.extent();
+    const double cells = (extent.x / spacing + 5) * (extent.y / spacing + 5) * (extent.z / spacing + 5);
+    if (cells > 8e6) spacing *= std::cbrt(cells / 8e6);
+    VectorGrid grid(box, spacing);
+    for (const auto f : mesh.faces()) {
+        std::array<glm::dvec3, 3> p;
+        int k = 0;
+        for (const auto v : mesh.fv_range(f)) p[k++] = toGlm(mesh.point(v));
+        // Half the cross product: the face's area times its unit normal.
+        grid.splat((p[0] + p[1] + p[2]) / 3.0, 0.5 * glm::cross(p[1] - p[0], p[2] - p[0]));
+    }
+    for (int pass = 0; pass < 4; ++pass) grid.blur();
+    std::vector<glm::dvec3> normals(mesh.n_vertices());
+    for (const auto v : mesh.vertices()) {
+        const glm::dvec3 own = glm::normalize(toGlm(mesh.normal(v)));
+        const glm::dvec3 sum = grid.read(toGlm(mesh.point(v)));
+        const double length = glm::length(sum);
+        normals[v.idx()] = length > 0.0 ? sum / length : own;
+    }
+    return normals;
+}
+
+}  // namespace opal::dentine

@@ -1,0 +1,21 @@
+#pragma once
+// The surface normal seen at a scale: the area-weighted face normals of the mesh, splatted
+// onto a grid, blurred, and read back at each vertex. The enamel is offset along these
+// directions rather than its vertex normals: a scan's normals change at the scale of its
+// triangles, while an offset by t only stays free of folds where its directions turn by less
+// than about one radian over a distance t. Spatial rather than along the surface, so it costs
+// the same for any scale; where the two sides of a thin wall cancel, the vertex keeps its own.
+
+#include "opal/mesh/ToothMesh.h"
+
+#include <glm/vec3.hpp>
+
+#include <vector>
+
+namespace opal::dentine {
+
+// Unit outward normals, one per vertex in vertex order, averaged with a Gaussian-like weight of
+// standard deviation about `scale` (mm).
+std::vector<glm::dvec3> smoothedNormals(const ToothMesh& mesh, double scale);
+
+}  // namespace opal::dentine
