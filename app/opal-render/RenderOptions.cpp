@@ -50,7 +50,7 @@ void addOptions(QCommandLineParser& parser) {
     parser.addOption({"stats", "Write timings as JSON: GL renderer, triangles, per-pass and per-frame min/median/max ms.", "FILE.json"});
     parser.addOption({"aov", "Write one term of the shading model alone (scene-linear): saliva_reflection, enamel_reflection, enamel_single, enamel_multiple, dentine_single, dentine_multiple, backlit.", "NAME"});
     parser.addOption({"terms", "The terms that make up the image, ','-separated (default: all of them, the names of --aov).", "LIST"});
-    parser.addOption({"dentine", "How the dentine is made: scaling (the paper's eqs. 6-8) or robust (the enamel offset inward on CGAL, repaired where it folds; see docs/dentine.md for what it guarantees so far). Default: scaling.", "METHOD"});
+    parser.addOption({"dentine", "How the dentine is made: robust (the enamel offset inward by the enamel thickness, kept inside it and free of folds; docs/dentine.md) or scaling (the paper's eqs. 6-8, a scaled copy that leaves concave teeth). Default: robust.", "METHOD"});
     parser.addOption({"export-dentine", "Write each tooth's dentine as DIR/NAME_dentine.ply (the folder is created).", "DIR"});
     parser.addOption({"set", "Set a material parameter (repeatable), coefficients in mm^-1, colours as one value or R,G,B: "
                              "enamel.{eta,sigma_a,sigma_s,g,scattering,t_min,t_max}, dentine.{eta,sigma_a,sigma_s,g}, "

@@ -33,7 +33,7 @@ struct RenderOptions {
     std::optional<std::filesystem::path> stats;
     std::string aov;              // write this term alone: "dentine_multiple", ...
     unsigned shading_terms = 0x7f;  // AllShadingTerms
-    std::string dentine_method = "scaling";
+    std::string dentine_method = "robust";
     std::optional<std::filesystem::path> export_dentine;  // folder for each tooth's dentine
     std::optional<std::filesystem::path> dentine_mesh;
     std::string display = "sRGB", display_view = "Standard";

@@ -29,8 +29,8 @@ Result<std::vector<ImportSummary>> importScans(const PluginRegistry& plugins,
                                                std::vector<Tooth>& teeth, const ImportOptions& options = {});
 
 // Builds every tooth's dentine with the dentine-builder plugin of the given method (the paper's
-// "scaling", or "robust"). On failure no tooth is changed.
-Status buildDentine(const PluginRegistry& plugins, std::vector<Tooth>& teeth, const std::string& method = "scaling");
+// "scaling", or the default "robust"). On failure no tooth is changed.
+Status buildDentine(const PluginRegistry& plugins, std::vector<Tooth>& teeth, const std::string& method = "robust");
 
 // Writes each tooth's dentine as `folder`/NAME_dentine.ply, creating the folder; returns the
 // files written.
