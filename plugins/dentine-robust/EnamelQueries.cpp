@@ -1,28 +1,26 @@
 #include "EnamelQueries.h"
 
-#include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/boost/graph/graph_traits_TriMesh_ArrayKernelT.h>
+#include <CGAL/Simple_cartesian.h>
 
 #include <cmath>
 
 namespace opal::dentine {
 
 namespace {
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+// The room and the distances are measurements, not decisions that must be consistent: plain
+// doubles serve, and are several times faster per query than filtered exact predicates. (The
+// crossings, which are decisions, are found with exact predicates: MeshIntersections.cpp.)
+using Kernel = CGAL::Simple_cartesian<double>;
 using Point = Kernel::Point_3;
 using Triangle = Kernel::Triangle_3;
-using SurfacePrimitive = CGAL::AABB_face_graph_triangle_primitive<ToothMesh>;
-using SurfaceTree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, SurfacePrimitive>>;
-using CapPrimitive = CGAL::AABB_triangle_primitive<Kernel, std::vector<Triangle>::const_iterator>;
-using CapTree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, CapPrimitive>>;
+using Primitive = CGAL::AABB_triangle_primitive<Kernel, std::vector<Triangle>::const_iterator>;
+using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
 
 Point toPoint(const glm::dvec3& p) { return {p.x, p.y, p.z}; }
 
-template <class Tree>
 std::optional<double> firstHit(const Tree& tree, const Kernel::Ray_3& ray) {
     const auto hit = tree.first_intersection(ray);
     if (!hit) return std::nullopt;
@@ -32,15 +30,24 @@ std::optional<double> firstHit(const Tree& tree, const Kernel::Ray_3& ray) {
 }  // namespace
 
 struct EnamelQueries::Trees {
-    SurfaceTree surface;
-    std::vector<Triangle> caps;
-    CapTree cap_tree;
+    std::vector<Triangle> surface, caps;
+    Tree surface_tree, cap_tree;
 };
 
 EnamelQueries::EnamelQueries(const ToothMesh& enamel, std::vector<std::array<glm::dvec3, 3>> caps) : trees_(new Trees) {
-    trees_->surface.insert(faces(enamel).first, faces(enamel).second, enamel);
-    trees_->surface.build();
-    trees_->surface.accelerate_distance_queries();
+    trees_->surface.reserve(enamel.n_faces());
+    for (const auto f : enamel.faces()) {
+        std::array<Point, 3> p;
+        int k = 0;
+        for (const auto v : enamel.fv_range(f)) {
+            const auto& q = enamel.point(v);
+            p[k++] = Point(q[0], q[1], q[2]);
+        }
+        trees_->surface.emplace_back(p[0], p[1], p[2]);
+    }
+    trees_->surface_tree.insert(trees_->surface.begin(), trees_->surface.end());
+    trees_->surface_tree.build();
+    trees_->surface_tree.accelerate_distance_queries();
     for (const auto& c : caps) trees_->caps.emplace_back(toPoint(c[0]), toPoint(c[1]), toPoint(c[2]));
     trees_->cap_tree.insert(trees_->caps.begin(), trees_->caps.end());
     trees_->cap_tree.build();
@@ -50,7 +57,7 @@ EnamelQueries::~EnamelQueries() = default;
 
 std::optional<double> EnamelQueries::room(const glm::dvec3& origin, const glm::dvec3& direction) const {
     const Kernel::Ray_3 ray(toPoint(origin), Kernel::Vector_3(direction.x, direction.y, direction.z));
-    std::optional<double> hit = firstHit(trees_->surface, ray);
+    std::optional<double> hit = firstHit(trees_->surface_tree, ray);
     if (!trees_->caps.empty()) {
         const std::optional<double> cap_hit = firstHit(trees_->cap_tree, ray);
         if (cap_hit && (!hit || *cap_hit < *hit)) hit = cap_hit;
@@ -59,7 +66,7 @@ std::optional<double> EnamelQueries::room(const glm::dvec3& origin, const glm::d
 }
 
 glm::dvec3 EnamelQueries::closestPoint(const glm::dvec3& p) const {
-    const Point q = trees_->surface.closest_point(toPoint(p));
+    const Point q = trees_->surface_tree.closest_point(toPoint(p));
     return {q.x(), q.y(), q.z()};
 }
 

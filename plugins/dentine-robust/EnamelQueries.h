@@ -1,7 +1,7 @@
 #pragma once
 // The geometric questions the dentine offset asks of the enamel, answered by CGAL AABB trees
-// over the OpenMesh mesh itself (through CGAL's graph traits, no copy) and over the caps that
-// close its holes. Built once per enamel; the queries are const and safe from several threads.
+// over its triangles and over the caps that close its holes. Built once per enamel; the queries
+// are const and safe from several threads.
 
 #include "opal/mesh/ToothMesh.h"
 

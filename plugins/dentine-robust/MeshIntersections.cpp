@@ -46,7 +46,16 @@ std::vector<FacePair> selfIntersections(const ToothMesh& mesh) {
 
 std::vector<ToothMesh::FaceHandle> facesCrossing(const ToothMesh& inner, const std::vector<ToothMesh::FaceHandle>& faces,
                                                  const ToothMesh& outer) {
-    std::vector<Box> inner_boxes = faceBoxes(inner, faces), outer_boxes = faceBoxes(outer, outer.faces());
+    std::vector<Box> inner_boxes = faceBoxes(inner, faces);
+    if (inner_boxes.empty()) return {};
+    // Only the outer faces near the inner ones take part: after a local repair those are few.
+    CGAL::Bbox_3 near = inner_boxes.front().bbox();
+    for (const Box& box : inner_boxes) near += box.bbox();
+    std::vector<Box> outer_boxes;
+    for (const auto f : outer.faces()) {
+        const CGAL::Bbox_3 box = triangle(outer, f).bbox();
+        if (CGAL::do_overlap(box, near)) outer_boxes.emplace_back(box, f.idx());
+    }
     std::vector<char> crossing(inner.n_faces(), 0);
     CGAL::box_intersection_d(inner_boxes.begin(), inner_boxes.end(), outer_boxes.begin(), outer_boxes.end(),
                              [&](const Box& a, const Box& b) {

@@ -13,8 +13,9 @@ Result<ToothMesh> RobustDentineBuilder::doBuild(const Tooth& tooth, const Enamel
         qWarning("%s: the scan intersects itself in %zu places; its dentine keeps %zu crossings",
                  tooth.name().c_str(), report.scan_crossings, report.inherited_crossings);
     if (dentine && report.enamel_crossings > 0)
-        qWarning("%s: %zu dentine faces cross the enamel, which has no inside there (an open sheet)", tooth.name().c_str(),
-                 report.enamel_crossings);
+        qWarning("%s: %zu dentine faces cross the enamel (%s)", tooth.name().c_str(), report.enamel_crossings,
+                 report.enamel_closable ? "where the scan crosses itself, the repair could not separate them"
+                                        : "an open sheet, whose holes do not close: it has no inside");
     return dentine;
 }
 

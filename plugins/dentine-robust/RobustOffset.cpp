@@ -88,9 +88,19 @@ Result<ToothMesh> offsetDentine(const ToothMesh& enamel, const glm::dvec3& heigh
 
     // 1. The inward directions: the reversed normals at the scale of the enamel thickness
     // (SmoothedNormals.h says why); on a margin, in the margin's plane.
-    double mean_target = 0.0;
-    for (double t : target) mean_target += t / double(n);
-    const std::vector<glm::dvec3> smooth = smoothedNormals(enamel, options.direction_scale * mean_target);
+    // The scale follows t along the height axis: the normals are smoothed at the thinnest and at
+    // the thickest enamel and blended between by each vertex's own t.
+    const double t_low = *std::min_element(target.begin(), target.end());
+    const double t_high = *std::max_element(target.begin(), target.end());
+    const std::vector<glm::dvec3> smooth_low = smoothedNormals(enamel, options.direction_scale * t_low);
+    const std::vector<glm::dvec3> smooth_high =
+        t_high > 1.05 * t_low ? smoothedNormals(enamel, options.direction_scale * t_high) : smooth_low;
+    std::vector<glm::dvec3> smooth(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const double w = t_high > t_low ? (target[i] - t_low) / (t_high - t_low) : 0.0;
+        const glm::dvec3 blend = (1.0 - w) * smooth_low[i] + w * smooth_high[i];
+        smooth[i] = glm::length(blend) > 0.0 ? glm::normalize(blend) : smooth_low[i];
+    }
     std::vector<glm::dvec3> inward(n);
     for (const auto v : enamel.vertices()) {
         const std::size_t i = v.idx();
@@ -115,6 +125,7 @@ Result<ToothMesh> offsetDentine(const ToothMesh& enamel, const glm::dvec3& heigh
     bool closable = true;
     for (const BoundaryLoop& loop : loops)
         for (const auto v : loop.vertices) closable = closable && ++on_loops[v.idx()] == 1;
+    out.enamel_closable = closable;
     for (const BoundaryLoop& loop : loops)
         for (const auto& t : capTriangles(enamel, loop))
             caps.push_back({enamel_point[loop.vertices[t[0]].idx()], enamel_point[loop.vertices[t[1]].idx()],
@@ -153,57 +164,95 @@ Result<ToothMesh> offsetDentine(const ToothMesh& enamel, const glm::dvec3& heigh
     }
 
     // 4. Onto the offset surface. A point moved by o along its direction is nearer than o to the
-    // enamel wherever the surface is concave (a fissure's walls, the furcation): it moves on
-    // along its own direction, so that neighbours keep their order, until it lies at o from the
-    // enamel (Newton steps on the distance to the closest enamel point), but no further than
-    // twice o and half the room.
-    // Moves point i on along its direction from `s` until it lies at o from the enamel.
-    auto alongToOffset = [&](std::size_t i, double s) {
+    // enamel wherever the surface is concave (a fissure's walls, the furcation) or across a
+    // convex edge: it moves on (Newton steps on the distance to its closest enamel point) until
+    // it lies at o, but no further than twice o and half the room from its vertex.
+    auto toOffset = [&](std::size_t i, glm::dvec3 p) {
         const double s_max = std::min(2.0 * offset[i], 0.5 * room[i]);
         for (int step = 0; step < options.distance_steps; ++step) {
-            const glm::dvec3 p = enamel_point[i] + s * inward[i];
             const glm::dvec3 to_point = p - queries.closestPoint(p);
             const double distance = glm::length(to_point);
             if (distance >= 0.98 * offset[i] || distance <= 0.0) break;
-            const double rate = std::max(0.25, glm::dot(inward[i], to_point / distance));
-            s = std::min(s_max, s + (offset[i] - distance) / rate);
+            const glm::dvec3 away = to_point / distance;
+            const double rate = glm::dot(inward[i], away);
+            const double depth = glm::dot(p - enamel_point[i], inward[i]);
+            if (rate >= 0.5) {
+                // Newton along the direction: it leads away from the enamel.
+                p += (std::min(s_max, depth + (offset[i] - distance) / rate) - depth) * inward[i];
+                continue;
+            }
+            // Else the closest point is off to the side (a side wall's point beside a convex
+            // edge, which moving on would run along): straight away from it.
+            p += (offset[i] - distance) * away;
+            if (glm::length(p - enamel_point[i]) > s_max) p = enamel_point[i] + s_max * glm::normalize(p - enamel_point[i]);
         }
-        return s;
+        return p;
     };
     std::vector<glm::dvec3> position(n);
+    auto keepInReach = [&](std::size_t i) {
+        const double reach = std::min(2.0 * offset[i], 0.5 * room[i]);
+        const glm::dvec3 moved = position[i] - enamel_point[i];
+        const double length = glm::length(moved);
+        if (length > reach) position[i] = enamel_point[i] + (reach / length) * moved;
+    };
     parallelFor(n, [&](std::size_t begin, std::size_t end) {
         for (std::size_t i = begin; i < end; ++i) {
-            const double s = !margin[i] && offset[i] > 0.0 ? alongToOffset(i, offset[i]) : offset[i];
-            position[i] = enamel_point[i] + s * inward[i];
+            position[i] = enamel_point[i] + offset[i] * inward[i];
+            if (!margin[i] && offset[i] > 0.0) position[i] = toOffset(i, position[i]);
         }
     });
 
     // 5. Untangling. Where the directions still converge within the offset (a cusp or ridge
-    // sharper than t), neighbouring points pass one another and their triangles flip over. The
-    // points of each flipped triangle and a ring around it are smoothed towards their
+    // sharper than t), neighbouring points pass one another and their triangles fold over. The
+    // points of each folded triangle and two rings around it are smoothed towards their
     // neighbours' centroid, which undoes a fold as it does a wrinkle; the offset surface of such
-    // a ridge is a crease, and the smoothed points spread along it. No CGAL here.
-    // A triangle is flipped when it faces against the smoothed directions of its corners (it
-    // may well turn away from its enamel triangle: under a fissure the steep walls' triangles
-    // lie flat).
-    auto flipped = [&](FaceHandle f) {
+    // a ridge is a crease, and the smoothed points spread along it. No CGAL here. A triangle is
+    // not judged against its enamel triangle: under a fissure the steep walls' triangles lie
+    // flat, which is right.
+    auto faceNormal = [&](FaceHandle f) {
         std::array<glm::dvec3, 3> p;
-        glm::dvec3 outward(0.0);
         int k = 0;
-        for (const auto v : enamel.fv_range(f)) p[k++] = position[v.idx()], outward -= inward[v.idx()];
+        for (const auto v : enamel.fv_range(f)) p[k++] = position[v.idx()];
         const glm::dvec3 cross = glm::cross(p[1] - p[0], p[2] - p[0]);
-        return !(glm::dot(cross, outward) > 0.0);
+        const double length = glm::length(cross);
+        return length > 0.0 ? cross / length : glm::dvec3(0.0);
+    };
+    std::vector<glm::dvec3> face_normal(enamel.n_faces());
+    // Folded: facing against the smoothed directions of its corners, or folded back against a
+    // neighbour across an edge (a flap that lies the right way round but doubles back).
+    auto folded = [&](FaceHandle f) {
+        const glm::dvec3& normal = face_normal[f.idx()];
+        glm::dvec3 outward(0.0);
+        for (const auto v : enamel.fv_range(f)) outward -= inward[v.idx()];
+        // (A triangle collapsed to a line or a point has no side to face; the crossings
+        // check below judges it.)
+        if (glm::dot(normal, normal) > 0.0 && !(glm::dot(normal, outward) > 0.0)) return true;
+        for (const auto g : enamel.ff_range(f))
+            if (glm::dot(normal, face_normal[g.idx()]) < options.fold_cosine) return true;
+        return false;
     };
     for (int round = 0; round < options.untangle_rounds; ++round) {
+        for (const auto f : enamel.faces()) face_normal[f.idx()] = faceNormal(f);
         std::vector<char> in_region(n, 0);
         std::vector<VertexHandle> region;
         for (const auto f : enamel.faces())
-            if (flipped(f))
+            if (folded(f))
                 for (const auto v : enamel.fv_range(f))
                     if (!in_region[v.idx()]) in_region[v.idx()] = 1, region.push_back(v);
         if (region.empty()) break;
         growRegion(enamel, 2, in_region, region);
         smoothRegion(enamel, region, margin, axis, 2, position);
+        // Repeated smoothing of a region that stays folded would draw it ever further in: no
+        // point goes further from its vertex than it may reach.
+        for (const auto v : region) keepInReach(v.idx());
+        // Smoothing draws the points of a concave stretch (under a fissure) towards the enamel:
+        // they move on to the offset surface again.
+        parallelFor(region.size(), [&](std::size_t begin, std::size_t end) {
+            for (std::size_t k = begin; k < end; ++k) {
+                const std::size_t i = region[k].idx();
+                if (!margin[i] && offset[i] > 0.0) position[i] = toOffset(i, position[i]);
+            }
+        });
     }
 
     ToothMesh dentine = enamel;

@@ -11,9 +11,10 @@
 // 3. Offsets o = min(t, κ·h), κ = 0.4: where the tooth is thicker than 2.5 t the dentine lies at
 //    t; where it is thinner it thins out with it (its own thickness is (1 - 2κ) h), which gives
 //    the paper's all-enamel edges (§2.4). The thinned offsets are smoothed under that limit.
-// 4. Onto the offset surface: each point moves on along its direction until it lies at o from
-//    the enamel (under a fissure or in a furcation, o along the direction is nearer than o).
-// 5. Untangling: triangles that flipped over a cusp or ridge sharper than t are smoothed with
+// 4. Onto the offset surface: each point moves on until it lies at o from the enamel (under a
+//    fissure, in a furcation or across a convex edge, o along the direction is nearer than o):
+//    along its direction where that leads away from the enamel, else straight away from it.
+// 5. Untangling: triangles that folded over a cusp or ridge sharper than t are smoothed with
 //    their surroundings.
 // 6. Repair (CGAL, exact predicates): where the offset still crosses itself or the enamel, the
 //    region is smoothed and, after a few rounds, its displacements shrunk, until no crossing is
@@ -38,6 +39,7 @@ struct RobustOffsetReport {
     // Dentine faces left crossing the enamel: where its holes do not cap into a closed surface
     // (an open sheet), or where the repair ran out of rounds.
     std::size_t enamel_crossings = 0;
+    bool enamel_closable = true;  // its holes cap into a closed surface: it has an inside
 };
 
 struct RobustOffsetOptions {
@@ -45,7 +47,8 @@ struct RobustOffsetOptions {
     double direction_scale = 1.0;   // of the directions' smoothing, in mean enamel thicknesses
     int smoothing_rounds = 4;       // of the thinned offsets
     int distance_steps = 3;         // Newton steps onto the offset surface
-    int untangle_rounds = 30;       // smoothing of flipped triangles (the most)
+    int untangle_rounds = 30;       // smoothing of folded triangles (the most)
+    double fold_cosine = -0.5;      // neighbouring triangles folded back further than this are folded
     int smoothing_only_repairs = 4;  // repair rounds that smooth before any also shrinks
     int max_repair_rounds = 40;
 };

@@ -163,6 +163,59 @@ TriangleSoup cShapedPrism() {
     return soup;
 }
 
+// A molar-like block, 10 x 10 mm and 7 mm tall (y), its occlusal top cut by two crossing
+// V-shaped fissures 1.5 mm deep and 1.2 mm wide, with sharp edges all round; every face a grid
+// of 0.25 mm cells. Offset along its normals, the walls' points cross under the fissures.
+TriangleSoup fissuredBlock() {
+    TriangleSoup soup;
+    const int cells = 40, rows = 28;
+    const double half = 5.0, height = 7.0, depth = 1.5, half_width = 0.6;
+    auto top = [&](double x, double z) {
+        const double groove = std::max(0.0, 1.0 - std::min(std::abs(x), std::abs(z)) / half_width);
+        return height - depth * groove;
+    };
+    auto coordinate = [&](int i) { return -half + 2.0 * half * i / cells; };
+    // One face: a grid of points(i, j), i < =columns, j <= lines, wound so that (di x dj) faces
+    // the way `outward` says (+1 or -1). The faces' shared edges are computed from the same
+    // formulas, so the clean-up welds them.
+    auto face = [&](int columns, int lines, auto point, int outward) {
+        const std::uint32_t base = std::uint32_t(soup.positions.size());
+        for (int j = 0; j <= lines; ++j)
+            for (int i = 0; i <= columns; ++i) {
+                const glm::dvec3 p = point(i, j);
+                soup.positions.push_back({float(p.x), float(p.y), float(p.z)});
+            }
+        auto at = [&](int i, int j) { return base + std::uint32_t(j * (columns + 1) + i); };
+        for (int j = 0; j < lines; ++j)
+            for (int i = 0; i < columns; ++i) {
+                if (outward > 0) {
+                    soup.triangles.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
+                    soup.triangles.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+                } else {
+                    soup.triangles.push_back({at(i, j), at(i + 1, j + 1), at(i + 1, j)});
+                    soup.triangles.push_back({at(i, j), at(i, j + 1), at(i + 1, j + 1)});
+                }
+            }
+    };
+    // di along +x, dj along +z: di x dj = -y. The top faces up, the bottom down.
+    face(cells, cells, [&](int i, int j) { return glm::dvec3(coordinate(i), top(coordinate(i), coordinate(j)), coordinate(j)); }, -1);
+    face(cells, cells, [&](int i, int j) { return glm::dvec3(coordinate(i), 0.0, coordinate(j)); }, +1);
+    // The walls: di along the edge, dj up.
+    auto wall = [&](auto edge_point, int outward) {
+        face(cells, rows, [&](int i, int j) {
+            const glm::dvec3 e = edge_point(i);
+            return glm::dvec3(e.x, top(e.x, e.z) * j / rows, e.z);
+        }, outward);
+    };
+    // At z = -half, di along +x, dj = +y: di x dj = +z, inward; at z = +half outward.
+    wall([&](int i) { return glm::dvec3(coordinate(i), 0.0, -half); }, -1);
+    wall([&](int i) { return glm::dvec3(coordinate(i), 0.0, half); }, +1);
+    // At x = -half, di along +z, dj = +y: di x dj = -x, outward; at x = +half inward.
+    wall([&](int i) { return glm::dvec3(-half, 0.0, coordinate(i)); }, +1);
+    wall([&](int i) { return glm::dvec3(half, 0.0, coordinate(i)); }, -1);
+    return soup;
+}
+
 class DentineGuarantees : public ::testing::Test {
 protected:
     void SetUp() override {
@@ -217,15 +270,14 @@ TEST_F(DentineGuarantees, RobustDentineOfTheBundledSamplesStaysInsideAtTheIntend
 TEST_F(DentineGuarantees, RobustDentineOfTheSharedScansStaysInsideAtTheIntendedThickness) {
     if (!std::filesystem::exists(sharedScans())) GTEST_SKIP() << "no shared scans at " << sharedScans();
     // The stone-model arch is left out: the scan intersects itself in 125 places (its cast base),
-    // which its dentine inherits; docs/dentine.md gives its figures. Below the goal of 95% in (c):
-    // the U3 crown (the dentine under its deep fissures is drawn nearer than 0.75 t where the
-    // repair smooths it) and the intraoral arch, an open sheet whose dentine crosses it in a few
-    // places between the teeth.
+    // which its dentine inherits; docs/dentine.md gives its figures. The intraoral arch is an open
+    // sheet of teeth and gums without an inside: a few of its dentine's vertices lie on the outer
+    // side of the sheet, between the teeth.
     const std::pair<const char*, Expected> scans[] = {
-        {"molar_upper_first_crown_U3_bluesky.stl", {true, 0.88}},
+        {"molar_upper_first_crown_U3_bluesky.stl", {}},
         {"incisor_upper_central_crown_U8_bluesky.stl", {}},
         {"molar_mandibular_with_roots_sgldbench.ply", {}},
-        {"arch_lower_intraoral_iosseg_027_L_16k.ply", {false, 0.89, 40}},
+        {"arch_lower_intraoral_iosseg_027_L_16k.ply", {false, 0.95, 20}},
         {"incisor_upper_central_crown_lowpoly_molars_t8.obj", {}},
     };
     for (const auto& [scan, expected] : scans) {
@@ -249,6 +301,22 @@ TEST_F(DentineGuarantees, HoldOnAConcaveShapeWhereTheScalingLeavesTheTooth) {
     const Guarantees paper = check(scaled.front(), *scaled.front().dentineShared());
     EXPECT_GT(paper.outside, 0u) << "the scaling should leave the C's inner wall";
 
+    ASSERT_TRUE(buildDentine(plugins_, teeth, "robust"));
+    expectGuarantees(teeth.front(), {});
+}
+
+TEST_F(DentineGuarantees, HoldOnAMolarLikeBlockWithDeepFissures) {
+    auto cleaned = cleanScan(fissuredBlock());
+    ASSERT_TRUE(cleaned) << cleaned.error();
+    ASSERT_EQ(cleaned->components.size(), 1u);
+    ASSERT_TRUE(CGAL::is_closed(cleaned->components[0])) << "the block's faces must weld into a closed surface";
+    ASSERT_NEAR(cappedSignedVolume(cleaned->components[0]), 700.0 - 2.0 * 10.0 * 0.6 * 1.5 + 0.6 * 0.6 * 1.5 * 4.0 / 3.0, 5.0)
+        << "the block must be wound outward";
+    std::vector<Tooth> teeth;
+    teeth.emplace_back("fissured-block", std::make_shared<const ToothMesh>(std::move(cleaned->components[0])),
+                       ToothType::Molar, Jaw::Lower);
+    teeth.front().overrideHeightAxis({0.0, 1.0, 0.0});
+    teeth.front().setEnamelThickness({0.5, 2.5});
     ASSERT_TRUE(buildDentine(plugins_, teeth, "robust"));
     expectGuarantees(teeth.front(), {});
 }

@@ -1,0 +1,75 @@
+// Dentine build time, robust against the paper's scaling, on the bundled samples and, when
+// ../shared/data/scans is there, on the shared scans; the first argument of each benchmark is the
+// scan's index in `scans()`.
+//   build/release/bin/opal-bench-dentine --benchmark_repetitions=3
+// (The robust builder uses every hardware thread for its queries.)
+
+#include "opal/app/SceneLoading.h"
+#include "opal/plugin/DentineBuilder.h"
+#include "opal/plugin/PluginRegistry.h"
+#include "opal/util/Paths.h"
+
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace {
+
+const std::vector<std::filesystem::path>& scans() {
+    static const std::vector<std::filesystem::path> files = [] {
+        const std::filesystem::path source = OPAL_BENCH_SOURCE_DIR;
+        std::vector<std::filesystem::path> list = {source / "resources/samples/molar_lower_with_roots.ply",
+                                                   source / "resources/samples/incisor_upper_central_lowpoly.obj"};
+        const std::filesystem::path shared = source / ".." / "shared" / "data" / "scans";
+        for (const char* name : {"molar_upper_first_crown_U3_bluesky.stl", "incisor_upper_central_crown_U8_bluesky.stl",
+                                 "arch_lower_intraoral_iosseg_027_L_16k.ply", "arch_upper_stone_model_scan_G0004555.obj"})
+            if (std::filesystem::exists(shared / name)) list.push_back(shared / name);
+        return list;
+    }();
+    return files;
+}
+
+opal::PluginRegistry& plugins() {
+    static opal::PluginRegistry* registry = [] {
+        auto* r = new opal::PluginRegistry;
+        r->discover(opal::pluginSearchPath());
+        return r;
+    }();
+    return *registry;
+}
+
+void buildDentine(benchmark::State& state, const std::string& method) {
+    const auto index = static_cast<std::size_t>(state.range(0));
+    if (index >= scans().size()) {
+        state.SkipWithError("no such scan here");
+        return;
+    }
+    std::vector<opal::Tooth> teeth;
+    if (auto imported = opal::importScans(plugins(), {scans()[index]}, teeth); !imported) {
+        state.SkipWithError(imported.error().c_str());
+        return;
+    }
+    std::size_t triangles = 0;
+    for (const auto& tooth : teeth) triangles += tooth.enamel().n_faces();
+    state.SetLabel(scans()[index].filename().string());
+    for (auto _ : state) {
+        std::vector<opal::Tooth> copy = teeth;
+        if (auto built = opal::buildDentine(plugins(), copy, method); !built) {
+            state.SkipWithError(built.error().c_str());
+            return;
+        }
+        benchmark::DoNotOptimize(copy.front().dentineShared().get());
+    }
+    state.counters["triangles"] = static_cast<double>(triangles);
+}
+
+void BM_RobustDentine(benchmark::State& state) { buildDentine(state, "robust"); }
+void BM_ScalingDentine(benchmark::State& state) { buildDentine(state, "scaling"); }
+
+BENCHMARK(BM_RobustDentine)->DenseRange(0, 5)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_ScalingDentine)->DenseRange(0, 5)->Unit(benchmark::kMillisecond)->Iterations(20);
+
+}  // namespace
+BENCHMARK_MAIN();
