@@ -224,14 +224,16 @@ Result<ToothMesh> offsetDentine(const ToothMesh& enamel, const glm::dvec3& heigh
         const glm::dvec3& normal = face_normal[f.idx()];
         glm::dvec3 outward(0.0);
         for (const auto v : enamel.fv_range(f)) outward -= inward[v.idx()];
-        // (A triangle collapsed to a line or a point has no side to face; the crossings
-        // check below judges it.)
+        // (A triangle collapsed to a line or a point has no side to face; the crossings check
+        // below judges it.)
         if (glm::dot(normal, normal) > 0.0 && !(glm::dot(normal, outward) > 0.0)) return true;
         for (const auto g : enamel.ff_range(f))
             if (glm::dot(normal, face_normal[g.idx()]) < options.fold_cosine) return true;
         return false;
     };
-    for (int round = 0; round < options.untangle_rounds; ++round) {
+    // Folds that smoothing does not undo in a few rounds are left to the repair.
+    std::size_t fewest_folded = std::numeric_limits<std::size_t>::max();
+    for (int round = 0, stalled = 0; round < options.untangle_rounds && stalled < 4; ++round) {
         for (const auto f : enamel.faces()) face_normal[f.idx()] = faceNormal(f);
         std::vector<char> in_region(n, 0);
         std::vector<VertexHandle> region;
@@ -240,6 +242,8 @@ Result<ToothMesh> offsetDentine(const ToothMesh& enamel, const glm::dvec3& heigh
                 for (const auto v : enamel.fv_range(f))
                     if (!in_region[v.idx()]) in_region[v.idx()] = 1, region.push_back(v);
         if (region.empty()) break;
+        stalled = region.size() < fewest_folded ? 0 : stalled + 1;
+        fewest_folded = std::min(fewest_folded, region.size());
         growRegion(enamel, 2, in_region, region);
         smoothRegion(enamel, region, margin, axis, 2, position);
         // Repeated smoothing of a region that stays folded would draw it ever further in: no
