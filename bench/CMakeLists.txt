@@ -17,3 +17,12 @@ add_executable(opal-cross-section cross_section.cpp)
 target_link_libraries(opal-cross-section PRIVATE opal::core)
 add_dependencies(opal-cross-section opal-importer-openmesh opal-dentine-robust opal-dentine-scaling)
 opal_set_warnings(opal-cross-section)
+
+# The table of docs/dentine.md (needs the tests' CGAL checks).
+if(TARGET opal-dentine-checks)
+  add_executable(opal-dentine-report dentine_report.cpp)
+  target_link_libraries(opal-dentine-report PRIVATE opal-dentine-checks)
+  target_compile_definitions(opal-dentine-report PRIVATE OPAL_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(opal-dentine-report opal-importer-openmesh opal-dentine-robust opal-dentine-scaling)
+  opal_set_warnings(opal-dentine-report)
+endif()

@@ -68,6 +68,8 @@ set_tests_properties(opal-render.unknown-display-view PROPERTIES ENVIRONMENT "QT
 add_test(NAME opal-render.dentine-mesh COMMAND opal-render --dentine-mesh ${CMAKE_SOURCE_DIR}/resources/samples/incisor_upper_central_lowpoly.obj
   -o ${CMAKE_BINARY_DIR}/tests/dentine-mesh.png --size 64x48)
 set_tests_properties(opal-render.dentine-mesh PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb" LABELS gl PASS_REGULAR_EXPRESSION "dentine-mesh.png")
+add_test(NAME opal-render.zero-height-axis COMMAND opal-render --height-axis 0,0,0 -o ${CMAKE_BINARY_DIR}/tests/never.png)
+set_tests_properties(opal-render.zero-height-axis PROPERTIES PASS_REGULAR_EXPRESSION "--height-axis: the axis must not be zero")
 add_test(NAME opal-render.dentine-mesh-missing COMMAND opal-render --dentine-mesh /nonexistent/dentine.ply -o ${CMAKE_BINARY_DIR}/tests/never.png)
 set_tests_properties(opal-render.dentine-mesh-missing PROPERTIES PASS_REGULAR_EXPRESSION "opal-render: /nonexistent/dentine.ply: no such file")
 
@@ -83,7 +85,12 @@ set_tests_properties(install.opal-render-renders PROPERTIES FIXTURES_REQUIRED in
   PASS_REGULAR_EXPRESSION "installed.png")
 
 # The robust dentine's guarantees, checked with CGAL (one slow translation unit).
-opal_add_test(opal-dentine-tests SOURCES dentine/DentineGuaranteesTest.cpp LIBRARIES GTest::gtest_main CGAL::CGAL)
+# The dentine's guarantees measured with CGAL, for the tests and for opal-dentine-report (bench/).
+add_library(opal-dentine-checks STATIC dentine/DentineChecks.cpp dentine/DentineChecks.h)
+target_link_libraries(opal-dentine-checks PUBLIC opal::core PRIVATE CGAL::CGAL)
+target_include_directories(opal-dentine-checks PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/dentine)
+opal_set_warnings(opal-dentine-checks)
+opal_add_test(opal-dentine-tests SOURCES dentine/DentineGuaranteesTest.cpp LIBRARIES GTest::gtest_main CGAL::CGAL opal-dentine-checks)
 add_test(NAME opal-render.export-dentine COMMAND opal-render --dentine robust --export-dentine ${CMAKE_BINARY_DIR}/tests/dentine
   -o ${CMAKE_BINARY_DIR}/tests/robust.png --size 64x48)
 set_tests_properties(opal-render.export-dentine PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb" LABELS gl

@@ -1,5 +1,7 @@
 #include "RenderOptions.h"
 
+#include <glm/geometric.hpp>
+
 #include <QCommandLineParser>
 
 #include <cmath>
@@ -51,6 +53,9 @@ void addOptions(QCommandLineParser& parser) {
     parser.addOption({"aov", "Write one term of the shading model alone (scene-linear): saliva_reflection, enamel_reflection, enamel_single, enamel_multiple, dentine_single, dentine_multiple, backlit.", "NAME"});
     parser.addOption({"terms", "The terms that make up the image, ','-separated (default: all of them, the names of --aov).", "LIST"});
     parser.addOption({"dentine", "How the dentine is made: robust (the enamel offset inward by the enamel thickness, kept inside it and free of folds; docs/dentine.md) or scaling (the paper's eqs. 6-8, a scaled copy that leaves concave teeth). Default: robust.", "METHOD"});
+    parser.addOption({"height-axis", "Each tooth's height axis, from the cervical end towards the occlusal or incisal "
+                             "end, in the scan's coordinates (default: estimated from each tooth's shape). Eq. 5's "
+                             "enamel thickness and the dentine follow it.", "X,Y,Z"});
     parser.addOption({"export-dentine", "Write each tooth's dentine as DIR/NAME_dentine.ply (the folder is created).", "DIR"});
     parser.addOption({"set", "Set a material parameter (repeatable), coefficients in mm^-1, colours as one value or R,G,B: "
                              "enamel.{eta,sigma_a,sigma_s,g,scattering,t_min,t_max}, dentine.{eta,sigma_a,sigma_s,g}, "
@@ -162,6 +167,12 @@ Result<ParseOutcome> parseRenderOptions(const QStringList& arguments) {
     }
     if (parser.isSet("params")) o.params_file = parser.value("params").toStdString();
     for (const QString& assignment : parser.values("set")) o.assignments.push_back(assignment.toStdString());
+    if (parser.isSet("height-axis")) {
+        auto axis = parseVector("height-axis", parser.value("height-axis"));
+        if (!axis) return makeError(axis.error());
+        if (!(glm::length(*axis) > 0.0)) return makeError("--height-axis: the axis must not be zero");
+        o.height_axis = *axis;
+    }
     if (parser.isSet("dentine-mesh")) o.dentine_mesh = parser.value("dentine-mesh").toStdString();
     if (parser.isSet("export-dentine")) o.export_dentine = parser.value("export-dentine").toStdString();
     if (parser.isSet("dentine")) o.dentine_method = parser.value("dentine").toStdString();

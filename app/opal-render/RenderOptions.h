@@ -36,6 +36,7 @@ struct RenderOptions {
     std::string dentine_method = "robust";
     std::optional<std::filesystem::path> export_dentine;  // folder for each tooth's dentine
     std::optional<std::filesystem::path> dentine_mesh;
+    std::optional<glm::dvec3> height_axis;  // overrides each tooth's estimated one
     std::string display = "sRGB", display_view = "Standard";
     std::optional<std::filesystem::path> params_file;
     std::vector<std::string> assignments;  // --set NAME=VALUE, in order

@@ -92,7 +92,10 @@ int main(int argc, char** argv) {
     auto imported = importScans(plugins, scans, scene.teeth);
     if (!imported) return fail(imported.error());
     const double import_ms = msSince(import_start);
-    for (Tooth& tooth : scene.teeth) material.applyThickness(tooth);
+    for (Tooth& tooth : scene.teeth) {
+        material.applyThickness(tooth);
+        if (options.height_axis) tooth.overrideHeightAxis(*options.height_axis);
+    }
     const auto dentine_start = std::chrono::steady_clock::now();
     if (options.dentine_mesh) {
         if (scene.teeth.size() != 1)

@@ -1,0 +1,78 @@
+// The table of docs/dentine.md: for each scan and each dentine method, the guarantees (a)-(c)
+// measured with CGAL (tests/dentine/DentineChecks.h) and the build time (median of three).
+//   build/release/bin/opal-dentine-report [SCAN...]
+// With no SCAN: the bundled samples and the shared scans that are there.
+
+#include "DentineChecks.h"
+
+#include "opal/app/SceneLoading.h"
+#include "opal/plugin/PluginRegistry.h"
+#include "opal/util/Paths.h"
+
+#include <QCoreApplication>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace {
+std::vector<std::filesystem::path> defaultScans() {
+    const std::filesystem::path source = OPAL_BENCH_SOURCE_DIR;
+    std::vector<std::filesystem::path> scans = {source / "resources/samples/molar_lower_with_roots.ply",
+                                                source / "resources/samples/incisor_upper_central_lowpoly.obj"};
+    const std::filesystem::path shared = source / ".." / "shared" / "data" / "scans";
+    if (std::filesystem::exists(shared))
+        for (const auto& entry : std::filesystem::directory_iterator(shared))
+            if (entry.path().extension() != ".md") scans.push_back(entry.path());
+    std::sort(scans.begin() + 2, scans.end());
+    return scans;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+    QCoreApplication application(argc, argv);  // quiets Qt's warnings about a missing instance
+    std::vector<std::filesystem::path> scans;
+    for (int i = 1; i < argc; ++i) scans.emplace_back(argv[i]);
+    if (scans.empty()) scans = defaultScans();
+    opal::PluginRegistry plugins;
+    plugins.discover(opal::pluginSearchPath());
+
+    std::printf("| scan | triangles | method | (a) crossing pairs | (b) crosses enamel / vertices outside | (c) within ±25%% of t | (c) error p50 / p95 / p99 | build ms |\n");
+    std::printf("|---|---|---|---|---|---|---|---|\n");
+    for (const auto& scan : scans) {
+        std::vector<opal::Tooth> teeth;
+        if (auto imported = opal::importScans(plugins, {scan}, teeth); !imported) {
+            std::fprintf(stderr, "%s\n", imported.error().c_str());
+            continue;
+        }
+        for (const char* method : {"robust", "scaling"}) {
+            std::vector<double> times;
+            std::vector<opal::Tooth> built;
+            bool failed = false;
+            for (int run = 0; run < 3 && !failed; ++run) {
+                built = teeth;
+                const auto start = std::chrono::steady_clock::now();
+                auto status = opal::buildDentine(plugins, built, method);
+                times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+                if (!status) std::fprintf(stderr, "%s: %s\n", scan.filename().c_str(), status.error().c_str()), failed = true;
+            }
+            if (failed) continue;
+            std::sort(times.begin(), times.end());
+            // The largest part of a scan stands for it (the others are scan fragments).
+            const auto& tooth = *std::max_element(built.begin(), built.end(), [](const auto& a, const auto& b) {
+                return a.enamel().n_faces() < b.enamel().n_faces();
+            });
+            const opal::checks::DentineChecks g = opal::checks::checkDentine(tooth, *tooth.dentineShared(), true);
+            std::printf("| %s | %zu | %s | %zu | %s / %zu%s | %.1f%% of %zu | %.3f / %.3f / %.3f | %.0f |\n",
+                        scan.filename().c_str(), tooth.enamel().n_faces(), method, g.self_intersections,
+                        g.crosses_enamel ? "yes" : "no", g.outside, g.enamel_has_inside ? "" : " (sheet)",
+                        100.0 * g.within_quarter_fraction, g.checked_for_distance, g.error_p50, g.error_p95, g.error_p99,
+                        times[times.size() / 2]);
+            std::fflush(stdout);
+        }
+    }
+    return 0;
+}

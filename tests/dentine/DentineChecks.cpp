@@ -1,0 +1,128 @@
+#include "DentineChecks.h"
+
+#include "opal/layers/EnamelThickness.h"
+#include "opal/layers/ToothFrame.h"
+#include "opal/mesh/BoundaryLoops.h"
+#include "opal/mesh/MeshCleanup.h"
+#include "opal/mesh/MeshGeometry.h"
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/intersection.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Side_of_triangle_mesh.h>
+#include <CGAL/boost/graph/graph_traits_TriMesh_ArrayKernelT.h>
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <vector>
+
+namespace opal::checks {
+
+namespace {
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Primitive = CGAL::AABB_face_graph_triangle_primitive<ToothMesh>;
+using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
+
+// The enamel closed by caps over its holes: "inside" for a crown shell (b).
+ToothMesh capped(const ToothMesh& enamel) {
+    ToothMesh closed = enamel;
+    for (const BoundaryLoop& loop : boundaryLoops(enamel))
+        for (const auto& t : capTriangles(enamel, loop))
+            closed.add_face(loop.vertices[t[0]], loop.vertices[t[1]], loop.vertices[t[2]]);
+    return closed;
+}
+
+double percentile(std::vector<double> values, double fraction) {
+    if (values.empty()) return 0.0;
+    const auto at = values.begin() + std::ptrdiff_t(std::min(values.size() - 1, std::size_t(fraction * double(values.size()))));
+    std::nth_element(values.begin(), at, values.end());
+    return *at;
+}
+}  // namespace
+
+DentineChecks checkDentine(const Tooth& tooth, const ToothMesh& dentine, bool count_self_intersections) {
+    DentineChecks g;
+    const ToothMesh& enamel = tooth.enamel();
+    if (count_self_intersections) {
+        std::vector<std::pair<ToothMesh::FaceHandle, ToothMesh::FaceHandle>> pairs;
+        CGAL::Polygon_mesh_processing::self_intersections(faces(dentine), dentine, std::back_inserter(pairs));
+        g.self_intersections = pairs.size();
+    } else {
+        g.self_intersections = CGAL::Polygon_mesh_processing::does_self_intersect(dentine) ? 1 : 0;
+    }
+    g.crosses_enamel = CGAL::Polygon_mesh_processing::do_intersect(dentine, enamel);
+
+    const ToothMesh closed = capped(enamel);
+    // A sheet whose holes do not cap into a closed surface (an intraoral scan's ragged gum line
+    // meets itself at single vertices) has no inside; there a vertex is outside when it lies on
+    // the outer side of its closest enamel face.
+    g.enamel_has_inside = CGAL::is_closed(closed);
+    if (!g.enamel_has_inside) {
+        Tree sheet(faces(enamel).first, faces(enamel).second, enamel);
+        sheet.accelerate_distance_queries();
+        for (const auto v : dentine.vertices()) {
+            if (dentine.is_boundary(v)) continue;
+            const auto& p = dentine.point(v);
+            const auto [closest, face] = sheet.closest_point_and_primitive(Kernel::Point_3(p[0], p[1], p[2]));
+            const auto& n = enamel.normal(face);
+            const double side = (p[0] - closest.x()) * n[0] + (p[1] - closest.y()) * n[1] + (p[2] - closest.z()) * n[2];
+            if (side >= 0.0) ++g.outside;
+        }
+    } else {
+        CGAL::Side_of_triangle_mesh<ToothMesh, Kernel> inside(closed);
+        for (const auto v : dentine.vertices()) {
+            if (dentine.is_boundary(v)) continue;  // a margin vertex lies in the cap's plane
+            const auto& p = dentine.point(v);
+            if (inside(Kernel::Point_3(p[0], p[1], p[2])) != CGAL::ON_BOUNDED_SIDE) ++g.outside;
+        }
+    }
+
+    // (c): the distance from each dentine vertex to the enamel against t(v), where a ray along
+    // the inward normal finds the tooth thicker than 2t.
+    const layers::ToothFrame frame = layers::toothFrame(enamel, tooth.heightAxis());
+    const std::vector<double> t = layers::enamelThickness(enamel, frame, tooth.enamelThickness());
+    // The room is found against the capped enamel; the distance is to the enamel itself (a cap
+    // over a crown's margin is no enamel).
+    Tree surface(faces(closed).first, faces(closed).second, closed);
+    Tree enamel_surface(faces(enamel).first, faces(enamel).second, enamel);
+    enamel_surface.accelerate_distance_queries();
+    std::size_t within = 0;
+    std::vector<double> errors;
+    const double start = 1e-5 * boundingBox(enamel).diagonal();
+    for (const auto v : enamel.vertices()) {
+        if (enamel.is_boundary(v)) continue;
+        const glm::dvec3 n = -glm::normalize(toGlm(enamel.normal(v)));
+        const glm::dvec3 o = toGlm(enamel.point(v)) + start * n;
+        const auto hit = surface.first_intersection(Kernel::Ray_3({o.x, o.y, o.z}, Kernel::Vector_3(n.x, n.y, n.z)));
+        if (!hit) continue;
+        const auto* p = boost::get<Kernel::Point_3>(&hit->first);
+        if (!p || std::sqrt(CGAL::squared_distance(*p, Kernel::Point_3(o.x, o.y, o.z))) <= 2.0 * t[v.idx()]) continue;
+        ++g.checked_for_distance;
+        const auto& d = dentine.point(v);
+        const double distance = std::sqrt(enamel_surface.squared_distance(Kernel::Point_3(d[0], d[1], d[2])));
+        if (std::abs(distance - t[v.idx()]) <= 0.25 * t[v.idx()]) ++within;
+        errors.push_back(std::abs(distance - t[v.idx()]) / t[v.idx()]);
+    }
+    g.error_p50 = percentile(errors, 0.50);
+    g.error_p95 = percentile(errors, 0.95);
+    g.error_p99 = percentile(errors, 0.99);
+    g.within_quarter_fraction = g.checked_for_distance ? double(within) / double(g.checked_for_distance) : 0.0;
+
+    g.same_connectivity = dentine.n_vertices() == enamel.n_vertices() && dentine.n_faces() == enamel.n_faces();
+    for (const auto f : enamel.faces()) {
+        auto a = enamel.cfv_iter(f);
+        auto b = dentine.cfv_iter(ToothMesh::FaceHandle(f.idx()));
+        for (int k = 0; k < 3; ++k, ++a, ++b) g.same_connectivity = g.same_connectivity && a->idx() == b->idx();
+    }
+    g.outward = cappedSignedVolume(dentine) > 0.0;
+    return g;
+}
+
+
+}  // namespace opal::checks
