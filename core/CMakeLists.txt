@@ -41,12 +41,14 @@ add_library(opal-core SHARED
   src/render/PipelineFactory.cpp
   src/render/OffscreenContext.cpp
   src/app/SceneLoading.cpp
+  src/app/DentineWorker.cpp
   # Headers with Q_DECLARE_INTERFACE, listed so that moc sees them.
   include/opal/plugin/ScanImporter.h
   include/opal/plugin/DentineBuilder.h
   include/opal/plugin/RenderPassPlugin.h
   include/opal/plugin/EnvironmentLoader.h
   include/opal/plugin/DisplayTransform.h
+  include/opal/app/DentineWorker.h
 )
 add_library(opal::core ALIAS opal-core)
 set_target_properties(opal-core PROPERTIES OUTPUT_NAME opal-core VERSION ${PROJECT_VERSION} SOVERSION 0)
@@ -55,6 +57,7 @@ target_include_directories(opal-core PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(opal-core
   PUBLIC Qt6::Core Qt6::Gui Qt6::OpenGL OpenMeshCore glm::glm
+  PRIVATE Qt6::Concurrent
   PRIVATE PkgConfig::OIIO opal-shaders)
 target_compile_definitions(opal-core PUBLIC GLM_FORCE_CTOR_INIT _USE_MATH_DEFINES)
 opal_set_warnings(opal-core)

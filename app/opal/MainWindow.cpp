@@ -40,6 +40,8 @@ MainWindow::MainWindow(const PluginRegistry& plugins, QWidget* parent) : QMainWi
         frame_label_->setText(QString("frame %1 ms (GPU %2 ms)").arg(wall_ms, 0, 'f', 1).arg(gpu_ms, 0, 'f', 1));
     });
     connect(viewport_, &Viewport::renderError, this, &MainWindow::showError);
+    dentine_worker_ = new DentineWorker(plugins_, this);
+    connect(dentine_worker_, &DentineWorker::built, this, &MainWindow::adoptDentine);
     buildMenus();
     resize(1280, 800);
     refreshTeeth();
@@ -109,11 +111,17 @@ bool MainWindow::openFiles(const QStringList& files) {
         showError(QString::fromStdString(imported.error()));
         return false;
     }
-    if (const Status dentine = buildDentine(plugins_, teeth); !dentine) {
+    // The scan shows at once with the paper's scaled dentine (a millisecond); the robust one is
+    // built on a worker thread and swapped in, tooth and dentine together, when it is ready.
+    if (const Status dentine = buildDentine(plugins_, teeth, "scaling"); !dentine) {
         showError(QString::fromStdString(dentine.error()));
         return false;
     }
     scene_.teeth = std::move(teeth);
+    dentine_pending_ = true;
+    replaced_dentines_.clear();
+    for (const Tooth& tooth : scene_.teeth) replaced_dentines_.push_back(tooth.dentineShared());
+    dentine_worker_->request(scene_.teeth, "robust");
     applyStandardView(scene_, StandardView::Front, static_cast<double>(viewport_->width()) / std::max(viewport_->height(), 1),
                       scene_.camera);
     QStringList names;
@@ -164,6 +172,29 @@ void MainWindow::refreshTeeth() {
                                  .arg(locale.toString(static_cast<qulonglong>(tooth.triangleCount()))));
     }
     triangles_label_->setText(QString("%1 triangles").arg(locale.toString(static_cast<qulonglong>(scene_.triangleCount()))));
+}
+
+void MainWindow::adoptDentine(int, const DentineWorker::Outcome& outcome) {
+    dentine_pending_ = false;
+    // Only onto the enamel it was built from, in place of the scaled dentine it was requested
+    // for: a scan opened since has its own request (the worker delivers the newest only), and a
+    // dentine read from a file since is the user's.
+    bool same = outcome.teeth.size() == scene_.teeth.size() && replaced_dentines_.size() == scene_.teeth.size();
+    for (std::size_t i = 0; same && i < outcome.teeth.size(); ++i)
+        same = outcome.teeth[i].enamelShared() == scene_.teeth[i].enamelShared() &&
+               scene_.teeth[i].dentineShared() == replaced_dentines_[i];
+    if (!same) return;
+    if (!outcome.error.empty()) {
+        statusBar()->showMessage(QString("The robust dentine failed (%1); showing the scaled one")
+                                     .arg(QString::fromStdString(outcome.error)),
+                                 15000);
+        return;
+    }
+    for (std::size_t i = 0; i < outcome.teeth.size(); ++i)
+        scene_.teeth[i].setDentine(outcome.teeth[i].dentineShared(), Tooth::DentineCorrespondence::VertexForVertex);
+    statusBar()->showMessage(QString("Dentine built in %1 ms").arg(outcome.milliseconds, 0, 'f', 0), 10000);
+    viewport_->update();
+    emit dentineAdopted();
 }
 
 QString MainWindow::statusText() const { return triangles_label_->text() + " | " + frame_label_->text(); }

@@ -5,6 +5,7 @@
 
 #include "Viewport.h"
 
+#include "opal/app/DentineWorker.h"
 #include "opal/plugin/PluginRegistry.h"
 #include "opal/scene/Scene.h"
 
@@ -33,8 +34,14 @@ public:
     QListWidget& toothList() { return *tooth_list_; }
     QString statusText() const;
     QString lastError() const { return last_error_; }
+    // Whether the robust dentine of the scan shown is still being built (the scaled one is shown).
+    bool dentinePending() const { return dentine_pending_; }
     // Tests turn the modal error dialog off and read lastError() instead.
     void setErrorDialogsEnabled(bool enabled) { error_dialogs_ = enabled; }
+
+signals:
+    // The robust dentine has replaced the scaled one.
+    void dentineAdopted();
 
 protected:
     void dragEnterEvent(QDragEnterEvent* event) override;
@@ -42,6 +49,7 @@ protected:
 
 private:
     void buildMenus();
+    void adoptDentine(int request, const DentineWorker::Outcome& outcome);
     void openWithDialog();
     void showError(const QString& message);
     void refreshTeeth();
@@ -56,6 +64,9 @@ private:
     QLabel* frame_label_ = nullptr;
     QString last_error_;
     bool error_dialogs_ = true;
+    DentineWorker* dentine_worker_ = nullptr;
+    bool dentine_pending_ = false;
+    std::vector<std::shared_ptr<const ToothMesh>> replaced_dentines_;  // what the robust ones replace
 };
 
 }  // namespace opal::gui

@@ -3,6 +3,7 @@
 #include "MainWindow.h"
 #include "TestPaths.h"
 
+#include "opal/app/SceneLoading.h"
 #include "opal/render/OffscreenContext.h"
 #include "opal/util/Paths.h"
 
@@ -85,8 +86,13 @@ TEST_F(GuiTest, ADentineSurfaceFromAFileReplacesTheBuiltOne) {
     EXPECT_FALSE(window_->openDentineSurface(QString::fromStdString(missing.string())));
     EXPECT_EQ(window_->scene().teeth.front().dentineShared(), built) << "a failed load leaves the dentine as it was";
     ASSERT_TRUE(window_->openDentineSurface(QString::fromStdString(sampleIncisor().string())));
-    EXPECT_NE(window_->scene().teeth.front().dentineShared(), built);
+    const auto from_file = window_->scene().teeth.front().dentineShared();
+    EXPECT_NE(from_file, built);
     EXPECT_FALSE(window_->scene().teeth.front().dentineMatchesEnamel());
+    // The robust dentine requested when the scan was opened, arriving now, leaves the user's be.
+    for (int waited = 0; window_->dentinePending() && waited < 60000; waited += 50) QTest::qWait(50);
+    ASSERT_FALSE(window_->dentinePending());
+    EXPECT_EQ(window_->scene().teeth.front().dentineShared(), from_file);
     waitForFrame();
 }
 
@@ -113,4 +119,47 @@ int main(int argc, char** argv) {
     opal::setDefaultSurfaceFormat();
     QApplication app(argc, argv);
     return RUN_ALL_TESTS();
+}
+
+TEST_F(GuiTest, ShowsAScanAtOnceAndSwapsInTheRobustDentineWhenItIsBuilt) {
+    QSignalSpy adopted(window_.get(), &gui::MainWindow::dentineAdopted);
+    ASSERT_TRUE(window_->openFiles({QString::fromStdString(sampleMolar().string())})) << window_->lastError().toStdString();
+    // At once: the enamel with the paper's scaled dentine, while the robust one is built.
+    ASSERT_EQ(window_->scene().teeth.size(), 1u);
+    const auto enamel = window_->scene().teeth.front().enamelShared();
+    const auto scaled = window_->scene().teeth.front().dentineShared();
+    ASSERT_TRUE(scaled);
+    EXPECT_TRUE(window_->dentinePending());
+    waitForFrame();
+
+    ASSERT_TRUE(adopted.wait(60000)) << "the robust dentine never arrived";
+    const Tooth& tooth = window_->scene().teeth.front();
+    EXPECT_FALSE(window_->dentinePending());
+    EXPECT_EQ(tooth.enamelShared(), enamel) << "the enamel must stay the one that was opened";
+    ASSERT_NE(tooth.dentineShared(), scaled);
+    // It is the robust builder's dentine of this enamel, vertex for vertex.
+    std::vector<Tooth> direct = {window_->scene().teeth.front()};
+    ASSERT_TRUE(buildDentine(plugins_, direct, "robust"));
+    const ToothMesh& got = *tooth.dentineShared();
+    const ToothMesh& expected = *direct.front().dentineShared();
+    ASSERT_EQ(got.n_vertices(), expected.n_vertices());
+    for (const auto v : got.vertices()) ASSERT_EQ(got.point(v), expected.point(v)) << "vertex " << v.idx();
+    waitForFrame();
+}
+
+TEST_F(GuiTest, TheNewestScanWinsWhenScansAreOpenedFasterThanTheirDentinesAreBuilt) {
+    QSignalSpy adopted(window_.get(), &gui::MainWindow::dentineAdopted);
+    ASSERT_TRUE(window_->openFiles({QString::fromStdString(sampleMolar().string())}));
+    ASSERT_TRUE(window_->openFiles({QString::fromStdString(sampleIncisor().string())}));
+    const auto incisor = window_->scene().teeth.front().enamelShared();
+    ASSERT_TRUE(adopted.wait(60000));
+    // The molar's build, finishing later or earlier, is dropped: give it time to finish.
+    QTest::qWait(1500);
+    EXPECT_EQ(adopted.count(), 1);
+    ASSERT_EQ(window_->scene().teeth.size(), 1u);
+    const Tooth& tooth = window_->scene().teeth.front();
+    EXPECT_EQ(tooth.enamelShared(), incisor);
+    ASSERT_TRUE(tooth.hasDentine());
+    EXPECT_EQ(tooth.dentineShared()->n_vertices(), incisor->n_vertices()) << "an enamel with another scan's dentine";
+    EXPECT_TRUE(tooth.dentineMatchesEnamel());
 }
