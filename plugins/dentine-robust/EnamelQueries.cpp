@@ -65,6 +65,11 @@ std::optional<double> EnamelQueries::room(const glm::dvec3& origin, const glm::d
     return hit;
 }
 
+glm::dvec3 EnamelQueries::closestPoint(const glm::dvec3& p, const glm::dvec3& hint) const {
+    const Point q = trees_->surface_tree.closest_point(toPoint(p), toPoint(hint));
+    return {q.x(), q.y(), q.z()};
+}
+
 glm::dvec3 EnamelQueries::closestPoint(const glm::dvec3& p) const {
     const Point q = trees_->surface_tree.closest_point(toPoint(p));
     return {q.x(), q.y(), q.z()};

@@ -26,8 +26,11 @@ public:
     // nullopt when the ray leaves without hitting one.
     std::optional<double> room(const glm::dvec3& origin, const glm::dvec3& direction) const;
 
-    // The closest point of the enamel surface (caps excluded) to `p`.
+    // The closest point of the enamel surface (caps excluded) to `p`. `hint`, a point of the
+    // enamel near the answer (the closest point of a nearby query), bounds the search from the
+    // start: a query from deep inside a tooth is several times faster with a good one.
     glm::dvec3 closestPoint(const glm::dvec3& p) const;
+    glm::dvec3 closestPoint(const glm::dvec3& p, const glm::dvec3& hint) const;
 
 private:
     struct Trees;

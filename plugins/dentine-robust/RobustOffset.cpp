@@ -167,10 +167,15 @@ Result<ToothMesh> offsetDentine(const ToothMesh& enamel, const glm::dvec3& heigh
     // enamel wherever the surface is concave (a fissure's walls, the furcation) or across a
     // convex edge: it moves on (Newton steps on the distance to its closest enamel point) until
     // it lies at o, but no further than twice o and half the room from its vertex.
+    // The last closest point found for each vertex: the hint for its next query.
+    std::vector<glm::dvec3> closest(n);
+    std::vector<char> has_closest(n, 0);
     auto toOffset = [&](std::size_t i, glm::dvec3 p) {
         const double s_max = std::min(2.0 * offset[i], 0.5 * room[i]);
         for (int step = 0; step < options.distance_steps; ++step) {
-            const glm::dvec3 to_point = p - queries.closestPoint(p);
+            closest[i] = has_closest[i] ? queries.closestPoint(p, closest[i]) : queries.closestPoint(p);
+            has_closest[i] = 1;
+            const glm::dvec3 to_point = p - closest[i];
             const double distance = glm::length(to_point);
             if (distance >= 0.98 * offset[i] || distance <= 0.0) break;
             const glm::dvec3 away = to_point / distance;
