@@ -65,6 +65,10 @@ std::optional<double> EnamelQueries::room(const glm::dvec3& origin, const glm::d
     return hit;
 }
 
+bool EnamelQueries::within(const glm::dvec3& p, double radius) const {
+    return trees_->surface_tree.do_intersect(Kernel::Sphere_3(toPoint(p), radius * radius));
+}
+
 glm::dvec3 EnamelQueries::closestPoint(const glm::dvec3& p, const glm::dvec3& hint) const {
     const Point q = trees_->surface_tree.closest_point(toPoint(p), toPoint(hint));
     return {q.x(), q.y(), q.z()};

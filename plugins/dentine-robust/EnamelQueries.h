@@ -26,6 +26,10 @@ public:
     // nullopt when the ray leaves without hitting one.
     std::optional<double> room(const glm::dvec3& origin, const glm::dvec3& direction) const;
 
+    // Whether some enamel (caps excluded) lies within `radius` of `p`: much cheaper than the
+    // closest point when the answer is no, for the search stops at the sphere.
+    bool within(const glm::dvec3& p, double radius) const;
+
     // The closest point of the enamel surface (caps excluded) to `p`. `hint`, a point of the
     // enamel near the answer (the closest point of a nearby query), bounds the search from the
     // start: a query from deep inside a tooth is several times faster with a good one.

@@ -170,14 +170,18 @@ Result<ToothMesh> offsetDentine(const ToothMesh& enamel, const glm::dvec3& heigh
     // The last closest point found for each vertex: the hint for its next query.
     std::vector<glm::dvec3> closest(n);
     std::vector<char> has_closest(n, 0);
+    // Within a few percent of o is at o: the sphere query that says so is fast only when the
+    // sphere stays clear of the enamel around the vertex.
+    constexpr double near_enough = 0.9;
     auto toOffset = [&](std::size_t i, glm::dvec3 p) {
         const double s_max = std::min(2.0 * offset[i], 0.5 * room[i]);
         for (int step = 0; step < options.distance_steps; ++step) {
+            if (!queries.within(p, near_enough * offset[i])) break;  // already at o (most points, at once)
             closest[i] = has_closest[i] ? queries.closestPoint(p, closest[i]) : queries.closestPoint(p);
             has_closest[i] = 1;
             const glm::dvec3 to_point = p - closest[i];
             const double distance = glm::length(to_point);
-            if (distance >= 0.98 * offset[i] || distance <= 0.0) break;
+            if (distance >= near_enough * offset[i] || distance <= 0.0) break;
             const glm::dvec3 away = to_point / distance;
             const double rate = glm::dot(inward[i], away);
             const double depth = glm::dot(p - enamel_point[i], inward[i]);
@@ -277,10 +281,46 @@ Result<ToothMesh> offsetDentine(const ToothMesh& enamel, const glm::dvec3& heigh
     std::vector<FaceHandle> checked = all_faces;
     bool checking_all = true;
     int round = 0;
+    // Where the scan crosses itself (a cast's broken base, a flap of scanner noise) its offset
+    // crosses itself around the same places, which no repair of the offset can undo. When the
+    // repair drags on, the scan's own crossings are found, and the dentine's crossings among the
+    // faces around them are left alone (and counted at the end).
+    std::vector<char> scan_crossing_zone;
+    auto inherited = [&](FaceHandle f) { return !scan_crossing_zone.empty() && scan_crossing_zone[f.idx()]; };
     for (;;) {
         std::vector<FacePair> crossings = selfIntersections(dentine, checked);
-        const std::vector<FaceHandle> through_enamel =
-            closable ? facesCrossing(dentine, checked, enamel) : std::vector<FaceHandle>();
+        std::vector<FaceHandle> through_enamel = closable ? facesCrossing(dentine, checked, enamel) : std::vector<FaceHandle>();
+        if (round == options.scan_crossings_round && scan_crossing_zone.empty() && !crossings.empty()) {
+            const std::vector<FacePair> own = selfIntersections(enamel);
+            out.scan_crossings = own.size();
+            if (!own.empty()) {
+                // The zone: the faces with a corner within 2 t of a crossing face's corner.
+                std::vector<glm::dvec3> centres;
+                for (const auto& [f, g] : own)
+                    for (const auto face : {f, g})
+                        for (const auto v : enamel.fv_range(face)) centres.push_back(enamel_point[v.idx()]);
+                const double reach = 2.0 * t_high;
+                std::vector<char> in_zone(n, 0);
+                parallelFor(n, [&](std::size_t begin, std::size_t end) {
+                    for (std::size_t i = begin; i < end; ++i)
+                        for (const glm::dvec3& c : centres)
+                            if (glm::dot(enamel_point[i] - c, enamel_point[i] - c) < reach * reach) {
+                                in_zone[i] = 1;
+                                break;
+                            }
+                });
+                scan_crossing_zone.assign(enamel.n_faces(), 0);
+                for (const auto f : enamel.faces())
+                    for (const auto v : enamel.fv_range(f))
+                        if (in_zone[v.idx()]) scan_crossing_zone[f.idx()] = 1;
+            }
+        }
+        if (!scan_crossing_zone.empty()) {
+            crossings.erase(std::remove_if(crossings.begin(), crossings.end(),
+                                           [&](const FacePair& pair) { return inherited(pair.first) && inherited(pair.second); }),
+                            crossings.end());
+            through_enamel.erase(std::remove_if(through_enamel.begin(), through_enamel.end(), inherited), through_enamel.end());
+        }
         if (crossings.empty() && through_enamel.empty()) {
             if (checking_all) break;
             checked = all_faces;
@@ -292,14 +332,10 @@ Result<ToothMesh> offsetDentine(const ToothMesh& enamel, const glm::dvec3& heigh
             // an offset that crosses itself around the same places, and the local repair cannot
             // always separate them. Such a dentine is kept, with its crossings reported; on a
             // scan that does not cross itself, a crossing left is a failure.
-            if (!checking_all) crossings = selfIntersections(dentine);
-            out.enamel_crossings = through_enamel.size();
-            const std::vector<FacePair> own = crossings.empty() ? std::vector<FacePair>() : selfIntersections(enamel);
-            if (!crossings.empty() && own.empty())
+            if (!crossings.empty() && scan_crossing_zone.empty())
                 return makeError("the dentine offset still intersects itself in " + std::to_string(crossings.size()) +
                                  " places after " + std::to_string(round) + " rounds of repair");
-            out.inherited_crossings = crossings.size();
-            out.scan_crossings = own.size();
+            out.enamel_crossings = through_enamel.size();
             break;
         }
         ++round;
@@ -333,6 +369,10 @@ Result<ToothMesh> offsetDentine(const ToothMesh& enamel, const glm::dvec3& heigh
             for (const auto f : dentine.vf_range(v))
                 if (!face_seen[f.idx()]) face_seen[f.idx()] = 1, checked.push_back(f);
         checking_all = false;
+    }
+    if (!scan_crossing_zone.empty()) {
+        out.inherited_crossings = selfIntersections(dentine).size();
+        if (closable) out.enamel_crossings += facesCrossing(dentine, all_faces, enamel).size();
     }
     // An enamel without an inside (an open sheet: an intraoral scan's teeth and gums in one
     // surface) is not repaired against: the dentine faces through it are counted only.

@@ -50,11 +50,12 @@ struct RobustOffsetOptions {
     int untangle_rounds = 30;       // smoothing of folded triangles (the most)
     double fold_cosine = -0.5;      // neighbouring triangles folded back further than this are folded
     int smoothing_only_repairs = 4;  // repair rounds that smooth before any also shrinks
+    int scan_crossings_round = 8;     // repair rounds after which the scan's own crossings are sought
     int max_repair_rounds = 40;
 };
 
-// Fails if the repair cannot remove every self-intersection of the offset of a scan that does
-// not intersect itself; for one that does, the crossings left are reported instead.
+// Fails if the repair cannot remove every self-intersection of the offset away from the scan's
+// own crossings; those near them are reported instead.
 Result<ToothMesh> offsetDentine(const ToothMesh& enamel, const glm::dvec3& height_axis, const EnamelThickness& thickness,
                                 const RobustOffsetOptions& options = {}, RobustOffsetReport* report = nullptr);
 

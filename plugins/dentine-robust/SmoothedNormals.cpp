@@ -96,12 +96,12 @@ std::vector<glm::dvec3> smoothedNormals(const ToothMesh& mesh, double scale) {
     // Four blur passes of the binomial kernel and the trilinear splat and read give a standard
     // deviation of about 1.5 cells. A grid finer than half the mesh's triangles smooths nothing
     // more (a scale below the triangles leaves the normals as they are), and the grid is kept
-    // under about 2 million cells.
+    // under about a million cells (an arch's grid is then still finer than its teeth).
     constexpr double kCellsPerScale = 1.0 / 1.5;
     double spacing = std::max({scale * kCellsPerScale, 0.5 * meanEdgeLength(mesh), 1e-9});
     const glm::dvec3 extent = box.extent();
     const double cells = (extent.x / spacing + 5) * (extent.y / spacing + 5) * (extent.z / spacing + 5);
-    if (cells > 2e6) spacing *= std::cbrt(cells / 2e6);
+    if (cells > 1e6) spacing *= std::cbrt(cells / 1e6);
     VectorGrid grid(box, spacing);
     for (const auto f : mesh.faces()) {
         std::array<glm::dvec3, 3> p;
