@@ -34,9 +34,10 @@ struct EnamelQueries::Trees {
     Tree surface_tree, cap_tree;
 };
 
-EnamelQueries::EnamelQueries(const ToothMesh& enamel, std::vector<std::array<glm::dvec3, 3>> caps) : trees_(new Trees) {
-    trees_->surface.reserve(enamel.n_faces());
-    for (const auto f : enamel.faces()) {
+EnamelQueries::EnamelQueries(const ToothMesh& enamel, std::vector<std::array<glm::dvec3, 3>> caps,
+                             const std::vector<ToothMesh::FaceHandle>& faces)
+    : trees_(new Trees) {
+    auto add = [&](ToothMesh::FaceHandle f) {
         std::array<Point, 3> p;
         int k = 0;
         for (const auto v : enamel.fv_range(f)) {
@@ -44,6 +45,13 @@ EnamelQueries::EnamelQueries(const ToothMesh& enamel, std::vector<std::array<glm
             p[k++] = Point(q[0], q[1], q[2]);
         }
         trees_->surface.emplace_back(p[0], p[1], p[2]);
+    };
+    if (faces.empty()) {
+        trees_->surface.reserve(enamel.n_faces());
+        for (const auto f : enamel.faces()) add(f);
+    } else {
+        trees_->surface.reserve(faces.size());
+        for (const auto f : faces) add(f);
     }
     trees_->surface_tree.insert(trees_->surface.begin(), trees_->surface.end());
     trees_->surface_tree.build();

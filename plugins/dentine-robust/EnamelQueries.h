@@ -17,7 +17,9 @@ namespace opal::dentine {
 class EnamelQueries {
 public:
     // `caps`: triangles over the enamel's holes (positions), counted as walls by `room` only.
-    EnamelQueries(const ToothMesh& enamel, std::vector<std::array<glm::dvec3, 3>> caps);
+    // `faces`: the part of the enamel to ask about (around an edit); empty for all of it.
+    EnamelQueries(const ToothMesh& enamel, std::vector<std::array<glm::dvec3, 3>> caps,
+                  const std::vector<ToothMesh::FaceHandle>& faces = {});
     ~EnamelQueries();
     EnamelQueries(const EnamelQueries&) = delete;
     EnamelQueries& operator=(const EnamelQueries&) = delete;

@@ -2,20 +2,44 @@
 
 #include "RobustOffset.h"
 
+#include "opal/layers/ToothFrame.h"
+
 #include <QtGlobal>
 
 namespace opal::dentine {
 
+namespace {
+// Eq. 5 measures the height in the tooth's frame: an edit that moves the ends of the tooth along
+// its axis changes t everywhere, and the whole dentine is built anew.
+bool sameHeightRange(const ToothMesh& a, const ToothMesh& b, const glm::dvec3& axis) {
+    const layers::ToothFrame fa = layers::toothFrame(a, axis), fb = layers::toothFrame(b, axis);
+    return fa.min.y == fb.min.y && fa.max.y == fb.max.y;
+}
+}  // namespace
+
 Result<ToothMesh> RobustDentineBuilder::doBuild(const Tooth& tooth, const EnamelThickness& thickness) const {
     RobustOffsetReport report;
-    auto dentine = offsetDentine(tooth.enamel(), tooth.heightAxis(), thickness, {}, &report);
-    if (dentine && report.scan_crossings > 0)
-        qWarning("%s: the scan intersects itself in %zu places; its dentine keeps %zu crossings",
-                 tooth.name().c_str(), report.scan_crossings, report.inherited_crossings);
-    if (dentine && report.enamel_crossings > 0)
+    Result<ToothMesh> dentine = makeError("not built");
+    // An edit of a tooth built lately (at most a quarter of its vertices moved) is updated where
+    // it reaches.
+    const auto previous = recent_.find(tooth, thickness, 0.25);
+    if (previous && previous->moved.empty()) {
+        dentine = ToothMesh(*previous->dentine);
+    } else if (previous && sameHeightRange(*previous->enamel, tooth.enamel(), tooth.heightAxis())) {
+        const LocalEdit edit{*previous->enamel, *previous->dentine, previous->moved};
+        dentine = offsetDentine(tooth.enamel(), tooth.heightAxis(), thickness, {}, &report, &edit);
+    } else {
+        dentine = offsetDentine(tooth.enamel(), tooth.heightAxis(), thickness, {}, &report);
+    }
+    if (!dentine) return dentine;
+    if (report.scan_crossings > 0)
+        qWarning("%s: the scan intersects itself in %zu places; its dentine keeps %zu crossings", tooth.name().c_str(),
+                 report.scan_crossings, report.inherited_crossings);
+    if (report.enamel_crossings > 0)
         qWarning("%s: %zu dentine faces cross the enamel (%s)", tooth.name().c_str(), report.enamel_crossings,
                  report.enamel_closable ? "where the scan crosses itself, the repair could not separate them"
                                         : "an open sheet, whose holes do not close: it has no inside");
+    recent_.remember(tooth, thickness, std::make_shared<const ToothMesh>(*dentine));
     return dentine;
 }
 

@@ -1,5 +1,6 @@
 #include "RobustOffset.h"
 
+#include "EditReach.h"
 #include "EnamelQueries.h"
 #include "MeshIntersections.h"
 #include "SmoothedNormals.h"
@@ -69,9 +70,11 @@ void growRegion(const ToothMesh& mesh, int rings, std::vector<char>& in_region, 
 }  // namespace
 
 Result<ToothMesh> offsetDentine(const ToothMesh& enamel, const glm::dvec3& height_axis, const EnamelThickness& thickness,
-                                const RobustOffsetOptions& options, RobustOffsetReport* report) {
+                                const RobustOffsetOptions& options, RobustOffsetReport* report, const LocalEdit* edit) {
     const std::size_t n = enamel.n_vertices();
     if (n == 0 || enamel.n_faces() == 0) return makeError("the enamel surface has no faces");
+    if (edit && (edit->previous_dentine.n_vertices() != n || edit->previous_enamel.n_vertices() != n))
+        return makeError("the edit's previous enamel and dentine do not match the enamel");
     RobustOffsetReport local_report;
     RobustOffsetReport& out = report ? *report : local_report;
     out = {};
@@ -92,9 +95,40 @@ Result<ToothMesh> offsetDentine(const ToothMesh& enamel, const glm::dvec3& heigh
     // the thickest enamel and blended between by each vertex's own t.
     const double t_low = *std::min_element(target.begin(), target.end());
     const double t_high = *std::max_element(target.begin(), target.end());
-    const std::vector<glm::dvec3> smooth_low = smoothedNormals(enamel, options.direction_scale * t_low);
+    // After an edit: the vertices it can reach are recomputed (active), the others keep their
+    // dentine; the enamel asked about is the part within reach of the active vertices' queries
+    // (rays that matter end within 2.5 t, points lie within 3 t of their vertex).
+    std::vector<char> active(n, 1);
+    std::vector<FaceHandle> query_faces;  // empty: all
+    std::vector<glm::dvec3> position(n);
+    if (edit) {
+        std::vector<glm::dvec3> seeds;
+        Aabb box = boundingBox(enamel);
+        box.extend(boundingBox(edit->previous_enamel));
+        for (const int i : edit->moved) {
+            if (i < 0 || std::size_t(i) >= n) return makeError("the edit moved a vertex the enamel does not have");
+            seeds.push_back(enamel_point[i]);
+            seeds.push_back(toGlm(edit->previous_enamel.point(VertexHandle(i))));
+        }
+        const EditReach recompute(seeds, 2.5 * t_high, box.min, box.max);
+        const EditReach ask(seeds, 6.0 * t_high, box.min, box.max);
+        std::vector<char> asked(n, 0);
+        for (std::size_t i = 0; i < n; ++i) {
+            active[i] = recompute.reaches(enamel_point[i]);
+            asked[i] = ask.reaches(enamel_point[i]);
+            position[i] = toGlm(edit->previous_dentine.point(VertexHandle(int(i))));
+        }
+        for (const auto f : enamel.faces())
+            for (const auto v : enamel.fv_range(f))
+                if (asked[v.idx()]) {
+                    query_faces.push_back(f);
+                    break;
+                }
+    }
+    out.recomputed_vertices = std::size_t(std::count(active.begin(), active.end(), 1));
+    const std::vector<glm::dvec3> smooth_low = smoothedNormals(enamel, options.direction_scale * t_low, query_faces, active);
     const std::vector<glm::dvec3> smooth_high =
-        t_high > 1.05 * t_low ? smoothedNormals(enamel, options.direction_scale * t_high) : smooth_low;
+        t_high > 1.05 * t_low ? smoothedNormals(enamel, options.direction_scale * t_high, query_faces, active) : smooth_low;
     std::vector<glm::dvec3> smooth(n);
     for (std::size_t i = 0; i < n; ++i) {
         const double w = t_high > t_low ? (target[i] - t_low) / (t_high - t_low) : 0.0;
@@ -130,13 +164,13 @@ Result<ToothMesh> offsetDentine(const ToothMesh& enamel, const glm::dvec3& heigh
         for (const auto& t : capTriangles(enamel, loop))
             caps.push_back({enamel_point[loop.vertices[t[0]].idx()], enamel_point[loop.vertices[t[1]].idx()],
                             enamel_point[loop.vertices[t[2]].idx()]});
-    const EnamelQueries queries(enamel, std::move(caps));
+    const EnamelQueries queries(enamel, std::move(caps), query_faces);
     // The ray starts a little inside, so that it does not hit the faces around its own vertex.
     const double start = 1e-5 * boundingBox(enamel).diagonal();
     std::vector<double> room(n, std::numeric_limits<double>::infinity());
     parallelFor(n, [&](std::size_t begin, std::size_t end) {
         for (std::size_t i = begin; i < end; ++i) {
-            if (glm::length(inward[i]) == 0.0) continue;
+            if (!active[i] || glm::length(inward[i]) == 0.0) continue;
             if (const auto hit = queries.room(enamel_point[i] + start * inward[i], inward[i])) room[i] = *hit + start;
         }
     });
@@ -144,16 +178,17 @@ Result<ToothMesh> offsetDentine(const ToothMesh& enamel, const glm::dvec3& heigh
     // 3. The offsets o = min(t, κ·room), the thinned ones smoothed under that limit.
     std::vector<double> limit(n), offset(n), smoothed(n);
     for (std::size_t i = 0; i < n; ++i) {
-        limit[i] = std::min(target[i], options.room_fraction * room[i]);
+        // A vertex the edit does not reach keeps its offset, as far as its dentine lies.
+        limit[i] = active[i] ? std::min(target[i], options.room_fraction * room[i]) : glm::length(position[i] - enamel_point[i]);
         offset[i] = limit[i];
-        if (limit[i] < target[i]) ++out.thinned_vertices;
+        if (active[i] && limit[i] < target[i]) ++out.thinned_vertices;
     }
     for (int round = 0; round < options.smoothing_rounds; ++round) {
         for (const auto v : enamel.vertices()) {
             // Where there is room for t the offset is t, already smooth (eq. 5 is linear); only
             // the thinned vertices, whose room follows the scan's noise, are smoothed.
             smoothed[v.idx()] = offset[v.idx()];
-            if (limit[v.idx()] >= target[v.idx()]) continue;
+            if (!active[v.idx()] || limit[v.idx()] >= target[v.idx()]) continue;
             double sum = 0.0;
             int count = 0;
             for (const auto w : enamel.vv_range(v)) sum += offset[w.idx()], ++count;
@@ -197,7 +232,6 @@ Result<ToothMesh> offsetDentine(const ToothMesh& enamel, const glm::dvec3& heigh
         }
         return p;
     };
-    std::vector<glm::dvec3> position(n);
     auto keepInReach = [&](std::size_t i) {
         const double reach = std::min(2.0 * offset[i], 0.5 * room[i]);
         const glm::dvec3 moved = position[i] - enamel_point[i];
@@ -206,6 +240,7 @@ Result<ToothMesh> offsetDentine(const ToothMesh& enamel, const glm::dvec3& heigh
     };
     parallelFor(n, [&](std::size_t begin, std::size_t end) {
         for (std::size_t i = begin; i < end; ++i) {
+            if (!active[i]) continue;
             position[i] = enamel_point[i] + offset[i] * inward[i];
             if (!margin[i] && offset[i] > 0.0) position[i] = toOffset(i, position[i]);
         }
@@ -242,18 +277,36 @@ Result<ToothMesh> offsetDentine(const ToothMesh& enamel, const glm::dvec3& heigh
     };
     // Folds that smoothing does not undo in a few rounds are left to the repair.
     std::size_t fewest_folded = std::numeric_limits<std::size_t>::max();
+    // The faces whose dentine is recomputed: all, or those with a corner the edit reaches (and
+    // their neighbours, whose fold-back is judged against them).
+    std::vector<FaceHandle> changed_faces;
+    for (const auto f : enamel.faces())
+        for (const auto v : enamel.fv_range(f))
+            if (active[v.idx()]) {
+                changed_faces.push_back(f);
+                break;
+            }
+    auto keepActive = [&](std::vector<VertexHandle>& region) {
+        if (!edit) return;
+        region.erase(std::remove_if(region.begin(), region.end(), [&](VertexHandle v) { return !active[v.idx()]; }), region.end());
+    };
     for (int round = 0, stalled = 0; round < options.untangle_rounds && stalled < 4; ++round) {
-        for (const auto f : enamel.faces()) face_normal[f.idx()] = faceNormal(f);
+        for (const auto f : changed_faces) {
+            face_normal[f.idx()] = faceNormal(f);
+            for (const auto g : enamel.ff_range(f)) face_normal[g.idx()] = faceNormal(g);
+        }
         std::vector<char> in_region(n, 0);
         std::vector<VertexHandle> region;
-        for (const auto f : enamel.faces())
+        for (const auto f : changed_faces)
             if (folded(f))
                 for (const auto v : enamel.fv_range(f))
                     if (!in_region[v.idx()]) in_region[v.idx()] = 1, region.push_back(v);
+        keepActive(region);
         if (region.empty()) break;
         stalled = region.size() < fewest_folded ? 0 : stalled + 1;
         fewest_folded = std::min(fewest_folded, region.size());
         growRegion(enamel, 2, in_region, region);
+        keepActive(region);
         smoothRegion(enamel, region, margin, axis, 2, position);
         // Repeated smoothing of a region that stays folded would draw it ever further in: no
         // point goes further from its vertex than it may reach.
@@ -277,7 +330,9 @@ Result<ToothMesh> offsetDentine(const ToothMesh& enamel, const glm::dvec3& heigh
     // full check (CGAL, exact predicates) only the faces around the last repairs are checked
     // again, and the whole surface once more at the end.
     std::vector<char> repaired(n, 0);
-    std::vector<FaceHandle> all_faces(dentine.faces_begin(), dentine.faces_end());
+    // The faces a crossing can involve: all, or after an edit those near it (a crossing needs a
+    // recomputed face, and the dentine lies within 2 t of its enamel).
+    std::vector<FaceHandle> all_faces = edit ? query_faces : std::vector<FaceHandle>(dentine.faces_begin(), dentine.faces_end());
     std::vector<FaceHandle> checked = all_faces;
     bool checking_all = true;
     int round = 0;
@@ -353,10 +408,12 @@ Result<ToothMesh> offsetDentine(const ToothMesh& enamel, const glm::dvec3& heigh
         // towards the enamel's own side at once.
         for (const auto face : through_enamel)
             for (const auto v : dentine.fv_range(face)) {
+                if (!active[v.idx()]) continue;
                 add(v);
                 position[v.idx()] = enamel_point[v.idx()] + 0.7 * (position[v.idx()] - enamel_point[v.idx()]);
             }
         growRegion(dentine, 1 + round / 4, in_region, region);
+        keepActive(region);
         if (round > options.smoothing_only_repairs)
             for (const auto v : region) position[v.idx()] = enamel_point[v.idx()] + 0.8 * (position[v.idx()] - enamel_point[v.idx()]);
         smoothRegion(dentine, region, margin, axis, 3, position);

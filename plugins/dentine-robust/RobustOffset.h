@@ -26,6 +26,8 @@
 #include "opal/scene/Tooth.h"
 #include "opal/util/Result.h"
 
+#include <vector>
+
 namespace opal::dentine {
 
 struct RobustOffsetReport {
@@ -40,6 +42,7 @@ struct RobustOffsetReport {
     // (an open sheet), or where the repair ran out of rounds.
     std::size_t enamel_crossings = 0;
     bool enamel_closable = true;  // its holes cap into a closed surface: it has an inside
+    std::size_t recomputed_vertices = 0;  // all of them, or those an edit reached
 };
 
 struct RobustOffsetOptions {
@@ -54,9 +57,19 @@ struct RobustOffsetOptions {
     int max_repair_rounds = 40;
 };
 
+// An edit that moved some of the enamel's vertices (the mesh is otherwise the same): the
+// dentine is recomputed where the edit can reach (about 2.5 t around the moved vertices, where
+// they are and where they were) and kept from `previous_dentine` elsewhere.
+struct LocalEdit {
+    const ToothMesh& previous_enamel;
+    const ToothMesh& previous_dentine;
+    std::vector<int> moved;  // vertex indices
+};
+
 // Fails if the repair cannot remove every self-intersection of the offset away from the scan's
 // own crossings; those near them are reported instead.
 Result<ToothMesh> offsetDentine(const ToothMesh& enamel, const glm::dvec3& height_axis, const EnamelThickness& thickness,
-                                const RobustOffsetOptions& options = {}, RobustOffsetReport* report = nullptr);
+                                const RobustOffsetOptions& options = {}, RobustOffsetReport* report = nullptr,
+                                const LocalEdit* edit = nullptr);
 
 }  // namespace opal::dentine

@@ -91,8 +91,14 @@ double meanEdgeLength(const ToothMesh& mesh) {
 }
 }  // namespace
 
-std::vector<glm::dvec3> smoothedNormals(const ToothMesh& mesh, double scale) {
-    const Aabb box = boundingBox(mesh);
+std::vector<glm::dvec3> smoothedNormals(const ToothMesh& mesh, double scale, const std::vector<ToothMesh::FaceHandle>& faces,
+                                        const std::vector<char>& wanted) {
+    std::vector<ToothMesh::FaceHandle> all;
+    if (faces.empty()) all.assign(mesh.faces_begin(), mesh.faces_end());
+    const std::vector<ToothMesh::FaceHandle>& used = faces.empty() ? all : faces;
+    Aabb box;
+    for (const auto f : used)
+        for (const auto v : mesh.fv_range(f)) box.extend(toGlm(mesh.point(v)));
     // Four blur passes of the binomial kernel and the trilinear splat and read give a standard
     // deviation of about 1.5 cells. A grid finer than half the mesh's triangles smooths nothing
     // more (a scale below the triangles leaves the normals as they are), and the grid is kept
@@ -103,7 +109,7 @@ std::vector<glm::dvec3> smoothedNormals(const ToothMesh& mesh, double scale) {
     const double cells = (extent.x / spacing + 5) * (extent.y / spacing + 5) * (extent.z / spacing + 5);
     if (cells > 1e6) spacing *= std::cbrt(cells / 1e6);
     VectorGrid grid(box, spacing);
-    for (const auto f : mesh.faces()) {
+    for (const auto f : used) {
         std::array<glm::dvec3, 3> p;
         int k = 0;
         for (const auto v : mesh.fv_range(f)) p[k++] = toGlm(mesh.point(v));
@@ -114,6 +120,10 @@ std::vector<glm::dvec3> smoothedNormals(const ToothMesh& mesh, double scale) {
     std::vector<glm::dvec3> normals(mesh.n_vertices());
     for (const auto v : mesh.vertices()) {
         const glm::dvec3 own = glm::normalize(toGlm(mesh.normal(v)));
+        if (!wanted.empty() && !wanted[v.idx()]) {
+            normals[v.idx()] = own;
+            continue;
+        }
         const glm::dvec3 sum = grid.read(toGlm(mesh.point(v)));
         const double length = glm::length(sum);
         normals[v.idx()] = length > 0.0 ? sum / length : own;

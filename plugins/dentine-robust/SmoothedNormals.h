@@ -15,7 +15,10 @@
 namespace opal::dentine {
 
 // Unit outward normals, one per vertex in vertex order, averaged with a Gaussian-like weight of
-// standard deviation about `scale` (mm).
-std::vector<glm::dvec3> smoothedNormals(const ToothMesh& mesh, double scale);
+// standard deviation about `scale` (mm). With `faces` (around an edit), from those faces only,
+// and read only at the vertices marked in `wanted` (the others get their own normal).
+std::vector<glm::dvec3> smoothedNormals(const ToothMesh& mesh, double scale,
+                                        const std::vector<ToothMesh::FaceHandle>& faces = {},
+                                        const std::vector<char>& wanted = {});
 
 }  // namespace opal::dentine

@@ -228,3 +228,69 @@ TEST_F(DentineGuarantees, HoldOnAMolarLikeBlockWithDeepFissures) {
     ASSERT_TRUE(buildDentine(plugins_, teeth, "robust"));
     expectGuarantees(teeth.front(), {});
 }
+
+namespace {
+// A tooth edited as a technician would: the 5% of its vertices nearest to one on the crown
+// pushed out along their normals by `bump` mm, smoothly, as by a brush.
+Tooth bumped(const Tooth& tooth, double bump) {
+    auto mesh = std::make_shared<ToothMesh>(tooth.enamel());
+    const layers::ToothFrame frame = layers::toothFrame(*mesh, tooth.heightAxis());
+    // The brush's centre: on the side of the crown (the outermost vertex along the frame's x at
+    // three quarters of the height), so that the edit leaves the tooth's ends where they are.
+    ToothMesh::VertexHandle centre(0);
+    double outermost = std::numeric_limits<double>::lowest();
+    for (const auto v : mesh->vertices()) {
+        const glm::dvec3 q = frame.toFrame(toGlm(mesh->point(v)));
+        const double height = (q.y - frame.min.y) / frame.extent().y;
+        if (height > 0.7 && height < 0.8 && q.x > outermost) outermost = q.x, centre = v;
+    }
+    std::vector<std::pair<double, int>> by_distance;
+    for (const auto v : mesh->vertices())
+        by_distance.emplace_back(glm::length(toGlm(mesh->point(v)) - toGlm(mesh->point(centre))), v.idx());
+    std::sort(by_distance.begin(), by_distance.end());
+    const std::size_t count = mesh->n_vertices() / 20;
+    const double radius = by_distance[count - 1].first;
+    for (std::size_t k = 0; k < count; ++k) {
+        const ToothMesh::VertexHandle v(by_distance[k].second);
+        const double falloff = 0.5 * (1.0 + std::cos(M_PI * by_distance[k].first / radius));
+        mesh->set_point(v, mesh->point(v) + float(bump * falloff) * mesh->normal(v));
+    }
+    recomputeNormals(*mesh);
+    // The edited tooth keeps the axis it had (an edit does not turn a tooth over).
+    Tooth edited(tooth.name(), std::move(mesh), tooth.type(), tooth.jaw());
+    edited.setEnamelThickness(tooth.enamelThickness());
+    edited.overrideHeightAxis(tooth.heightAxis());
+    return edited;
+}
+}  // namespace
+
+TEST_F(DentineGuarantees, AnEditIsUpdatedWhereItReachesAndKeepsTheGuarantees) {
+    auto teeth = import(sourceDir() / "resources" / "samples" / "molar_lower_with_roots.ply");
+    ASSERT_EQ(teeth.size(), 1u);
+    teeth.front().overrideHeightAxis(teeth.front().heightAxis());
+    ASSERT_TRUE(buildDentine(plugins_, teeth, "robust"));
+    const auto before = teeth.front().dentineShared();
+    std::vector<Tooth> edited = {bumped(teeth.front(), 0.3)};
+    ASSERT_TRUE(buildDentine(plugins_, edited, "robust"));
+    const Tooth& tooth = edited.front();
+    expectGuarantees(tooth, {});
+    // Far from the edit (beyond the 2.5 t it reaches, and the grid's cells that find it) the
+    // dentine is the one built before; under it, it has moved with it.
+    const ToothMesh& enamel_before = teeth.front().enamel();
+    const double far = 4.0 * tooth.enamelThickness().t_max_mm;
+    std::size_t kept = 0, far_vertices = 0, moved_near = 0, near_vertices = 0;
+    std::vector<glm::dvec3> moved_enamel;
+    for (const auto v : tooth.enamel().vertices())
+        if (tooth.enamel().point(v) != enamel_before.point(v)) moved_enamel.push_back(toGlm(tooth.enamel().point(v)));
+    ASSERT_FALSE(moved_enamel.empty());
+    for (const auto v : tooth.enamel().vertices()) {
+        double nearest = std::numeric_limits<double>::max();
+        for (const auto& p : moved_enamel) nearest = std::min(nearest, glm::length(toGlm(tooth.enamel().point(v)) - p));
+        const bool same = tooth.dentineShared()->point(v) == before->point(v);
+        if (nearest > far) ++far_vertices, kept += same;
+        if (nearest == 0.0) ++near_vertices, moved_near += !same;
+    }
+    EXPECT_GT(far_vertices, tooth.enamel().n_vertices() / 4);
+    EXPECT_EQ(kept, far_vertices) << "an edit changed the dentine far from it";
+    EXPECT_GT(moved_near, near_vertices / 2) << "the dentine under the edit did not follow it";
+}

@@ -1,0 +1,50 @@
+#include "EditReach.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace opal::dentine {
+
+EditReach::EditReach(const std::vector<glm::dvec3>& seeds, double distance, const glm::dvec3& box_min,
+                     const glm::dvec3& box_max)
+    : cell_(std::max(distance / 6.0, 1e-9)) {
+    origin_ = box_min - glm::dvec3(cell_);
+    for (int a = 0; a < 3; ++a) size_[a] = std::max(1, int(std::ceil((box_max[a] - origin_[a]) / cell_)) + 2);
+    reached_.assign(std::size_t(size_[0]) * size_[1] * size_[2], 0);
+    std::vector<char> seeded(reached_.size(), 0);
+    auto index = [&](int x, int y, int z) { return (std::size_t(z) * size_[1] + y) * size_[0] + x; };
+    for (const glm::dvec3& seed : seeds) {
+        const auto c = cellOf(seed);
+        seeded[index(c[0], c[1], c[2])] = 1;
+    }
+    // A point within `distance` of a seed lies in a cell whose centre is within distance plus a
+    // cell's diagonal of the seed's cell's centre: 6 + √3 cells.
+    const double radius = 6.0 + std::sqrt(3.0);
+    const int k = int(std::ceil(radius));
+    for (int z = 0; z < size_[2]; ++z)
+        for (int y = 0; y < size_[1]; ++y)
+            for (int x = 0; x < size_[0]; ++x) {
+                if (!seeded[index(x, y, z)]) continue;
+                for (int dz = -k; dz <= k; ++dz)
+                    for (int dy = -k; dy <= k; ++dy)
+                        for (int dx = -k; dx <= k; ++dx) {
+                            if (dx * dx + dy * dy + dz * dz > radius * radius) continue;
+                            const int cx = x + dx, cy = y + dy, cz = z + dz;
+                            if (cx < 0 || cy < 0 || cz < 0 || cx >= size_[0] || cy >= size_[1] || cz >= size_[2]) continue;
+                            reached_[index(cx, cy, cz)] = 1;
+                        }
+            }
+}
+
+std::array<int, 3> EditReach::cellOf(const glm::dvec3& p) const {
+    std::array<int, 3> c{};
+    for (int a = 0; a < 3; ++a) c[a] = std::clamp(int(std::floor((p[a] - origin_[a]) / cell_)), 0, size_[a] - 1);
+    return c;
+}
+
+bool EditReach::reaches(const glm::dvec3& p) const {
+    const auto c = cellOf(p);
+    return reached_[(std::size_t(c[2]) * size_[1] + c[1]) * size_[0] + c[0]] != 0;
+}
+
+}  // namespace opal::dentine

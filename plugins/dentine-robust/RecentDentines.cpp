@@ -1,0 +1,42 @@
+#include "RecentDentines.h"
+
+namespace opal::dentine {
+
+namespace {
+// FNV-1a over the faces' corner indices: equal for the same mesh with moved vertices.
+std::uint64_t connectivityOf(const ToothMesh& mesh) {
+    std::uint64_t hash = 1469598103934665603ull;
+    auto mix = [&](std::uint64_t value) { hash = (hash ^ value) * 1099511628211ull; };
+    mix(mesh.n_vertices());
+    for (const auto f : mesh.faces())
+        for (const auto v : mesh.fv_range(f)) mix(std::uint64_t(v.idx()));
+    return hash;
+}
+}  // namespace
+
+std::optional<RecentDentines::Match> RecentDentines::find(const Tooth& tooth, const EnamelThickness& thickness,
+                                                           double max_moved_fraction) const {
+    const ToothMesh& enamel = tooth.enamel();
+    const std::uint64_t connectivity = connectivityOf(enamel);
+    std::lock_guard lock(mutex_);
+    for (auto entry = entries_.rbegin(); entry != entries_.rend(); ++entry) {
+        if (entry->connectivity != connectivity || entry->height_axis != tooth.heightAxis() ||
+            entry->thickness.t_min_mm != thickness.t_min_mm || entry->thickness.t_max_mm != thickness.t_max_mm)
+            continue;
+        Match match{entry->enamel, entry->dentine, {}};
+        const auto limit = std::size_t(max_moved_fraction * double(enamel.n_vertices()));
+        for (const auto v : enamel.vertices())
+            if (enamel.point(v) != entry->enamel->point(v) && match.moved.size() <= limit) match.moved.push_back(v.idx());
+        if (match.moved.size() <= limit) return match;
+    }
+    return std::nullopt;
+}
+
+void RecentDentines::remember(const Tooth& tooth, const EnamelThickness& thickness, std::shared_ptr<const ToothMesh> dentine) {
+    Entry entry{tooth.enamelShared(), std::move(dentine), connectivityOf(tooth.enamel()), tooth.heightAxis(), thickness};
+    std::lock_guard lock(mutex_);
+    entries_.push_back(std::move(entry));
+    if (entries_.size() > kKept) entries_.pop_front();
+}
+
+}  // namespace opal::dentine

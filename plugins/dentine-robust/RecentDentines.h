@@ -1,0 +1,43 @@
+#pragma once
+// The teeth the robust builder made dentines for lately, so that a tooth that comes back with
+// some of its vertices moved (an edit) is updated where the edit reaches instead of built anew.
+// Safe to use from several threads (the GUI builds off its UI thread).
+
+#include "opal/mesh/ToothMesh.h"
+#include "opal/scene/Tooth.h"
+
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <vector>
+
+namespace opal::dentine {
+
+class RecentDentines {
+public:
+    struct Match {
+        std::shared_ptr<const ToothMesh> enamel, dentine;  // as they were built
+        std::vector<int> moved;                            // vertices the enamel has moved since
+    };
+
+    // A dentine built for the same mesh (connectivity), height axis and thickness, of which at
+    // most `max_moved_fraction` of the vertices have moved since.
+    std::optional<Match> find(const Tooth& tooth, const EnamelThickness& thickness, double max_moved_fraction) const;
+    void remember(const Tooth& tooth, const EnamelThickness& thickness, std::shared_ptr<const ToothMesh> dentine);
+
+private:
+    struct Entry {
+        std::shared_ptr<const ToothMesh> enamel, dentine;
+        std::uint64_t connectivity = 0;
+        glm::dvec3 height_axis{0.0};
+        EnamelThickness thickness;
+    };
+    static constexpr std::size_t kKept = 32;  // a full arch of separate teeth, twice
+
+    mutable std::mutex mutex_;
+    std::deque<Entry> entries_;
+};
+
+}  // namespace opal::dentine
