@@ -7,19 +7,21 @@ add_executable(opal-bench-subdivide subdivide_scan.cpp)
 target_link_libraries(opal-bench-subdivide PRIVATE OpenMeshCore)
 opal_set_warnings(opal-bench-subdivide)
 
-add_executable(opal-bench-dentine dentine_benchmark.cpp)
-target_link_libraries(opal-bench-dentine PRIVATE opal::core benchmark::benchmark)
-target_compile_definitions(opal-bench-dentine PRIVATE OPAL_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(opal-bench-dentine opal-importer-openmesh opal-dentine-robust opal-dentine-scaling)
-opal_set_warnings(opal-bench-dentine)
 
 add_executable(opal-cross-section cross_section.cpp)
 target_link_libraries(opal-cross-section PRIVATE opal::core)
 add_dependencies(opal-cross-section opal-importer-openmesh opal-dentine-robust opal-dentine-scaling)
 opal_set_warnings(opal-cross-section)
 
-# The table of docs/dentine.md (needs the tests' CGAL checks).
+# The dentine's benchmarks and the table of docs/dentine.md (they need the tests' CGAL checks and
+# edits).
 if(TARGET opal-dentine-checks)
+  add_executable(opal-bench-dentine dentine_benchmark.cpp)
+  target_link_libraries(opal-bench-dentine PRIVATE opal-dentine-checks benchmark::benchmark)
+  target_compile_definitions(opal-bench-dentine PRIVATE OPAL_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(opal-bench-dentine opal-importer-openmesh opal-dentine-robust opal-dentine-scaling)
+  opal_set_warnings(opal-bench-dentine)
+
   add_executable(opal-dentine-report dentine_report.cpp)
   target_link_libraries(opal-dentine-report PRIVATE opal-dentine-checks)
   target_compile_definitions(opal-dentine-report PRIVATE OPAL_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

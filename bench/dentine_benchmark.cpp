@@ -4,19 +4,16 @@
 //   build/release/bin/opal-bench-dentine --benchmark_repetitions=3
 // (The robust builder uses every hardware thread for its queries.)
 
+#include "ToothEdits.h"
+
 #include "opal/app/SceneLoading.h"
-#include "opal/layers/ToothFrame.h"
-#include "opal/mesh/MeshGeometry.h"
 #include "opal/plugin/DentineBuilder.h"
 #include "opal/plugin/PluginRegistry.h"
 #include "opal/util/Paths.h"
 
 #include <benchmark/benchmark.h>
 
-#include <algorithm>
-#include <cmath>
 #include <filesystem>
-#include <limits>
 #include <string>
 #include <vector>
 
@@ -70,36 +67,6 @@ void buildDentine(benchmark::State& state, const std::string& method) {
     state.counters["triangles"] = static_cast<double>(triangles);
 }
 
-// The tooth with 5% of its vertices (those nearest to one on the side of the crown) pushed out
-// along their normals by `bump` mm: a local edit, as by a brush. It keeps its height axis.
-opal::Tooth bumped(const opal::Tooth& tooth, double bump) {
-    auto mesh = std::make_shared<opal::ToothMesh>(tooth.enamel());
-    const opal::layers::ToothFrame frame = opal::layers::toothFrame(*mesh, tooth.heightAxis());
-    opal::ToothMesh::VertexHandle centre(0);
-    double outermost = std::numeric_limits<double>::lowest();
-    for (const auto v : mesh->vertices()) {
-        const glm::dvec3 q = frame.toFrame(opal::toGlm(mesh->point(v)));
-        const double height = (q.y - frame.min.y) / frame.extent().y;
-        if (height > 0.7 && height < 0.8 && q.x > outermost) outermost = q.x, centre = v;
-    }
-    std::vector<std::pair<double, int>> by_distance;
-    for (const auto v : mesh->vertices())
-        by_distance.emplace_back(glm::length(opal::toGlm(mesh->point(v)) - opal::toGlm(mesh->point(centre))), v.idx());
-    std::sort(by_distance.begin(), by_distance.end());
-    const std::size_t count = mesh->n_vertices() / 20;
-    const double radius = by_distance[count - 1].first;
-    for (std::size_t k = 0; k < count; ++k) {
-        const opal::ToothMesh::VertexHandle v(by_distance[k].second);
-        const double falloff = 0.5 * (1.0 + std::cos(M_PI * by_distance[k].first / radius));
-        mesh->set_point(v, mesh->point(v) + float(bump * falloff) * mesh->normal(v));
-    }
-    opal::recomputeNormals(*mesh);
-    opal::Tooth edited(tooth.name(), std::move(mesh), tooth.type(), tooth.jaw());
-    edited.setEnamelThickness(tooth.enamelThickness());
-    edited.overrideHeightAxis(tooth.heightAxis());
-    return edited;
-}
-
 // Each iteration an edit of the last tooth built: the robust builder updates where it reaches.
 void BM_RobustDentineAfterLocalEdit(benchmark::State& state) {
     const auto index = static_cast<std::size_t>(state.range(0));
@@ -113,7 +80,7 @@ void BM_RobustDentineAfterLocalEdit(benchmark::State& state) {
         return;
     }
     teeth.front().overrideHeightAxis(teeth.front().heightAxis());
-    const std::vector<opal::Tooth> states = {bumped(teeth.front(), 0.2), bumped(teeth.front(), -0.2)};
+    const std::vector<opal::Tooth> states = {opal::checks::stroked(teeth.front(), 0.2), opal::checks::stroked(teeth.front(), -0.2)};
     std::vector<opal::Tooth> first = {states[1]};
     if (!opal::buildDentine(plugins(), first, "robust")) {
         state.SkipWithError("the first build failed");

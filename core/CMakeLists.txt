@@ -7,6 +7,7 @@ add_library(opal-core SHARED
   src/mesh/MeshGeometry.cpp
   src/mesh/MeshCleanup.cpp
   src/mesh/BoundaryLoops.cpp
+  src/mesh/Brush.cpp
   src/scene/ToothKind.cpp
   src/scene/Material.cpp
   src/scene/MaterialParameters.cpp

@@ -21,7 +21,7 @@ function(opal_add_test name)
 endfunction()
 
 opal_add_test(opal-unit-tests
-  SOURCES unit/RenderGraphTest.cpp unit/CameraTest.cpp unit/LayerGeometryTest.cpp unit/MaterialParametersTest.cpp unit/MeshCleanupTest.cpp unit/SceneTest.cpp unit/PluginKindTest.cpp unit/BoundaryLoopsTest.cpp
+  SOURCES unit/RenderGraphTest.cpp unit/CameraTest.cpp unit/LayerGeometryTest.cpp unit/MaterialParametersTest.cpp unit/MeshCleanupTest.cpp unit/SceneTest.cpp unit/PluginKindTest.cpp unit/BoundaryLoopsTest.cpp unit/BrushTest.cpp
   LIBRARIES GTest::gtest_main)
 opal_add_test(opal-optics-tests SOURCES optics/OpticsTest.cpp LIBRARIES GTest::gtest_main)
 opal_add_test(opal-importer-tests SOURCES importer/ImporterTest.cpp LIBRARIES GTest::gtest_main)
@@ -85,8 +85,9 @@ set_tests_properties(install.opal-render-renders PROPERTIES FIXTURES_REQUIRED in
   PASS_REGULAR_EXPRESSION "installed.png")
 
 # The robust dentine's guarantees, checked with CGAL (one slow translation unit).
-# The dentine's guarantees measured with CGAL, for the tests and for opal-dentine-report (bench/).
-add_library(opal-dentine-checks STATIC dentine/DentineChecks.cpp dentine/DentineChecks.h)
+# The dentine's guarantees measured with CGAL, and edits made as a technician would, for the
+# tests and for the dentine benchmarks (bench/).
+add_library(opal-dentine-checks STATIC dentine/DentineChecks.cpp dentine/DentineChecks.h dentine/ToothEdits.cpp dentine/ToothEdits.h)
 target_link_libraries(opal-dentine-checks PUBLIC opal::core PRIVATE CGAL::CGAL)
 target_include_directories(opal-dentine-checks PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/dentine)
 opal_set_warnings(opal-dentine-checks)

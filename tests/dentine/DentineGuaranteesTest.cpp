@@ -10,6 +10,7 @@
 #include "opal/plugin/PluginRegistry.h"
 
 #include "DentineChecks.h"
+#include "ToothEdits.h"
 
 #include <CGAL/boost/graph/graph_traits_TriMesh_ArrayKernelT.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -230,38 +231,6 @@ TEST_F(DentineGuarantees, HoldOnAMolarLikeBlockWithDeepFissures) {
 }
 
 namespace {
-// A tooth edited as a technician would: the 5% of its vertices nearest to one on the crown
-// pushed out along their normals by `bump` mm, smoothly, as by a brush.
-Tooth bumped(const Tooth& tooth, double bump) {
-    auto mesh = std::make_shared<ToothMesh>(tooth.enamel());
-    const layers::ToothFrame frame = layers::toothFrame(*mesh, tooth.heightAxis());
-    // The brush's centre: on the side of the crown (the outermost vertex along the frame's x at
-    // three quarters of the height), so that the edit leaves the tooth's ends where they are.
-    ToothMesh::VertexHandle centre(0);
-    double outermost = std::numeric_limits<double>::lowest();
-    for (const auto v : mesh->vertices()) {
-        const glm::dvec3 q = frame.toFrame(toGlm(mesh->point(v)));
-        const double height = (q.y - frame.min.y) / frame.extent().y;
-        if (height > 0.7 && height < 0.8 && q.x > outermost) outermost = q.x, centre = v;
-    }
-    std::vector<std::pair<double, int>> by_distance;
-    for (const auto v : mesh->vertices())
-        by_distance.emplace_back(glm::length(toGlm(mesh->point(v)) - toGlm(mesh->point(centre))), v.idx());
-    std::sort(by_distance.begin(), by_distance.end());
-    const std::size_t count = mesh->n_vertices() / 20;
-    const double radius = by_distance[count - 1].first;
-    for (std::size_t k = 0; k < count; ++k) {
-        const ToothMesh::VertexHandle v(by_distance[k].second);
-        const double falloff = 0.5 * (1.0 + std::cos(M_PI * by_distance[k].first / radius));
-        mesh->set_point(v, mesh->point(v) + float(bump * falloff) * mesh->normal(v));
-    }
-    recomputeNormals(*mesh);
-    // The edited tooth keeps the axis it had (an edit does not turn a tooth over).
-    Tooth edited(tooth.name(), std::move(mesh), tooth.type(), tooth.jaw());
-    edited.setEnamelThickness(tooth.enamelThickness());
-    edited.overrideHeightAxis(tooth.heightAxis());
-    return edited;
-}
 }  // namespace
 
 TEST_F(DentineGuarantees, AnEditIsUpdatedWhereItReachesAndKeepsTheGuarantees) {
@@ -270,7 +239,7 @@ TEST_F(DentineGuarantees, AnEditIsUpdatedWhereItReachesAndKeepsTheGuarantees) {
     teeth.front().overrideHeightAxis(teeth.front().heightAxis());
     ASSERT_TRUE(buildDentine(plugins_, teeth, "robust"));
     const auto before = teeth.front().dentineShared();
-    std::vector<Tooth> edited = {bumped(teeth.front(), 0.3)};
+    std::vector<Tooth> edited = {checks::stroked(teeth.front(), 0.3)};
     ASSERT_TRUE(buildDentine(plugins_, edited, "robust"));
     const Tooth& tooth = edited.front();
     expectGuarantees(tooth, {});
