@@ -56,8 +56,16 @@ void buildDentine(benchmark::State& state, const std::string& method) {
     std::size_t triangles = 0;
     for (const auto& tooth : teeth) triangles += tooth.enamel().n_faces();
     state.SetLabel(scans()[index].filename().string());
+    int run = 0;
     for (auto _ : state) {
+        // Each run's enamel a nanometre thicker, so that the robust builder's memory of the
+        // teeth it built lately (RecentDentines.h) has nothing to answer with: a full build.
         std::vector<opal::Tooth> copy = teeth;
+        for (auto& tooth : copy) {
+            opal::EnamelThickness thickness = tooth.enamelThickness();
+            thickness.t_max_mm += 1e-6 * ++run;
+            tooth.setEnamelThickness(thickness);
+        }
         if (auto built = opal::buildDentine(plugins(), copy, method); !built) {
             state.SkipWithError(built.error().c_str());
             return;
@@ -80,17 +88,20 @@ void BM_RobustDentineAfterLocalEdit(benchmark::State& state) {
         return;
     }
     teeth.front().overrideHeightAxis(teeth.front().heightAxis());
-    const std::vector<opal::Tooth> states = {opal::checks::stroked(teeth.front(), 0.2), opal::checks::stroked(teeth.front(), -0.2)};
-    std::vector<opal::Tooth> first = {states[1]};
+    std::vector<opal::Tooth> first = {opal::checks::stroked(teeth.front(), 0.2)};
     if (!opal::buildDentine(plugins(), first, "robust")) {
         state.SkipWithError("the first build failed");
         return;
     }
     state.SetLabel(scans()[index].filename().string());
-    int which = 0;
+    // Each stroke a little deeper than the last: an edit of the tooth built just before, never
+    // one the builder has seen.
+    double depth = 0.2;
     for (auto _ : state) {
-        std::vector<opal::Tooth> edited = {states[which]};
-        which = 1 - which;
+        state.PauseTiming();
+        depth += 0.01;
+        std::vector<opal::Tooth> edited = {opal::checks::stroked(teeth.front(), depth)};
+        state.ResumeTiming();
         if (auto built = opal::buildDentine(plugins(), edited, "robust"); !built) {
             state.SkipWithError(built.error().c_str());
             return;

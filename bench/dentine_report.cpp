@@ -42,6 +42,7 @@ int main(int argc, char** argv) {
 
     std::printf("| scan | triangles | method | (a) crossing pairs | (b) crosses enamel / vertices outside | (c) within ±25%% of t | (c) error p50 / p95 / p99 | build ms |\n");
     std::printf("|---|---|---|---|---|---|---|---|\n");
+    int builds = 0;
     for (const auto& scan : scans) {
         std::vector<opal::Tooth> teeth;
         if (auto imported = opal::importScans(plugins, {scan}, teeth); !imported) {
@@ -53,7 +54,14 @@ int main(int argc, char** argv) {
             std::vector<opal::Tooth> built;
             bool failed = false;
             for (int run = 0; run < 3 && !failed; ++run) {
+                // Each run's enamel a nanometre thicker, so that the robust builder's memory of
+                // the teeth it built lately (RecentDentines.h) does not answer: a full build.
                 built = teeth;
+                for (auto& tooth : built) {
+                    opal::EnamelThickness thickness = tooth.enamelThickness();
+                    thickness.t_max_mm += 1e-6 * ++builds;
+                    tooth.setEnamelThickness(thickness);
+                }
                 const auto start = std::chrono::steady_clock::now();
                 auto status = opal::buildDentine(plugins, built, method);
                 times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
