@@ -67,6 +67,28 @@ void growRegion(const ToothMesh& mesh, int rings, std::vector<char>& in_region, 
                 if (!in_region[w.idx()]) in_region[w.idx()] = 1, region.push_back(w);
     }
 }
+// The faces with a corner within `reach` of a corner of one of the `pairs`' faces, as a mask.
+std::vector<char> facesNear(const ToothMesh& mesh, const std::vector<glm::dvec3>& point, const std::vector<FacePair>& pairs,
+                            double reach) {
+    std::vector<glm::dvec3> centres;
+    for (const auto& [f, g] : pairs)
+        for (const auto face : {f, g})
+            for (const auto v : mesh.fv_range(face)) centres.push_back(point[v.idx()]);
+    std::vector<char> near(mesh.n_vertices(), 0);
+    parallelFor(mesh.n_vertices(), [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i)
+            for (const glm::dvec3& c : centres)
+                if (glm::dot(point[i] - c, point[i] - c) < reach * reach) {
+                    near[i] = 1;
+                    break;
+                }
+    });
+    std::vector<char> faces(mesh.n_faces(), 0);
+    for (const auto f : mesh.faces())
+        for (const auto v : mesh.fv_range(f))
+            if (near[v.idx()]) faces[f.idx()] = 1;
+    return faces;
+}
 }  // namespace
 
 Result<ToothMesh> offsetDentine(const ToothMesh& enamel, const glm::dvec3& height_axis, const EnamelThickness& thickness,
@@ -89,12 +111,9 @@ Result<ToothMesh> offsetDentine(const ToothMesh& enamel, const glm::dvec3& heigh
         margin[v.idx()] = enamel.is_boundary(v);
     }
 
-    // 1. The inward directions: the reversed normals at the scale of the enamel thickness
-    // (SmoothedNormals.h says why); on a margin, in the margin's plane.
-    // The scale follows t along the height axis: the normals are smoothed at the thinnest and at
-    // the thickest enamel and blended between by each vertex's own t.
     const double t_low = *std::min_element(target.begin(), target.end());
     const double t_high = *std::max_element(target.begin(), target.end());
+
     // After an edit: the vertices it can reach are recomputed (active), the others keep their
     // dentine; the enamel asked about is the part within reach of the active vertices' queries
     // (rays that matter end within 2.5 t, points lie within 3 t of their vertex).
@@ -126,6 +145,11 @@ Result<ToothMesh> offsetDentine(const ToothMesh& enamel, const glm::dvec3& heigh
                 }
     }
     out.recomputed_vertices = std::size_t(std::count(active.begin(), active.end(), 1));
+
+    // 1. The inward directions: the reversed normals at the scale of the enamel thickness
+    // (SmoothedNormals.h says why); on a margin, in the margin's plane. The scale follows t
+    // along the height axis: the normals are smoothed at the thinnest and at the thickest enamel
+    // and blended between by each vertex's own t.
     const std::vector<glm::dvec3> smooth_low = smoothedNormals(enamel, options.direction_scale * t_low, query_faces, active);
     const std::vector<glm::dvec3> smooth_high =
         t_high > 1.05 * t_low ? smoothedNormals(enamel, options.direction_scale * t_high, query_faces, active) : smooth_low;
@@ -348,27 +372,7 @@ Result<ToothMesh> offsetDentine(const ToothMesh& enamel, const glm::dvec3& heigh
         if (round == options.scan_crossings_round && scan_crossing_zone.empty() && !crossings.empty()) {
             const std::vector<FacePair> own = selfIntersections(enamel);
             out.scan_crossings = own.size();
-            if (!own.empty()) {
-                // The zone: the faces with a corner within 2 t of a crossing face's corner.
-                std::vector<glm::dvec3> centres;
-                for (const auto& [f, g] : own)
-                    for (const auto face : {f, g})
-                        for (const auto v : enamel.fv_range(face)) centres.push_back(enamel_point[v.idx()]);
-                const double reach = 2.0 * t_high;
-                std::vector<char> in_zone(n, 0);
-                parallelFor(n, [&](std::size_t begin, std::size_t end) {
-                    for (std::size_t i = begin; i < end; ++i)
-                        for (const glm::dvec3& c : centres)
-                            if (glm::dot(enamel_point[i] - c, enamel_point[i] - c) < reach * reach) {
-                                in_zone[i] = 1;
-                                break;
-                            }
-                });
-                scan_crossing_zone.assign(enamel.n_faces(), 0);
-                for (const auto f : enamel.faces())
-                    for (const auto v : enamel.fv_range(f))
-                        if (in_zone[v.idx()]) scan_crossing_zone[f.idx()] = 1;
-            }
+            if (!own.empty()) scan_crossing_zone = facesNear(enamel, enamel_point, own, 2.0 * t_high);
         }
         if (!scan_crossing_zone.empty()) {
             crossings.erase(std::remove_if(crossings.begin(), crossings.end(),
