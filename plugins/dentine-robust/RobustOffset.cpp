@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <future>
 #include <limits>
 #include <string>
 #include <vector>
@@ -367,8 +368,12 @@ Result<ToothMesh> offsetDentine(const ToothMesh& enamel, const glm::dvec3& heigh
     std::vector<char> scan_crossing_zone;
     auto inherited = [&](FaceHandle f) { return !scan_crossing_zone.empty() && scan_crossing_zone[f.idx()]; };
     for (;;) {
+        // The two checks read the same meshes and nothing else: one on each core.
+        std::future<std::vector<FaceHandle>> through_future = std::async(std::launch::async, [&] {
+            return closable ? facesCrossing(dentine, checked, enamel) : std::vector<FaceHandle>();
+        });
         std::vector<FacePair> crossings = selfIntersections(dentine, checked);
-        std::vector<FaceHandle> through_enamel = closable ? facesCrossing(dentine, checked, enamel) : std::vector<FaceHandle>();
+        std::vector<FaceHandle> through_enamel = through_future.get();
         if (round == options.scan_crossings_round && scan_crossing_zone.empty() && !crossings.empty()) {
             const std::vector<FacePair> own = selfIntersections(enamel);
             out.scan_crossings = own.size();
