@@ -88,6 +88,11 @@ void MainWindow::buildMenus() {
         toolbar->addAction(action);
     }
 
+    // The height axis (cervical to occlusal end) is estimated from each tooth's shape; where the
+    // estimate picked the wrong end, the technician turns it over.
+    QMenu* tooth = menuBar()->addMenu("&Tooth");
+    tooth->addAction("&Flip height axis", this, [this] { flipHeightAxis(std::max(tooth_list_->currentRow(), 0)); });
+
     QMenu* help = menuBar()->addMenu("&Help");
     help->addAction("&Mouse and keys", this, &MainWindow::showMouseHelp);
     help->addAction("&About Opal", this, &MainWindow::showAbout);
@@ -118,10 +123,7 @@ bool MainWindow::openFiles(const QStringList& files) {
         return false;
     }
     scene_.teeth = std::move(teeth);
-    dentine_pending_ = true;
-    replaced_dentines_.clear();
-    for (const Tooth& tooth : scene_.teeth) replaced_dentines_.push_back(tooth.dentineShared());
-    dentine_worker_->request(scene_.teeth, "robust");
+    requestRobustDentine();
     applyStandardView(scene_, StandardView::Front, static_cast<double>(viewport_->width()) / std::max(viewport_->height(), 1),
                       scene_.camera);
     QStringList names;
@@ -172,6 +174,34 @@ void MainWindow::refreshTeeth() {
                                  .arg(locale.toString(static_cast<qulonglong>(tooth.triangleCount()))));
     }
     triangles_label_->setText(QString("%1 triangles").arg(locale.toString(static_cast<qulonglong>(scene_.triangleCount()))));
+}
+
+void MainWindow::requestRobustDentine() {
+    dentine_pending_ = true;
+    replaced_dentines_.clear();
+    for (const Tooth& tooth : scene_.teeth) replaced_dentines_.push_back(tooth.dentineShared());
+    dentine_worker_->request(scene_.teeth, "robust");
+}
+
+bool MainWindow::flipHeightAxis(int index) {
+    if (index < 0 || std::size_t(index) >= scene_.teeth.size()) {
+        showError(QString("There is no tooth %1 to turn over.").arg(index + 1));
+        return false;
+    }
+    // The tooth with its axis turned, and at once the scaled dentine for it; the robust one
+    // follows from the worker, as when a scan is opened.
+    std::vector<Tooth> turned = {scene_.teeth[std::size_t(index)]};
+    turned.front().overrideHeightAxis(-turned.front().heightAxis());
+    if (const Status dentine = buildDentine(plugins_, turned, "scaling"); !dentine) {
+        showError(QString::fromStdString(dentine.error()));
+        return false;
+    }
+    scene_.teeth[std::size_t(index)] = std::move(turned.front());
+    requestRobustDentine();
+    statusBar()->showMessage(QString("%1: occlusal end turned over").arg(QString::fromStdString(scene_.teeth[std::size_t(index)].name())),
+                             10000);
+    viewport_->update();
+    return true;
 }
 
 void MainWindow::adoptDentine(int, const DentineWorker::Outcome& outcome) {

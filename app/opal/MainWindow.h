@@ -28,6 +28,9 @@ public:
     bool loadEnvironmentFile(const QString& file);
     // Gives the (single) tooth a dentine read from a file, for instance segmented from a CT scan.
     bool openDentineSurface(const QString& file);
+    // Turns tooth `index` over: its height axis points the other way, and its dentine (which
+    // follows eq. 5 along the axis) is built again.
+    bool flipHeightAxis(int index);
 
     const Scene& scene() const { return scene_; }
     Viewport& viewport() { return *viewport_; }
@@ -49,6 +52,7 @@ protected:
 
 private:
     void buildMenus();
+    void requestRobustDentine();
     void adoptDentine(int request, const DentineWorker::Outcome& outcome);
     void openWithDialog();
     void showError(const QString& message);

@@ -4,8 +4,11 @@
 #include "TestPaths.h"
 
 #include "opal/app/SceneLoading.h"
+#include "opal/mesh/MeshGeometry.h"
 #include "opal/render/OffscreenContext.h"
 #include "opal/util/Paths.h"
+
+#include <glm/geometric.hpp>
 
 #include <QAction>
 #include <QApplication>
@@ -162,4 +165,33 @@ TEST_F(GuiTest, TheNewestScanWinsWhenScansAreOpenedFasterThanTheirDentinesAreBui
     ASSERT_TRUE(tooth.hasDentine());
     EXPECT_EQ(tooth.dentineShared()->n_vertices(), incisor->n_vertices()) << "an enamel with another scan's dentine";
     EXPECT_TRUE(tooth.dentineMatchesEnamel());
+}
+
+TEST_F(GuiTest, FlippingAToothsHeightAxisRebuildsItsDentineForTheOtherEnd) {
+    ASSERT_TRUE(window_->openFiles({QString::fromStdString(sampleMolar().string())}));
+    for (int waited = 0; window_->dentinePending() && waited < 60000; waited += 50) QTest::qWait(50);
+    const glm::dvec3 axis = window_->scene().teeth.front().heightAxis();
+    const auto robust_before = window_->scene().teeth.front().dentineShared();
+
+    QAction* flip = nullptr;
+    for (QAction* action : window_->findChildren<QAction*>())
+        if (action->text() == "&Flip height axis") flip = action;
+    ASSERT_NE(flip, nullptr);
+    flip->trigger();
+    const Tooth& tooth = window_->scene().teeth.front();
+    EXPECT_TRUE(tooth.heightAxisOverridden());
+    EXPECT_NEAR(glm::dot(tooth.heightAxis(), axis), -1.0, 1e-12);
+    EXPECT_NE(tooth.dentineShared(), robust_before);
+    EXPECT_TRUE(window_->dentinePending());
+    for (int waited = 0; window_->dentinePending() && waited < 60000; waited += 50) QTest::qWait(50);
+    ASSERT_FALSE(window_->dentinePending());
+    // Eq. 5 now grows towards the other end: the dentine near the old occlusal end (thick
+    // enamel before, thin now) lies nearer the enamel than it did.
+    const ToothMesh& enamel = tooth.enamel();
+    const ToothMesh& after = *window_->scene().teeth.front().dentineShared();
+    ToothMesh::VertexHandle top(0);
+    for (const auto v : enamel.vertices())
+        if (glm::dot(toGlm(enamel.point(v)), axis) > glm::dot(toGlm(enamel.point(top)), axis)) top = v;
+    EXPECT_LT((after.point(top) - enamel.point(top)).norm(), (robust_before->point(top) - enamel.point(top)).norm());
+    waitForFrame();
 }
