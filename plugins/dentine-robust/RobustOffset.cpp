@@ -18,6 +18,7 @@
 #include <cmath>
 #include <future>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -90,6 +91,403 @@ std::vector<char> facesNear(const ToothMesh& mesh, const std::vector<glm::dvec3>
             if (near[v.idx()]) faces[f.idx()] = 1;
     return faces;
 }
+
+// One build of the dentine, in the steps of RobustOffset.h. The state the steps share is the
+// enamel's, per vertex: its point, whether it is on a margin, its t, and what the steps find
+// (direction, room, offset, the dentine point itself).
+class DentineOffset {
+public:
+    DentineOffset(const ToothMesh& enamel, const glm::dvec3& height_axis, const EnamelThickness& thickness,
+                  const RobustOffsetOptions& options, RobustOffsetReport& out, const LocalEdit* edit)
+        : enamel_(enamel), options_(options), out_(out), edit_(edit), n_(enamel.n_vertices()),
+          frame_(layers::toothFrame(enamel, height_axis)), target_(layers::enamelThickness(enamel, frame_, thickness)),
+          axis_(glm::normalize(height_axis)), enamel_point_(n_), margin_(n_, 0), active_(n_, 1), position_(n_), inward_(n_),
+          room_(n_, std::numeric_limits<double>::infinity()), offset_(n_), closest_(n_), has_closest_(n_, 0) {
+        for (const auto v : enamel.vertices()) {
+            enamel_point_[v.idx()] = toGlm(enamel.point(v));
+            margin_[v.idx()] = enamel.is_boundary(v);
+        }
+        t_low_ = *std::min_element(target_.begin(), target_.end());
+        t_high_ = *std::max_element(target_.begin(), target_.end());
+    }
+
+    Result<ToothMesh> run() {
+        if (Status reach = findWhatTheEditReaches(); !reach) return makeError(reach.error());
+        findDirections();
+        findRoom();
+        findOffsets();
+        moveOntoOffsetSurface();
+        untangle();
+        return repair();
+    }
+
+private:
+    // After an edit: the vertices it can reach are recomputed (active), the others keep their
+    // dentine; the enamel asked about is the part within reach of the active vertices' queries
+    // (rays that matter end within 2.5 t, points lie within 3 t of their vertex).
+    Status findWhatTheEditReaches() {
+        if (edit_) {
+            std::vector<glm::dvec3> seeds;
+            Aabb box = boundingBox(enamel_);
+            box.extend(boundingBox(edit_->previous_enamel));
+            for (const int i : edit_->moved) {
+                if (i < 0 || std::size_t(i) >= n_) return makeError("the edit moved a vertex the enamel does not have");
+                seeds.push_back(enamel_point_[i]);
+                seeds.push_back(toGlm(edit_->previous_enamel.point(VertexHandle(i))));
+            }
+            const EditReach recompute(seeds, 2.5 * t_high_, box.min, box.max);
+            const EditReach ask(seeds, 6.0 * t_high_, box.min, box.max);
+            std::vector<char> asked(n_, 0);
+            for (std::size_t i = 0; i < n_; ++i) {
+                active_[i] = recompute.reaches(enamel_point_[i]);
+                asked[i] = ask.reaches(enamel_point_[i]);
+                position_[i] = toGlm(edit_->previous_dentine.point(VertexHandle(int(i))));
+            }
+            for (const auto f : enamel_.faces())
+                for (const auto v : enamel_.fv_range(f))
+                    if (asked[v.idx()]) {
+                        query_faces_.push_back(f);
+                        break;
+                    }
+        }
+        out_.recomputed_vertices = std::size_t(std::count(active_.begin(), active_.end(), 1));
+        // The faces whose dentine is recomputed: all, or those with a corner the edit reaches.
+        for (const auto f : enamel_.faces())
+            for (const auto v : enamel_.fv_range(f))
+                if (active_[v.idx()]) {
+                    changed_faces_.push_back(f);
+                    break;
+                }
+        return Status::success();
+    }
+
+    // 1. The inward directions: the reversed normals at the scale of the enamel thickness
+    // (SmoothedNormals.h says why); on a margin, in the margin's plane. The scale follows t
+    // along the height axis: the normals are smoothed at the thinnest and at the thickest enamel
+    // and blended between by each vertex's own t.
+    void findDirections() {
+        const std::vector<glm::dvec3> smooth_low =
+            smoothedNormals(enamel_, options_.direction_scale * t_low_, query_faces_, active_);
+        const std::vector<glm::dvec3> smooth_high =
+            t_high_ > 1.05 * t_low_ ? smoothedNormals(enamel_, options_.direction_scale * t_high_, query_faces_, active_)
+                                    : smooth_low;
+        for (const auto v : enamel_.vertices()) {
+            const std::size_t i = v.idx();
+            const double w = t_high_ > t_low_ ? (target_[i] - t_low_) / (t_high_ - t_low_) : 0.0;
+            const glm::dvec3 blend = (1.0 - w) * smooth_low[i] + w * smooth_high[i];
+            const glm::dvec3 smooth = glm::length(blend) > 0.0 ? glm::normalize(blend) : smooth_low[i];
+            const glm::dvec3 own = -glm::normalize(toGlm(enamel_.normal(v)));
+            glm::dvec3 d = -smooth;
+            // Where the smoothed direction turned far from the vertex's own (a sharp edge, the
+            // two sides of a thin wall) it would leave the tooth sideways: the vertex keeps its own.
+            if (!(glm::dot(d, own) >= 0.5)) d = own;
+            if (margin_[i]) d = inMarginPlane(d, axis_);
+            const double length = glm::length(d);
+            inward_[i] = length > 0.0 ? d / length : glm::dvec3(0.0);
+        }
+    }
+
+    // 2. The room along each direction, against the enamel closed by its caps (a crown shell is
+    // closed at its margin).
+    void findRoom() {
+        std::vector<std::array<glm::dvec3, 3>> caps;
+        const std::vector<BoundaryLoop> loops = boundaryLoops(enamel_);
+        // The enamel has an inside when its caps close it: no margin vertex is on two loops or
+        // twice on one (an intraoral scan's ragged gum line is not closable, nor is a sheet's
+        // inside defined).
+        std::vector<int> on_loops(n_, 0);
+        for (const BoundaryLoop& loop : loops)
+            for (const auto v : loop.vertices) closable_ = closable_ && ++on_loops[v.idx()] == 1;
+        out_.enamel_closable = closable_;
+        for (const BoundaryLoop& loop : loops)
+            for (const auto& t : capTriangles(enamel_, loop))
+                caps.push_back({enamel_point_[loop.vertices[t[0]].idx()], enamel_point_[loop.vertices[t[1]].idx()],
+                                enamel_point_[loop.vertices[t[2]].idx()]});
+        queries_ = std::make_unique<EnamelQueries>(enamel_, std::move(caps), query_faces_);
+        // The ray starts a little inside, so that it does not hit the faces around its own vertex.
+        const double start = 1e-5 * boundingBox(enamel_).diagonal();
+        parallelFor(n_, [&](std::size_t begin, std::size_t end) {
+            for (std::size_t i = begin; i < end; ++i) {
+                if (!active_[i] || glm::length(inward_[i]) == 0.0) continue;
+                if (const auto hit = queries_->room(enamel_point_[i] + start * inward_[i], inward_[i])) room_[i] = *hit + start;
+            }
+        });
+    }
+
+    // 3. The offsets o = min(t, κ·room), the thinned ones smoothed under that limit.
+    void findOffsets() {
+        std::vector<double> limit(n_), smoothed(n_);
+        for (std::size_t i = 0; i < n_; ++i) {
+            // A vertex the edit does not reach keeps its offset, as far as its dentine lies.
+            limit[i] = active_[i] ? std::min(target_[i], options_.room_fraction * room_[i])
+                                  : glm::length(position_[i] - enamel_point_[i]);
+            offset_[i] = limit[i];
+            if (active_[i] && limit[i] < target_[i]) ++out_.thinned_vertices;
+        }
+        for (int round = 0; round < options_.smoothing_rounds; ++round) {
+            for (const auto v : enamel_.vertices()) {
+                // Where there is room for t the offset is t, already smooth (eq. 5 is linear);
+                // only the thinned vertices, whose room follows the scan's noise, are smoothed.
+                smoothed[v.idx()] = offset_[v.idx()];
+                if (!active_[v.idx()] || limit[v.idx()] >= target_[v.idx()]) continue;
+                double sum = 0.0;
+                int count = 0;
+                for (const auto w : enamel_.vv_range(v)) sum += offset_[w.idx()], ++count;
+                const double mean = count ? sum / count : offset_[v.idx()];
+                smoothed[v.idx()] = std::min(limit[v.idx()], 0.5 * (offset_[v.idx()] + mean));
+            }
+            offset_.swap(smoothed);
+        }
+    }
+
+    // How far point i may go from its vertex: twice its offset, and half the room.
+    double reach(std::size_t i) const { return std::min(2.0 * offset_[i], 0.5 * room_[i]); }
+
+    // Moves point i on from `p` until it lies at o from the enamel (Newton steps on the distance
+    // to its closest enamel point).
+    glm::dvec3 toOffset(std::size_t i, glm::dvec3 p) {
+        // Within a tenth of o is at o: the sphere query that says so is fast only when the sphere
+        // stays clear of the enamel around the vertex.
+        constexpr double near_enough = 0.9;
+        const double s_max = reach(i);
+        for (int step = 0; step < options_.distance_steps; ++step) {
+            if (!queries_->within(p, near_enough * offset_[i])) break;  // already at o (most points, at once)
+            // The last closest point found for the vertex is the hint for its next query.
+            closest_[i] = has_closest_[i] ? queries_->closestPoint(p, closest_[i]) : queries_->closestPoint(p);
+            has_closest_[i] = 1;
+            const glm::dvec3 to_point = p - closest_[i];
+            const double distance = glm::length(to_point);
+            if (distance >= near_enough * offset_[i] || distance <= 0.0) break;
+            const glm::dvec3 away = to_point / distance;
+            const double rate = glm::dot(inward_[i], away);
+            const double depth = glm::dot(p - enamel_point_[i], inward_[i]);
+            if (rate >= 0.5) {
+                // Newton along the direction: it leads away from the enamel.
+                p += (std::min(s_max, depth + (offset_[i] - distance) / rate) - depth) * inward_[i];
+                continue;
+            }
+            // Else the closest point is off to the side (a side wall's point beside a convex
+            // edge, which moving on would run along): straight away from it.
+            p += (offset_[i] - distance) * away;
+            if (glm::length(p - enamel_point_[i]) > s_max) p = enamel_point_[i] + s_max * glm::normalize(p - enamel_point_[i]);
+        }
+        return p;
+    }
+
+    void keepInReach(std::size_t i) {
+        const glm::dvec3 moved = position_[i] - enamel_point_[i];
+        const double length = glm::length(moved);
+        if (length > reach(i)) position_[i] = enamel_point_[i] + (reach(i) / length) * moved;
+    }
+
+    void keepActive(std::vector<VertexHandle>& region) const {
+        if (!edit_) return;
+        region.erase(std::remove_if(region.begin(), region.end(), [&](VertexHandle v) { return !active_[v.idx()]; }),
+                     region.end());
+    }
+
+    // 4. Onto the offset surface. A point moved by o along its direction is nearer than o to the
+    // enamel wherever the surface is concave (a fissure's walls, the furcation) or across a
+    // convex edge: it moves on until it lies at o, but no further than it may reach.
+    void moveOntoOffsetSurface() {
+        parallelFor(n_, [&](std::size_t begin, std::size_t end) {
+            for (std::size_t i = begin; i < end; ++i) {
+                if (!active_[i]) continue;
+                position_[i] = enamel_point_[i] + offset_[i] * inward_[i];
+                if (!margin_[i] && offset_[i] > 0.0) position_[i] = toOffset(i, position_[i]);
+            }
+        });
+    }
+
+    // 5. Untangling. Where the directions still converge within the offset (a cusp or ridge
+    // sharper than t), neighbouring points pass one another and their triangles fold over. The
+    // points of each folded triangle and two rings around it are smoothed towards their
+    // neighbours' centroid, which undoes a fold as it does a wrinkle; the offset surface of such
+    // a ridge is a crease, and the smoothed points spread along it. No CGAL here. A triangle is
+    // not judged against its enamel triangle: under a fissure the steep walls' triangles lie
+    // flat, which is right.
+    void untangle() {
+        std::vector<glm::dvec3> face_normal(enamel_.n_faces());
+        auto faceNormal = [&](FaceHandle f) {
+            std::array<glm::dvec3, 3> p;
+            int k = 0;
+            for (const auto v : enamel_.fv_range(f)) p[k++] = position_[v.idx()];
+            const glm::dvec3 cross = glm::cross(p[1] - p[0], p[2] - p[0]);
+            const double length = glm::length(cross);
+            return length > 0.0 ? cross / length : glm::dvec3(0.0);
+        };
+        // Folded: facing against the smoothed directions of its corners, or folded back against
+        // a neighbour across an edge (a flap that lies the right way round but doubles back).
+        auto folded = [&](FaceHandle f) {
+            const glm::dvec3& normal = face_normal[f.idx()];
+            glm::dvec3 outward(0.0);
+            for (const auto v : enamel_.fv_range(f)) outward -= inward_[v.idx()];
+            // (A triangle collapsed to a line or a point has no side to face; the crossings check
+            // judges it.)
+            if (glm::dot(normal, normal) > 0.0 && !(glm::dot(normal, outward) > 0.0)) return true;
+            for (const auto g : enamel_.ff_range(f))
+                if (glm::dot(normal, face_normal[g.idx()]) < options_.fold_cosine) return true;
+            return false;
+        };
+        // Folds that smoothing does not undo in a few rounds are left to the repair.
+        std::size_t fewest_folded = std::numeric_limits<std::size_t>::max();
+        for (int round = 0, stalled = 0; round < options_.untangle_rounds && stalled < 4; ++round) {
+            for (const auto f : changed_faces_) {
+                face_normal[f.idx()] = faceNormal(f);
+                for (const auto g : enamel_.ff_range(f)) face_normal[g.idx()] = faceNormal(g);
+            }
+            std::vector<char> in_region(n_, 0);
+            std::vector<VertexHandle> region;
+            for (const auto f : changed_faces_)
+                if (folded(f))
+                    for (const auto v : enamel_.fv_range(f))
+                        if (!in_region[v.idx()]) in_region[v.idx()] = 1, region.push_back(v);
+            keepActive(region);
+            if (region.empty()) break;
+            stalled = region.size() < fewest_folded ? 0 : stalled + 1;
+            fewest_folded = std::min(fewest_folded, region.size());
+            growRegion(enamel_, 2, in_region, region);
+            keepActive(region);
+            smoothRegion(enamel_, region, margin_, axis_, 2, position_);
+            // Repeated smoothing of a region that stays folded would draw it ever further in:
+            // no point goes further from its vertex than it may reach.
+            for (const auto v : region) keepInReach(v.idx());
+            // Smoothing draws the points of a concave stretch (under a fissure) towards the
+            // enamel: they move on to the offset surface again.
+            parallelFor(region.size(), [&](std::size_t begin, std::size_t end) {
+                for (std::size_t k = begin; k < end; ++k) {
+                    const std::size_t i = region[k].idx();
+                    if (!margin_[i] && offset_[i] > 0.0) position_[i] = toOffset(i, position_[i]);
+                }
+            });
+        }
+    }
+
+    // 6. Repair. Where the offset surface still crosses itself (sheets that meet from two sides
+    // of a fissure, a scan that folds, which an offset copies) or the enamel, the region around
+    // the crossing is smoothed, and after a few rounds its displacements are also shrunk. After
+    // the first full check (CGAL, exact predicates) only the faces around the last repairs are
+    // checked again, and the whole surface once more at the end.
+    Result<ToothMesh> repair() {
+        ToothMesh dentine = enamel_;
+        for (std::size_t i = 0; i < n_; ++i) dentine.set_point(VertexHandle(int(i)), toVec3f(position_[i]));
+
+        std::vector<char> repaired(n_, 0);
+        // The faces a crossing can involve: all, or after an edit those near it (a crossing needs a
+        // recomputed face, and the dentine lies within 2 t of its enamel).
+        std::vector<FaceHandle> all_faces = edit_ ? query_faces_ : std::vector<FaceHandle>(dentine.faces_begin(), dentine.faces_end());
+        std::vector<FaceHandle> checked = all_faces;
+        bool checking_all = true;
+        int round = 0;
+        // Where the scan crosses itself (a cast's broken base, a flap of scanner noise) its offset
+        // crosses itself around the same places, which no repair of the offset can undo. When the
+        // repair drags on, the scan's own crossings are found, and the dentine's crossings among the
+        // faces around them are left alone (and counted at the end).
+        std::vector<char> scan_crossing_zone;
+        auto inherited = [&](FaceHandle f) { return !scan_crossing_zone.empty() && scan_crossing_zone[f.idx()]; };
+        for (;;) {
+            // The two checks read the same meshes and nothing else: one on each core.
+            std::future<std::vector<FaceHandle>> through_future = std::async(std::launch::async, [&] {
+                return closable_ ? facesCrossing(dentine, checked, enamel_) : std::vector<FaceHandle>();
+            });
+            std::vector<FacePair> crossings = selfIntersections(dentine, checked);
+            std::vector<FaceHandle> through_enamel = through_future.get();
+            if (round == options_.scan_crossings_round && scan_crossing_zone.empty() && !crossings.empty()) {
+                const std::vector<FacePair> own = selfIntersections(enamel_);
+                out_.scan_crossings = own.size();
+                if (!own.empty()) scan_crossing_zone = facesNear(enamel_, enamel_point_, own, 2.0 * t_high_);
+            }
+            if (!scan_crossing_zone.empty()) {
+                crossings.erase(std::remove_if(crossings.begin(), crossings.end(),
+                                               [&](const FacePair& pair) { return inherited(pair.first) && inherited(pair.second); }),
+                                crossings.end());
+                through_enamel.erase(std::remove_if(through_enamel.begin(), through_enamel.end(), inherited), through_enamel.end());
+            }
+            if (crossings.empty() && through_enamel.empty()) {
+                if (checking_all) break;
+                checked = all_faces;
+                checking_all = true;
+                continue;
+            }
+            if (round == options_.max_repair_rounds) {
+                // A scan that crosses itself (a cast's broken base, a flap of scanner noise) gives
+                // an offset that crosses itself around the same places, and the local repair cannot
+                // always separate them. Such a dentine is kept, with its crossings reported; on a
+                // scan that does not cross itself, a crossing left is a failure.
+                if (!crossings.empty() && scan_crossing_zone.empty())
+                    return makeError("the dentine offset still intersects itself in " + std::to_string(crossings.size()) +
+                                     " places after " + std::to_string(round) + " rounds of repair");
+                out_.enamel_crossings = through_enamel.size();
+                break;
+            }
+            ++round;
+            out_.repair_rounds = round;
+            // The region: the crossing faces' vertices and, growing with the rounds, their rings.
+            std::vector<char> in_region(n_, 0);
+            std::vector<VertexHandle> region;
+            auto add = [&](VertexHandle v) {
+                if (!in_region[v.idx()]) in_region[v.idx()] = 1, region.push_back(v);
+            };
+            for (const auto& [f, g] : crossings)
+                for (const auto face : {f, g})
+                    for (const auto v : dentine.fv_range(face)) add(v);
+            // Through the enamel (a wall thinner than the room along the directions said): back
+            // towards the enamel's own side at once.
+            for (const auto face : through_enamel)
+                for (const auto v : dentine.fv_range(face)) {
+                    if (!active_[v.idx()]) continue;
+                    add(v);
+                    position_[v.idx()] = enamel_point_[v.idx()] + 0.7 * (position_[v.idx()] - enamel_point_[v.idx()]);
+                }
+            growRegion(dentine, 1 + round / 4, in_region, region);
+            keepActive(region);
+            if (round > options_.smoothing_only_repairs)
+                for (const auto v : region) position_[v.idx()] = enamel_point_[v.idx()] + 0.8 * (position_[v.idx()] - enamel_point_[v.idx()]);
+            smoothRegion(dentine, region, margin_, axis_, 3, position_);
+            for (const auto v : region) dentine.set_point(v, toVec3f(position_[v.idx()]));
+            for (const auto v : region) repaired[v.idx()] = 1;
+            // Check again the faces of the region and a ring around it.
+            std::vector<char> face_seen(dentine.n_faces(), 0);
+            checked.clear();
+            for (const auto v : region)
+                for (const auto f : dentine.vf_range(v))
+                    if (!face_seen[f.idx()]) face_seen[f.idx()] = 1, checked.push_back(f);
+            checking_all = false;
+        }
+        if (!scan_crossing_zone.empty()) {
+            out_.inherited_crossings = selfIntersections(dentine).size();
+            if (closable_) out_.enamel_crossings += facesCrossing(dentine, all_faces, enamel_).size();
+        }
+        // An enamel without an inside (an open sheet: an intraoral scan's teeth and gums in one
+        // surface) is not repaired against: the dentine faces through it are counted only.
+        if (!closable_) out_.enamel_crossings = facesCrossing(dentine, all_faces, enamel_).size();
+        out_.repaired_vertices = static_cast<std::size_t>(std::count(repaired.begin(), repaired.end(), 1));
+        recomputeNormals(dentine);
+        return dentine;
+    }
+
+    const ToothMesh& enamel_;
+    const RobustOffsetOptions& options_;
+    RobustOffsetReport& out_;
+    const LocalEdit* edit_;
+    const std::size_t n_;
+    const layers::ToothFrame frame_;
+    const std::vector<double> target_;  // t(v), eq. 5
+    const glm::dvec3 axis_;
+    double t_low_ = 0.0, t_high_ = 0.0;
+    std::vector<glm::dvec3> enamel_point_;
+    std::vector<char> margin_;
+    std::vector<char> active_;               // recomputed (all, but after an edit)
+    std::vector<FaceHandle> query_faces_;    // the enamel asked about (empty: all)
+    std::vector<FaceHandle> changed_faces_;  // with a recomputed corner
+    std::vector<glm::dvec3> position_;       // the dentine's points
+    std::vector<glm::dvec3> inward_;
+    std::vector<double> room_, offset_;
+    std::vector<glm::dvec3> closest_;        // the last closest enamel point found for each vertex
+    std::vector<char> has_closest_;
+    bool closable_ = true;
+    std::unique_ptr<EnamelQueries> queries_;
+};
 }  // namespace
 
 Result<ToothMesh> offsetDentine(const ToothMesh& enamel, const glm::dvec3& height_axis, const EnamelThickness& thickness,
@@ -101,351 +499,7 @@ Result<ToothMesh> offsetDentine(const ToothMesh& enamel, const glm::dvec3& heigh
     RobustOffsetReport local_report;
     RobustOffsetReport& out = report ? *report : local_report;
     out = {};
-
-    const layers::ToothFrame frame = layers::toothFrame(enamel, height_axis);
-    const std::vector<double> target = layers::enamelThickness(enamel, frame, thickness);
-    const glm::dvec3 axis = glm::normalize(height_axis);
-    std::vector<glm::dvec3> enamel_point(n);
-    std::vector<char> margin(n, 0);
-    for (const auto v : enamel.vertices()) {
-        enamel_point[v.idx()] = toGlm(enamel.point(v));
-        margin[v.idx()] = enamel.is_boundary(v);
-    }
-
-    const double t_low = *std::min_element(target.begin(), target.end());
-    const double t_high = *std::max_element(target.begin(), target.end());
-
-    // After an edit: the vertices it can reach are recomputed (active), the others keep their
-    // dentine; the enamel asked about is the part within reach of the active vertices' queries
-    // (rays that matter end within 2.5 t, points lie within 3 t of their vertex).
-    std::vector<char> active(n, 1);
-    std::vector<FaceHandle> query_faces;  // empty: all
-    std::vector<glm::dvec3> position(n);
-    if (edit) {
-        std::vector<glm::dvec3> seeds;
-        Aabb box = boundingBox(enamel);
-        box.extend(boundingBox(edit->previous_enamel));
-        for (const int i : edit->moved) {
-            if (i < 0 || std::size_t(i) >= n) return makeError("the edit moved a vertex the enamel does not have");
-            seeds.push_back(enamel_point[i]);
-            seeds.push_back(toGlm(edit->previous_enamel.point(VertexHandle(i))));
-        }
-        const EditReach recompute(seeds, 2.5 * t_high, box.min, box.max);
-        const EditReach ask(seeds, 6.0 * t_high, box.min, box.max);
-        std::vector<char> asked(n, 0);
-        for (std::size_t i = 0; i < n; ++i) {
-            active[i] = recompute.reaches(enamel_point[i]);
-            asked[i] = ask.reaches(enamel_point[i]);
-            position[i] = toGlm(edit->previous_dentine.point(VertexHandle(int(i))));
-        }
-        for (const auto f : enamel.faces())
-            for (const auto v : enamel.fv_range(f))
-                if (asked[v.idx()]) {
-                    query_faces.push_back(f);
-                    break;
-                }
-    }
-    out.recomputed_vertices = std::size_t(std::count(active.begin(), active.end(), 1));
-
-    // 1. The inward directions: the reversed normals at the scale of the enamel thickness
-    // (SmoothedNormals.h says why); on a margin, in the margin's plane. The scale follows t
-    // along the height axis: the normals are smoothed at the thinnest and at the thickest enamel
-    // and blended between by each vertex's own t.
-    const std::vector<glm::dvec3> smooth_low = smoothedNormals(enamel, options.direction_scale * t_low, query_faces, active);
-    const std::vector<glm::dvec3> smooth_high =
-        t_high > 1.05 * t_low ? smoothedNormals(enamel, options.direction_scale * t_high, query_faces, active) : smooth_low;
-    std::vector<glm::dvec3> smooth(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        const double w = t_high > t_low ? (target[i] - t_low) / (t_high - t_low) : 0.0;
-        const glm::dvec3 blend = (1.0 - w) * smooth_low[i] + w * smooth_high[i];
-        smooth[i] = glm::length(blend) > 0.0 ? glm::normalize(blend) : smooth_low[i];
-    }
-    std::vector<glm::dvec3> inward(n);
-    for (const auto v : enamel.vertices()) {
-        const std::size_t i = v.idx();
-        const glm::dvec3 own = -glm::normalize(toGlm(enamel.normal(v)));
-        glm::dvec3 d = -smooth[i];
-        // Where the smoothed direction turned far from the vertex's own (a sharp edge, the two
-        // sides of a thin wall) it would leave the tooth sideways: the vertex keeps its own.
-        if (!(glm::dot(d, own) >= 0.5)) d = own;
-        if (margin[i]) d = inMarginPlane(d, axis);
-        const double length = glm::length(d);
-        inward[i] = length > 0.0 ? d / length : glm::dvec3(0.0);
-    }
-
-    // 2. The room along each direction, against the enamel closed by its caps (a crown shell is
-    // closed at its margin).
-    std::vector<std::array<glm::dvec3, 3>> caps;
-    const std::vector<BoundaryLoop> loops = boundaryLoops(enamel);
-    // The enamel has an inside when its caps close it: no margin vertex is on two loops or twice
-    // on one (an intraoral scan's ragged gum line is not closable, nor is a sheet's inside
-    // defined).
-    std::vector<int> on_loops(n, 0);
-    bool closable = true;
-    for (const BoundaryLoop& loop : loops)
-        for (const auto v : loop.vertices) closable = closable && ++on_loops[v.idx()] == 1;
-    out.enamel_closable = closable;
-    for (const BoundaryLoop& loop : loops)
-        for (const auto& t : capTriangles(enamel, loop))
-            caps.push_back({enamel_point[loop.vertices[t[0]].idx()], enamel_point[loop.vertices[t[1]].idx()],
-                            enamel_point[loop.vertices[t[2]].idx()]});
-    const EnamelQueries queries(enamel, std::move(caps), query_faces);
-    // The ray starts a little inside, so that it does not hit the faces around its own vertex.
-    const double start = 1e-5 * boundingBox(enamel).diagonal();
-    std::vector<double> room(n, std::numeric_limits<double>::infinity());
-    parallelFor(n, [&](std::size_t begin, std::size_t end) {
-        for (std::size_t i = begin; i < end; ++i) {
-            if (!active[i] || glm::length(inward[i]) == 0.0) continue;
-            if (const auto hit = queries.room(enamel_point[i] + start * inward[i], inward[i])) room[i] = *hit + start;
-        }
-    });
-
-    // 3. The offsets o = min(t, κ·room), the thinned ones smoothed under that limit.
-    std::vector<double> limit(n), offset(n), smoothed(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        // A vertex the edit does not reach keeps its offset, as far as its dentine lies.
-        limit[i] = active[i] ? std::min(target[i], options.room_fraction * room[i]) : glm::length(position[i] - enamel_point[i]);
-        offset[i] = limit[i];
-        if (active[i] && limit[i] < target[i]) ++out.thinned_vertices;
-    }
-    for (int round = 0; round < options.smoothing_rounds; ++round) {
-        for (const auto v : enamel.vertices()) {
-            // Where there is room for t the offset is t, already smooth (eq. 5 is linear); only
-            // the thinned vertices, whose room follows the scan's noise, are smoothed.
-            smoothed[v.idx()] = offset[v.idx()];
-            if (!active[v.idx()] || limit[v.idx()] >= target[v.idx()]) continue;
-            double sum = 0.0;
-            int count = 0;
-            for (const auto w : enamel.vv_range(v)) sum += offset[w.idx()], ++count;
-            const double mean = count ? sum / count : offset[v.idx()];
-            smoothed[v.idx()] = std::min(limit[v.idx()], 0.5 * (offset[v.idx()] + mean));
-        }
-        offset.swap(smoothed);
-    }
-
-    // 4. Onto the offset surface. A point moved by o along its direction is nearer than o to the
-    // enamel wherever the surface is concave (a fissure's walls, the furcation) or across a
-    // convex edge: it moves on (Newton steps on the distance to its closest enamel point) until
-    // it lies at o, but no further than twice o and half the room from its vertex.
-    // The last closest point found for each vertex: the hint for its next query.
-    std::vector<glm::dvec3> closest(n);
-    std::vector<char> has_closest(n, 0);
-    // Within a few percent of o is at o: the sphere query that says so is fast only when the
-    // sphere stays clear of the enamel around the vertex.
-    constexpr double near_enough = 0.9;
-    auto toOffset = [&](std::size_t i, glm::dvec3 p) {
-        const double s_max = std::min(2.0 * offset[i], 0.5 * room[i]);
-        for (int step = 0; step < options.distance_steps; ++step) {
-            if (!queries.within(p, near_enough * offset[i])) break;  // already at o (most points, at once)
-            closest[i] = has_closest[i] ? queries.closestPoint(p, closest[i]) : queries.closestPoint(p);
-            has_closest[i] = 1;
-            const glm::dvec3 to_point = p - closest[i];
-            const double distance = glm::length(to_point);
-            if (distance >= near_enough * offset[i] || distance <= 0.0) break;
-            const glm::dvec3 away = to_point / distance;
-            const double rate = glm::dot(inward[i], away);
-            const double depth = glm::dot(p - enamel_point[i], inward[i]);
-            if (rate >= 0.5) {
-                // Newton along the direction: it leads away from the enamel.
-                p += (std::min(s_max, depth + (offset[i] - distance) / rate) - depth) * inward[i];
-                continue;
-            }
-            // Else the closest point is off to the side (a side wall's point beside a convex
-            // edge, which moving on would run along): straight away from it.
-            p += (offset[i] - distance) * away;
-            if (glm::length(p - enamel_point[i]) > s_max) p = enamel_point[i] + s_max * glm::normalize(p - enamel_point[i]);
-        }
-        return p;
-    };
-    auto keepInReach = [&](std::size_t i) {
-        const double reach = std::min(2.0 * offset[i], 0.5 * room[i]);
-        const glm::dvec3 moved = position[i] - enamel_point[i];
-        const double length = glm::length(moved);
-        if (length > reach) position[i] = enamel_point[i] + (reach / length) * moved;
-    };
-    parallelFor(n, [&](std::size_t begin, std::size_t end) {
-        for (std::size_t i = begin; i < end; ++i) {
-            if (!active[i]) continue;
-            position[i] = enamel_point[i] + offset[i] * inward[i];
-            if (!margin[i] && offset[i] > 0.0) position[i] = toOffset(i, position[i]);
-        }
-    });
-
-    // 5. Untangling. Where the directions still converge within the offset (a cusp or ridge
-    // sharper than t), neighbouring points pass one another and their triangles fold over. The
-    // points of each folded triangle and two rings around it are smoothed towards their
-    // neighbours' centroid, which undoes a fold as it does a wrinkle; the offset surface of such
-    // a ridge is a crease, and the smoothed points spread along it. No CGAL here. A triangle is
-    // not judged against its enamel triangle: under a fissure the steep walls' triangles lie
-    // flat, which is right.
-    auto faceNormal = [&](FaceHandle f) {
-        std::array<glm::dvec3, 3> p;
-        int k = 0;
-        for (const auto v : enamel.fv_range(f)) p[k++] = position[v.idx()];
-        const glm::dvec3 cross = glm::cross(p[1] - p[0], p[2] - p[0]);
-        const double length = glm::length(cross);
-        return length > 0.0 ? cross / length : glm::dvec3(0.0);
-    };
-    std::vector<glm::dvec3> face_normal(enamel.n_faces());
-    // Folded: facing against the smoothed directions of its corners, or folded back against a
-    // neighbour across an edge (a flap that lies the right way round but doubles back).
-    auto folded = [&](FaceHandle f) {
-        const glm::dvec3& normal = face_normal[f.idx()];
-        glm::dvec3 outward(0.0);
-        for (const auto v : enamel.fv_range(f)) outward -= inward[v.idx()];
-        // (A triangle collapsed to a line or a point has no side to face; the crossings check
-        // below judges it.)
-        if (glm::dot(normal, normal) > 0.0 && !(glm::dot(normal, outward) > 0.0)) return true;
-        for (const auto g : enamel.ff_range(f))
-            if (glm::dot(normal, face_normal[g.idx()]) < options.fold_cosine) return true;
-        return false;
-    };
-    // Folds that smoothing does not undo in a few rounds are left to the repair.
-    std::size_t fewest_folded = std::numeric_limits<std::size_t>::max();
-    // The faces whose dentine is recomputed: all, or those with a corner the edit reaches (and
-    // their neighbours, whose fold-back is judged against them).
-    std::vector<FaceHandle> changed_faces;
-    for (const auto f : enamel.faces())
-        for (const auto v : enamel.fv_range(f))
-            if (active[v.idx()]) {
-                changed_faces.push_back(f);
-                break;
-            }
-    auto keepActive = [&](std::vector<VertexHandle>& region) {
-        if (!edit) return;
-        region.erase(std::remove_if(region.begin(), region.end(), [&](VertexHandle v) { return !active[v.idx()]; }), region.end());
-    };
-    for (int round = 0, stalled = 0; round < options.untangle_rounds && stalled < 4; ++round) {
-        for (const auto f : changed_faces) {
-            face_normal[f.idx()] = faceNormal(f);
-            for (const auto g : enamel.ff_range(f)) face_normal[g.idx()] = faceNormal(g);
-        }
-        std::vector<char> in_region(n, 0);
-        std::vector<VertexHandle> region;
-        for (const auto f : changed_faces)
-            if (folded(f))
-                for (const auto v : enamel.fv_range(f))
-                    if (!in_region[v.idx()]) in_region[v.idx()] = 1, region.push_back(v);
-        keepActive(region);
-        if (region.empty()) break;
-        stalled = region.size() < fewest_folded ? 0 : stalled + 1;
-        fewest_folded = std::min(fewest_folded, region.size());
-        growRegion(enamel, 2, in_region, region);
-        keepActive(region);
-        smoothRegion(enamel, region, margin, axis, 2, position);
-        // Repeated smoothing of a region that stays folded would draw it ever further in: no
-        // point goes further from its vertex than it may reach.
-        for (const auto v : region) keepInReach(v.idx());
-        // Smoothing draws the points of a concave stretch (under a fissure) towards the enamel:
-        // they move on to the offset surface again.
-        parallelFor(region.size(), [&](std::size_t begin, std::size_t end) {
-            for (std::size_t k = begin; k < end; ++k) {
-                const std::size_t i = region[k].idx();
-                if (!margin[i] && offset[i] > 0.0) position[i] = toOffset(i, position[i]);
-            }
-        });
-    }
-
-    ToothMesh dentine = enamel;
-    for (std::size_t i = 0; i < n; ++i) dentine.set_point(VertexHandle(int(i)), toVec3f(position[i]));
-
-    // 6. Repair. Where the offset surface still crosses itself (sheets that meet from two sides
-    // of a fissure, a scan that folds, which an offset copies), the region around the crossing
-    // is smoothed, and after a few rounds its displacements are also shrunk. After the first
-    // full check (CGAL, exact predicates) only the faces around the last repairs are checked
-    // again, and the whole surface once more at the end.
-    std::vector<char> repaired(n, 0);
-    // The faces a crossing can involve: all, or after an edit those near it (a crossing needs a
-    // recomputed face, and the dentine lies within 2 t of its enamel).
-    std::vector<FaceHandle> all_faces = edit ? query_faces : std::vector<FaceHandle>(dentine.faces_begin(), dentine.faces_end());
-    std::vector<FaceHandle> checked = all_faces;
-    bool checking_all = true;
-    int round = 0;
-    // Where the scan crosses itself (a cast's broken base, a flap of scanner noise) its offset
-    // crosses itself around the same places, which no repair of the offset can undo. When the
-    // repair drags on, the scan's own crossings are found, and the dentine's crossings among the
-    // faces around them are left alone (and counted at the end).
-    std::vector<char> scan_crossing_zone;
-    auto inherited = [&](FaceHandle f) { return !scan_crossing_zone.empty() && scan_crossing_zone[f.idx()]; };
-    for (;;) {
-        // The two checks read the same meshes and nothing else: one on each core.
-        std::future<std::vector<FaceHandle>> through_future = std::async(std::launch::async, [&] {
-            return closable ? facesCrossing(dentine, checked, enamel) : std::vector<FaceHandle>();
-        });
-        std::vector<FacePair> crossings = selfIntersections(dentine, checked);
-        std::vector<FaceHandle> through_enamel = through_future.get();
-        if (round == options.scan_crossings_round && scan_crossing_zone.empty() && !crossings.empty()) {
-            const std::vector<FacePair> own = selfIntersections(enamel);
-            out.scan_crossings = own.size();
-            if (!own.empty()) scan_crossing_zone = facesNear(enamel, enamel_point, own, 2.0 * t_high);
-        }
-        if (!scan_crossing_zone.empty()) {
-            crossings.erase(std::remove_if(crossings.begin(), crossings.end(),
-                                           [&](const FacePair& pair) { return inherited(pair.first) && inherited(pair.second); }),
-                            crossings.end());
-            through_enamel.erase(std::remove_if(through_enamel.begin(), through_enamel.end(), inherited), through_enamel.end());
-        }
-        if (crossings.empty() && through_enamel.empty()) {
-            if (checking_all) break;
-            checked = all_faces;
-            checking_all = true;
-            continue;
-        }
-        if (round == options.max_repair_rounds) {
-            // A scan that crosses itself (a cast's broken base, a flap of scanner noise) gives
-            // an offset that crosses itself around the same places, and the local repair cannot
-            // always separate them. Such a dentine is kept, with its crossings reported; on a
-            // scan that does not cross itself, a crossing left is a failure.
-            if (!crossings.empty() && scan_crossing_zone.empty())
-                return makeError("the dentine offset still intersects itself in " + std::to_string(crossings.size()) +
-                                 " places after " + std::to_string(round) + " rounds of repair");
-            out.enamel_crossings = through_enamel.size();
-            break;
-        }
-        ++round;
-        out.repair_rounds = round;
-        // The region: the crossing faces' vertices and, growing with the rounds, their rings.
-        std::vector<char> in_region(n, 0);
-        std::vector<VertexHandle> region;
-        auto add = [&](VertexHandle v) {
-            if (!in_region[v.idx()]) in_region[v.idx()] = 1, region.push_back(v);
-        };
-        for (const auto& [f, g] : crossings)
-            for (const auto face : {f, g})
-                for (const auto v : dentine.fv_range(face)) add(v);
-        // Through the enamel (a wall thinner than the room along the directions said): back
-        // towards the enamel's own side at once.
-        for (const auto face : through_enamel)
-            for (const auto v : dentine.fv_range(face)) {
-                if (!active[v.idx()]) continue;
-                add(v);
-                position[v.idx()] = enamel_point[v.idx()] + 0.7 * (position[v.idx()] - enamel_point[v.idx()]);
-            }
-        growRegion(dentine, 1 + round / 4, in_region, region);
-        keepActive(region);
-        if (round > options.smoothing_only_repairs)
-            for (const auto v : region) position[v.idx()] = enamel_point[v.idx()] + 0.8 * (position[v.idx()] - enamel_point[v.idx()]);
-        smoothRegion(dentine, region, margin, axis, 3, position);
-        for (const auto v : region) dentine.set_point(v, toVec3f(position[v.idx()]));
-        for (const auto v : region) repaired[v.idx()] = 1;
-        // Check again the faces of the region and a ring around it.
-        std::vector<char> face_seen(dentine.n_faces(), 0);
-        checked.clear();
-        for (const auto v : region)
-            for (const auto f : dentine.vf_range(v))
-                if (!face_seen[f.idx()]) face_seen[f.idx()] = 1, checked.push_back(f);
-        checking_all = false;
-    }
-    if (!scan_crossing_zone.empty()) {
-        out.inherited_crossings = selfIntersections(dentine).size();
-        if (closable) out.enamel_crossings += facesCrossing(dentine, all_faces, enamel).size();
-    }
-    // An enamel without an inside (an open sheet: an intraoral scan's teeth and gums in one
-    // surface) is not repaired against: the dentine faces through it are counted only.
-    if (!closable) out.enamel_crossings = facesCrossing(dentine, all_faces, enamel).size();
-    out.repaired_vertices = static_cast<std::size_t>(std::count(repaired.begin(), repaired.end(), 1));
-    recomputeNormals(dentine);
-    return dentine;
+    return DentineOffset(enamel, height_axis, thickness, options, out, edit).run();
 }
 
 }  // namespace opal::dentine
