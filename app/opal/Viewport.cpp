@@ -21,7 +21,13 @@ Viewport::Viewport(const PluginRegistry& plugins, Scene& scene, QWidget* parent)
     setFocusPolicy(Qt::StrongFocus);
 }
 
-Viewport::~Viewport() { releaseGl(); }
+Viewport::~Viewport() {
+    // QOpenGLWidget's own destructor, which runs after this one, destroys the context, whose
+    // aboutToBeDestroyed would then call releaseGl on what is no longer a Viewport: disconnect
+    // it and free our objects now.
+    if (context()) disconnect(context(), nullptr, this, nullptr);
+    releaseGl();
+}
 
 void Viewport::releaseGl() {
     if (!renderer_) return;
