@@ -58,14 +58,8 @@ void buildDentine(benchmark::State& state, const std::string& method) {
     state.SetLabel(scans()[index].filename().string());
     int run = 0;
     for (auto _ : state) {
-        // Each run's enamel a nanometre thicker, so that the robust builder's memory of the
-        // teeth it built lately (RecentDentines.h) has nothing to answer with: a full build.
-        std::vector<opal::Tooth> copy = teeth;
-        for (auto& tooth : copy) {
-            opal::EnamelThickness thickness = tooth.enamelThickness();
-            thickness.t_max_mm += 1e-6 * ++run;
-            tooth.setEnamelThickness(thickness);
-        }
+        // Each run's enamel a nanometre thicker than the last: a full build each time.
+        std::vector<opal::Tooth> copy = opal::checks::thickened(teeth, ++run);
         if (auto built = opal::buildDentine(plugins(), copy, method); !built) {
             state.SkipWithError(built.error().c_str());
             return;

@@ -4,6 +4,7 @@
 // With no SCAN: the bundled samples and the shared scans that are there.
 
 #include "DentineChecks.h"
+#include "ToothEdits.h"
 
 #include "opal/app/SceneLoading.h"
 #include "opal/plugin/PluginRegistry.h"
@@ -54,14 +55,8 @@ int main(int argc, char** argv) {
             std::vector<opal::Tooth> built;
             bool failed = false;
             for (int run = 0; run < 3 && !failed; ++run) {
-                // Each run's enamel a nanometre thicker, so that the robust builder's memory of
-                // the teeth it built lately (RecentDentines.h) does not answer: a full build.
-                built = teeth;
-                for (auto& tooth : built) {
-                    opal::EnamelThickness thickness = tooth.enamelThickness();
-                    thickness.t_max_mm += 1e-6 * ++builds;
-                    tooth.setEnamelThickness(thickness);
-                }
+                // Each run's enamel a nanometre thicker than any before: a full build each time.
+                built = opal::checks::thickened(teeth, ++builds);
                 const auto start = std::chrono::steady_clock::now();
                 auto status = opal::buildDentine(plugins, built, method);
                 times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());

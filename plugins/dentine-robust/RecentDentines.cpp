@@ -2,9 +2,8 @@
 
 namespace opal::dentine {
 
-namespace {
-// FNV-1a over the faces' corner indices: equal for the same mesh with moved vertices.
-std::uint64_t connectivityOf(const ToothMesh& mesh) {
+// FNV-1a over the faces' corner indices.
+std::uint64_t RecentDentines::connectivityOf(const ToothMesh& mesh) {
     std::uint64_t hash = 1469598103934665603ull;
     auto mix = [&](std::uint64_t value) { hash = (hash ^ value) * 1099511628211ull; };
     mix(mesh.n_vertices());
@@ -12,12 +11,10 @@ std::uint64_t connectivityOf(const ToothMesh& mesh) {
         for (const auto v : mesh.fv_range(f)) mix(std::uint64_t(v.idx()));
     return hash;
 }
-}  // namespace
 
-std::optional<RecentDentines::Match> RecentDentines::find(const Tooth& tooth, const EnamelThickness& thickness,
-                                                           double max_moved_fraction) const {
+std::optional<RecentDentines::Match> RecentDentines::find(const Tooth& tooth, std::uint64_t connectivity,
+                                                           const EnamelThickness& thickness, double max_moved_fraction) const {
     const ToothMesh& enamel = tooth.enamel();
-    const std::uint64_t connectivity = connectivityOf(enamel);
     std::lock_guard lock(mutex_);
     for (auto entry = entries_.rbegin(); entry != entries_.rend(); ++entry) {
         if (entry->connectivity != connectivity || entry->height_axis != tooth.heightAxis() ||
@@ -25,15 +22,19 @@ std::optional<RecentDentines::Match> RecentDentines::find(const Tooth& tooth, co
             continue;
         Match match{entry->enamel, entry->dentine, {}};
         const auto limit = std::size_t(max_moved_fraction * double(enamel.n_vertices()));
-        for (const auto v : enamel.vertices())
-            if (enamel.point(v) != entry->enamel->point(v) && match.moved.size() <= limit) match.moved.push_back(v.idx());
+        for (const auto v : enamel.vertices()) {
+            if (enamel.point(v) == entry->enamel->point(v)) continue;
+            match.moved.push_back(v.idx());
+            if (match.moved.size() > limit) break;  // too much has moved: an older entry may do
+        }
         if (match.moved.size() <= limit) return match;
     }
     return std::nullopt;
 }
 
-void RecentDentines::remember(const Tooth& tooth, const EnamelThickness& thickness, std::shared_ptr<const ToothMesh> dentine) {
-    Entry entry{tooth.enamelShared(), std::move(dentine), connectivityOf(tooth.enamel()), tooth.heightAxis(), thickness};
+void RecentDentines::remember(const Tooth& tooth, std::uint64_t connectivity, const EnamelThickness& thickness,
+                              std::shared_ptr<const ToothMesh> dentine) {
+    Entry entry{tooth.enamelShared(), std::move(dentine), connectivity, tooth.heightAxis(), thickness};
     std::lock_guard lock(mutex_);
     entries_.push_back(std::move(entry));
     if (entries_.size() > kKept) entries_.pop_front();

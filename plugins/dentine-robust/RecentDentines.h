@@ -22,10 +22,15 @@ public:
         std::vector<int> moved;                            // vertices the enamel has moved since
     };
 
-    // A dentine built for the same mesh (connectivity), height axis and thickness, of which at
-    // most `max_moved_fraction` of the vertices have moved since.
-    std::optional<Match> find(const Tooth& tooth, const EnamelThickness& thickness, double max_moved_fraction) const;
-    void remember(const Tooth& tooth, const EnamelThickness& thickness, std::shared_ptr<const ToothMesh> dentine);
+    // A fingerprint of the mesh's triangles (not of its positions): equal for an edited copy.
+    static std::uint64_t connectivityOf(const ToothMesh& mesh);
+
+    // A dentine built for the same mesh (`connectivity`, of the tooth's enamel), height axis and
+    // thickness, of which at most `max_moved_fraction` of the vertices have moved since.
+    std::optional<Match> find(const Tooth& tooth, std::uint64_t connectivity, const EnamelThickness& thickness,
+                              double max_moved_fraction) const;
+    void remember(const Tooth& tooth, std::uint64_t connectivity, const EnamelThickness& thickness,
+                  std::shared_ptr<const ToothMesh> dentine);
 
 private:
     struct Entry {

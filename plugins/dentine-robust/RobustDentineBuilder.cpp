@@ -22,7 +22,8 @@ Result<ToothMesh> RobustDentineBuilder::doBuild(const Tooth& tooth, const Enamel
     Result<ToothMesh> dentine = makeError("not built");
     // An edit of a tooth built lately (at most a quarter of its vertices moved) is updated where
     // it reaches.
-    const auto previous = recent_.find(tooth, thickness, 0.25);
+    const std::uint64_t connectivity = RecentDentines::connectivityOf(tooth.enamel());
+    const auto previous = recent_.find(tooth, connectivity, thickness, 0.25);
     if (previous && previous->moved.empty()) {
         dentine = ToothMesh(*previous->dentine);
     } else if (previous && sameHeightRange(*previous->enamel, tooth.enamel(), tooth.heightAxis())) {
@@ -39,7 +40,7 @@ Result<ToothMesh> RobustDentineBuilder::doBuild(const Tooth& tooth, const Enamel
         qWarning("%s: %zu dentine faces cross the enamel (%s)", tooth.name().c_str(), report.enamel_crossings,
                  report.enamel_closable ? "where the scan crosses itself, the repair could not separate them"
                                         : "an open sheet, whose holes do not close: it has no inside");
-    recent_.remember(tooth, thickness, std::make_shared<const ToothMesh>(*dentine));
+    recent_.remember(tooth, connectivity, thickness, std::make_shared<const ToothMesh>(*dentine));
     return dentine;
 }
 

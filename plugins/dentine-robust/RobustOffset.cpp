@@ -69,6 +69,7 @@ void growRegion(const ToothMesh& mesh, int rings, std::vector<char>& in_region, 
                 if (!in_region[w.idx()]) in_region[w.idx()] = 1, region.push_back(w);
     }
 }
+
 // The faces with a corner within `reach` of a corner of one of the `pairs`' faces, as a mask.
 std::vector<char> facesNear(const ToothMesh& mesh, const std::vector<glm::dvec3>& point, const std::vector<FacePair>& pairs,
                             double reach) {

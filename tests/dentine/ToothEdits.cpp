@@ -33,4 +33,13 @@ Tooth stroked(const Tooth& tooth, double depth) {
     return edited;
 }
 
+std::vector<Tooth> thickened(std::vector<Tooth> teeth, double nanometres) {
+    for (Tooth& tooth : teeth) {
+        EnamelThickness thickness = tooth.enamelThickness();
+        thickness.t_max_mm += 1e-6 * nanometres;
+        tooth.setEnamelThickness(thickness);
+    }
+    return teeth;
+}
+
 }  // namespace opal::checks

@@ -60,7 +60,8 @@ TEST(EnvironmentPrefilter, GlossyLevelsConserveEnergyAndAreFastForA2KMap) {
     auto context = OffscreenContext::create();
     ASSERT_TRUE(context) << context.error();
     auto& gl = (*context)->gl();
-    // A 2048x1024 map: uniform grey with a bright band, so that the lobes have something to blur.
+    // A 2048x1024 map of uniform grey: every lobe of it is the same grey, so each glossy level
+    // must stay at 0.5 wherever it is read (energy kept, nothing lost at the poles or the seam).
     auto image = std::make_shared<EnvironmentImage>();
     image->width = 2048;
     image->height = 1024;

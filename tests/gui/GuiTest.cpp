@@ -51,6 +51,10 @@ protected:
         window_->viewport().update();
         ASSERT_TRUE(frames.wait(10000)) << "no frame was rendered";
     }
+    // Until the worker's dentine has come, or a minute has passed.
+    void waitForRobustDentine() {
+        for (int waited = 0; window_->dentinePending() && waited < 60000; waited += 50) QTest::qWait(50);
+    }
     PluginRegistry plugins_;
     std::unique_ptr<gui::MainWindow> window_;
 };
@@ -93,7 +97,7 @@ TEST_F(GuiTest, ADentineSurfaceFromAFileReplacesTheBuiltOne) {
     EXPECT_NE(from_file, built);
     EXPECT_FALSE(window_->scene().teeth.front().dentineMatchesEnamel());
     // The robust dentine requested when the scan was opened, arriving now, leaves the user's be.
-    for (int waited = 0; window_->dentinePending() && waited < 60000; waited += 50) QTest::qWait(50);
+    waitForRobustDentine();
     ASSERT_FALSE(window_->dentinePending());
     EXPECT_EQ(window_->scene().teeth.front().dentineShared(), from_file);
     waitForFrame();
@@ -169,7 +173,7 @@ TEST_F(GuiTest, TheNewestScanWinsWhenScansAreOpenedFasterThanTheirDentinesAreBui
 
 TEST_F(GuiTest, FlippingAToothsHeightAxisRebuildsItsDentineForTheOtherEnd) {
     ASSERT_TRUE(window_->openFiles({QString::fromStdString(sampleMolar().string())}));
-    for (int waited = 0; window_->dentinePending() && waited < 60000; waited += 50) QTest::qWait(50);
+    waitForRobustDentine();
     const glm::dvec3 axis = window_->scene().teeth.front().heightAxis();
     const auto robust_before = window_->scene().teeth.front().dentineShared();
 
@@ -183,7 +187,7 @@ TEST_F(GuiTest, FlippingAToothsHeightAxisRebuildsItsDentineForTheOtherEnd) {
     EXPECT_NEAR(glm::dot(tooth.heightAxis(), axis), -1.0, 1e-12);
     EXPECT_NE(tooth.dentineShared(), robust_before);
     EXPECT_TRUE(window_->dentinePending());
-    for (int waited = 0; window_->dentinePending() && waited < 60000; waited += 50) QTest::qWait(50);
+    waitForRobustDentine();
     ASSERT_FALSE(window_->dentinePending());
     // Eq. 5 now grows towards the other end: the dentine near the old occlusal end (thick
     // enamel before, thin now) lies nearer the enamel than it did.

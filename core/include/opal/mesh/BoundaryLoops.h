@@ -22,9 +22,6 @@ struct BoundaryLoop {
 
 std::vector<BoundaryLoop> boundaryLoops(const ToothMesh& mesh);
 
-// The enclosed volume of the surface closed by centroid fans over its holes: positive when the
-// winding is counter-clockwise seen from outside. For an open shell it does not depend on
-// where the origin is, as the volume of the open surface alone would.
 // Triangles that close the loop, as indices into loop.vertices, wound like the surface: ear
 // clipping in the plane of the loop's Newell normal, so that a horseshoe-shaped cut (the open
 // top of an arch model) is covered once, where a fan from its centroid would fold over itself.
@@ -32,6 +29,10 @@ std::vector<BoundaryLoop> boundaryLoops(const ToothMesh& mesh);
 // anyway, so that every loop is closed.
 std::vector<std::array<std::uint32_t, 3>> capTriangles(const ToothMesh& mesh, const BoundaryLoop& loop);
 
+// The enclosed volume of the surface closed by centroid fans over its holes: positive when the
+// winding is counter-clockwise seen from outside. For an open shell it does not depend on
+// where the origin is, as the volume of the open surface alone would. (A fan that folds over
+// itself still closes the surface: the signed volume is the same for any cap on the same loop.)
 double cappedSignedVolume(const ToothMesh& mesh);
 
 }  // namespace opal
