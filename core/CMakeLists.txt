@@ -32,6 +32,7 @@ add_library(opal-core SHARED
   src/plugin/PluginRegistry.cpp
   src/render/RenderGraph.cpp
   src/render/ShaderLibrary.cpp
+  src/render/ShaderWatcher.cpp
   src/render/GpuScene.cpp
   src/render/FrameResources.cpp
   src/render/RenderPass.cpp
@@ -50,6 +51,7 @@ add_library(opal-core SHARED
   include/opal/plugin/EnvironmentLoader.h
   include/opal/plugin/DisplayTransform.h
   include/opal/app/DentineWorker.h
+  include/opal/render/ShaderWatcher.h
 )
 add_library(opal::core ALIAS opal-core)
 set_target_properties(opal-core PROPERTIES OUTPUT_NAME opal-core VERSION ${PROJECT_VERSION} SOVERSION 0)

@@ -2,6 +2,7 @@
 
 #include "opal/app/SceneLoading.h"
 #include "opal/plugin/ScanImporter.h"
+#include "opal/render/ShaderLibrary.h"
 
 #include <QAction>
 #include <QApplication>
@@ -40,6 +41,18 @@ MainWindow::MainWindow(const PluginRegistry& plugins, QWidget* parent) : QMainWi
         frame_label_->setText(QString("frame %1 ms (GPU %2 ms)").arg(wall_ms, 0, 'f', 1).arg(gpu_ms, 0, 'f', 1));
     });
     connect(viewport_, &Viewport::renderError, this, &MainWindow::showError);
+    // Shader development: a GLSL file saved in $OPAL_SHADER_PATH rebuilds the pipeline at once.
+    shader_watcher_ = new ShaderWatcher(shaderOverridePath(), this);
+    connect(shader_watcher_, &ShaderWatcher::shadersChanged, viewport_, [this] { (void)viewport_->reloadShaders(); });
+    connect(viewport_, &Viewport::shadersReloaded, this, [this](const QString& error) {
+        if (error.isEmpty()) statusBar()->showMessage("Shaders reloaded", 5000);
+        else {
+            // The previous shaders keep running; the message names the GLSL file and line.
+            last_error_ = error;
+            statusBar()->showMessage("Shaders not reloaded: " + error.section('\n', 0, 1).simplified(), 30000);
+            qWarning("opal: shaders not reloaded: %s", qPrintable(error));
+        }
+    });
     dentine_worker_ = new DentineWorker(plugins_, this);
     connect(dentine_worker_, &DentineWorker::built, this, &MainWindow::adoptDentine);
     buildMenus();
@@ -73,6 +86,8 @@ void MainWindow::buildMenus() {
     QAction* fit = view->addAction("&Fit", viewport_, &Viewport::fitView);
     fit->setShortcut(Qt::Key_F);
     toolbar->addAction(fit);
+    QAction* reload = view->addAction("&Reload shaders", viewport_, [this] { (void)viewport_->reloadShaders(); });
+    reload->setShortcut(Qt::Key_F5);
     view->addSeparator();
     const struct {
         const char* label;

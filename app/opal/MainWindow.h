@@ -7,6 +7,7 @@
 
 #include "opal/app/DentineWorker.h"
 #include "opal/plugin/PluginRegistry.h"
+#include "opal/render/ShaderWatcher.h"
 #include "opal/scene/Scene.h"
 
 #include <QMainWindow>
@@ -69,6 +70,7 @@ private:
     QString last_error_;
     bool error_dialogs_ = true;
     DentineWorker* dentine_worker_ = nullptr;
+    ShaderWatcher* shader_watcher_ = nullptr;
     bool dentine_pending_ = false;
     std::vector<std::shared_ptr<const ToothMesh>> replaced_dentines_;  // what the robust ones replace
 };

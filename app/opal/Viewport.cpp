@@ -55,6 +55,22 @@ void Viewport::initializeGL() {
     renderer_ = std::move(renderer).value();
 }
 
+Status Viewport::reloadShaders() {
+    if (!gl_) return makeError("there is no OpenGL 4.5 pipeline to reload");
+    makeCurrent();
+    auto renderer = createRenderer(*gl_, plugins_);
+    if (renderer) {
+        if (renderer_) renderer_->release();
+        renderer_ = std::move(renderer).value();
+        reported_error_ = false;
+    }
+    doneCurrent();
+    const Status status = renderer ? Status::success() : makeError(renderer.error());
+    emit shadersReloaded(status ? QString() : QString::fromStdString(status.error()));
+    update();
+    return status;
+}
+
 void Viewport::paintGL() {
     const int w = static_cast<int>(std::lround(width() * devicePixelRatioF()));
     const int h = static_cast<int>(std::lround(height() * devicePixelRatioF()));

@@ -25,10 +25,15 @@ public:
     void fitView();
     void showStandardView(StandardView view);
     bool pipelineReady() const { return renderer_ != nullptr; }
+    // Builds the pipeline again, its shaders read anew from the override directories. If that
+    // fails (a GLSL error, say), the pipeline that was running stays, and the error is returned.
+    Status reloadShaders();
 
 signals:
     void frameRendered(double gpu_ms, double wall_ms);
     void renderError(const QString& message);
+    // After reloadShaders: an empty message when the new shaders run, else why they do not.
+    void shadersReloaded(const QString& error);
 
 protected:
     void initializeGL() override;

@@ -18,6 +18,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <fstream>
+
 using namespace opal;
 using namespace opal::test;
 
@@ -198,4 +201,43 @@ TEST_F(GuiTest, FlippingAToothsHeightAxisRebuildsItsDentineForTheOtherEnd) {
         if (glm::dot(toGlm(enamel.point(v)), axis) > glm::dot(toGlm(enamel.point(top)), axis)) top = v;
     EXPECT_LT((after.point(top) - enamel.point(top)).norm(), (robust_before->point(top) - enamel.point(top)).norm());
     waitForFrame();
+}
+
+// Shader development: saving a GLSL file in $OPAL_SHADER_PATH changes the running viewport; a
+// file that does not compile is reported by file and line, and the last good shaders keep running.
+TEST_F(GuiTest, ASavedShaderReloadsWhileOpalRunsAndABrokenOneKeepsTheLastGoodPipeline) {
+    const auto shader_dir = scratchDir("hot-reload");
+    ASSERT_EQ(::setenv("OPAL_SHADER_PATH", shader_dir.c_str(), 1), 0);
+    struct UnsetAtTheEnd {
+        ~UnsetAtTheEnd() { ::unsetenv("OPAL_SHADER_PATH"); }
+    } unset_at_the_end;
+    window_ = std::make_unique<gui::MainWindow>(plugins_);
+    window_->setErrorDialogsEnabled(false);
+    window_->resize(640, 480);
+    window_->show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(window_.get()));
+    ASSERT_TRUE(window_->openFiles({QString::fromStdString(sampleIncisor().string())}));
+    waitForFrame();
+    auto centre = [this] {
+        const QImage frame = window_->viewport().grabFramebuffer();
+        return frame.pixelColor(frame.width() / 2, frame.height() / 2);
+    };
+    ASSERT_NE(centre(), QColor(255, 0, 0));
+
+    auto save = [&](const std::string& text) {
+        std::ofstream(shader_dir / "display.frag") << text;
+    };
+    QSignalSpy reloads(&window_->viewport(), &gui::Viewport::shadersReloaded);
+    save("// every pixel red\nout vec4 display;\nvoid main() { display = vec4(1.0, 0.0, 0.0, 1.0); }\n");
+    ASSERT_TRUE(reloads.wait(10000)) << "saving a shader did not reload the pipeline";
+    EXPECT_EQ(reloads.takeFirst().at(0).toString().toStdString(), "");
+    waitForFrame();
+    EXPECT_EQ(centre(), QColor(255, 0, 0));
+
+    save("out vec4 display;\nvoid main() {\n    display = vec3(1.0, 0.0, 0.0);  // a vec3 where a vec4 goes\n}\n");
+    ASSERT_TRUE(reloads.wait(10000));
+    const std::string error = reloads.takeFirst().at(0).toString().toStdString();
+    EXPECT_NE(error.find("display.frag:3"), std::string::npos) << error;
+    waitForFrame();
+    EXPECT_EQ(centre(), QColor(255, 0, 0)) << "the last shaders that compiled should keep running";
 }

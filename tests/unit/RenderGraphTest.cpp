@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 using namespace opal;
 
 namespace {
@@ -74,4 +76,79 @@ TEST(RenderGraph, NamesAWantedOutputThatNobodyWrites) {
     auto compiled = graph.compile({"display"});
     ASSERT_FALSE(compiled);
     EXPECT_EQ(compiled.error(), "render graph: no pass writes the output 'display'");
+}
+
+namespace {
+PassDeclaration modifier(std::string name, std::vector<std::string> reads, std::vector<std::string> modifies) {
+    PassDeclaration declaration{std::move(name), std::move(reads), {}};
+    declaration.modifies = std::move(modifies);
+    return declaration;
+}
+}  // namespace
+
+TEST(RenderGraph, ChainsModifiersOfATextureInTheOrderTheyWereAdded) {
+    RenderGraph graph;
+    graph.addPass(pass("display", {"radiance"}, {"display"}));
+    graph.addPass(modifier("stains", {"position"}, {"radiance"}));
+    graph.addPass(pass("shade", {"position"}, {"radiance"}));
+    graph.addPass(modifier("glow", {}, {"radiance"}));
+    graph.addPass(pass("gbuffer", {}, {"position"}));
+    auto compiled = graph.compile({"display"});
+    ASSERT_TRUE(compiled) << compiled.error();
+    EXPECT_EQ(orderedNames(graph, *compiled),
+              (std::vector<std::string>{"gbuffer", "shade", "stains", "glow", "display"}));
+    // The writer fills version 0, each modifier reads the one before, and the last one writes the
+    // plain name that the display pass reads.
+    EXPECT_EQ(compiled->aliases[2].writing("radiance"), "radiance@0");
+    EXPECT_EQ(compiled->aliases[1].reading("radiance"), "radiance@0");
+    EXPECT_EQ(compiled->aliases[1].writing("radiance"), "radiance@1");
+    EXPECT_EQ(compiled->aliases[3].reading("radiance"), "radiance@1");
+    EXPECT_EQ(compiled->aliases[3].writing("radiance"), "radiance");
+    EXPECT_EQ(compiled->aliases[0].reading("radiance"), "radiance");
+    EXPECT_EQ(compiled->aliases[1].reading("position"), "position");
+    std::vector<std::string> textures;
+    for (const auto& texture : compiled->textures) textures.push_back(texture.name);
+    std::sort(textures.begin(), textures.end());
+    EXPECT_EQ(textures, (std::vector<std::string>{"display", "position", "radiance", "radiance@0", "radiance@1"}));
+    EXPECT_NE(graph.describe(*compiled).find("stains: position -> modifies radiance"), std::string::npos)
+        << graph.describe(*compiled);
+}
+
+TEST(RenderGraph, AModifiedVersionKeepsTheWritersFormat) {
+    RenderGraph graph;
+    graph.addPass({"shade", {}, {{"radiance", TextureFormat::RGBA32F}}});
+    graph.addPass(modifier("stains", {}, {"radiance"}));
+    auto compiled = graph.compile({"radiance"});
+    ASSERT_TRUE(compiled) << compiled.error();
+    ASSERT_EQ(compiled->textures.size(), 2u);
+    for (const auto& texture : compiled->textures) EXPECT_EQ(texture.format, TextureFormat::RGBA32F) << texture.name;
+}
+
+TEST(RenderGraph, ModifiersAreCulledWithWhatTheyModify) {
+    RenderGraph graph;
+    graph.addPass(pass("shade", {}, {"radiance"}));
+    graph.addPass(pass("debug", {}, {"debug"}));
+    graph.addPass(modifier("overlay", {}, {"debug"}));
+    auto compiled = graph.compile({"radiance"});
+    ASSERT_TRUE(compiled) << compiled.error();
+    EXPECT_EQ(compiled->culled, (std::vector<std::string>{"debug", "overlay"}));
+}
+
+TEST(RenderGraph, NamesAModifierOfATextureNoPassWrites) {
+    RenderGraph graph;
+    graph.addPass(pass("shade", {}, {"radiance"}));
+    graph.addPass(modifier("stains", {}, {"radiance.diffuse"}));
+    auto compiled = graph.compile({"radiance"});
+    ASSERT_FALSE(compiled);
+    EXPECT_EQ(compiled.error(), "render graph: pass 'stains' modifies 'radiance.diffuse', which no pass writes");
+}
+
+TEST(RenderGraph, AModifierThatTheWriterNeedsIsACycle) {
+    RenderGraph graph;
+    graph.addPass(pass("shade", {"mask"}, {"radiance"}));
+    graph.addPass(modifier("stains", {}, {"radiance"}));
+    graph.addPass(pass("mask", {"radiance"}, {"mask"}));
+    auto compiled = graph.compile({"radiance"});
+    ASSERT_FALSE(compiled);
+    EXPECT_NE(compiled.error().find("cycle"), std::string::npos) << compiled.error();
 }

@@ -21,17 +21,74 @@ std::string_view toString(TextureFormat format) {
 
 void RenderGraph::addPass(PassDeclaration declaration) { passes_.push_back(std::move(declaration)); }
 
+std::string TextureAliases::reading(const std::string& name) const {
+    if (const auto it = read.find(name); it != read.end()) return it->second;
+    if (const auto it = write.find(name); it != write.end()) return it->second;  // a pass reading what it wrote
+    return name;
+}
+
+std::string TextureAliases::writing(const std::string& name) const {
+    const auto it = write.find(name);
+    return it == write.end() ? name : it->second;
+}
+
+namespace {
+std::string version(const std::string& name, std::size_t index) { return name + "@" + std::to_string(index); }
+}  // namespace
+
 Result<CompiledGraph> RenderGraph::compile(const std::vector<std::string>& wanted_outputs) const {
-    std::map<std::string, std::size_t> producer;
+    std::map<std::string, std::size_t> writer;
+    std::map<std::string, TextureFormat> format;
     for (std::size_t i = 0; i < passes_.size(); ++i) {
         for (const TextureDesc& texture : passes_[i].writes) {
-            const auto [it, inserted] = producer.emplace(texture.name, i);
+            const auto [it, inserted] = writer.emplace(texture.name, i);
             if (!inserted)
                 return makeError("render graph: passes '" + passes_[it->second].name + "' and '" + passes_[i].name +
                                  "' both write '" + texture.name + "'");
+            format[texture.name] = texture.format;
         }
     }
-    for (const PassDeclaration& pass : passes_)
+
+    // Each modification becomes a version of its own (see the header); the declarations are
+    // rewritten to physical names, and the rest of the compile sees only reads and writes.
+    std::vector<PassDeclaration> physical(passes_.size());
+    CompiledGraph compiled;
+    compiled.aliases.resize(passes_.size());
+    std::map<std::string, std::vector<std::size_t>> modifiers;
+    for (std::size_t i = 0; i < passes_.size(); ++i) {
+        for (const std::string& name : passes_[i].modifies) {
+            if (!writer.count(name))
+                return makeError("render graph: pass '" + passes_[i].name + "' modifies '" + name +
+                                 "', which no pass writes");
+            if (writer.at(name) == i)
+                return makeError("render graph: pass '" + passes_[i].name + "' both writes and modifies '" + name + "'");
+            modifiers[name].push_back(i);
+        }
+    }
+    for (const auto& [name, chain] : modifiers) {
+        compiled.aliases[writer.at(name)].write[name] = version(name, 0);
+        for (std::size_t k = 0; k < chain.size(); ++k) {
+            compiled.aliases[chain[k]].read[name] = version(name, k);
+            compiled.aliases[chain[k]].write[name] = k + 1 == chain.size() ? name : version(name, k + 1);
+        }
+    }
+    std::map<std::string, std::size_t> producer;
+    for (std::size_t i = 0; i < passes_.size(); ++i) {
+        const TextureAliases& alias = compiled.aliases[i];
+        physical[i].name = passes_[i].name;
+        for (const TextureDesc& texture : passes_[i].writes)
+            physical[i].writes.push_back({alias.writing(texture.name), texture.format});
+        for (const std::string& name : passes_[i].modifies) {
+            physical[i].reads.push_back(alias.reading(name));
+            physical[i].writes.push_back({alias.writing(name), format.at(name)});
+        }
+        for (const std::string& read : passes_[i].reads)
+            if (std::find(passes_[i].modifies.begin(), passes_[i].modifies.end(), read) == passes_[i].modifies.end())
+                physical[i].reads.push_back(read);
+        for (const TextureDesc& texture : physical[i].writes) producer[texture.name] = i;
+    }
+
+    for (const PassDeclaration& pass : physical)
         for (const std::string& read : pass.reads)
             if (!producer.count(read))
                 return makeError("render graph: pass '" + pass.name + "' reads '" + read + "', which no pass writes");
@@ -40,7 +97,6 @@ Result<CompiledGraph> RenderGraph::compile(const std::vector<std::string>& wante
     // again while still on the stack closes a cycle.
     enum class Mark { None, Active, Done };
     std::vector<Mark> marks(passes_.size(), Mark::None);
-    CompiledGraph compiled;
     std::vector<std::string> path;
     std::string cycle;
     auto visit = [&](auto&& self, std::size_t i) -> bool {
@@ -53,7 +109,7 @@ Result<CompiledGraph> RenderGraph::compile(const std::vector<std::string>& wante
         }
         marks[i] = Mark::Active;
         path.push_back(passes_[i].name);
-        for (const std::string& read : passes_[i].reads)
+        for (const std::string& read : physical[i].reads)
             if (!self(self, producer.at(read))) return false;
         path.pop_back();
         marks[i] = Mark::Done;
@@ -66,7 +122,7 @@ Result<CompiledGraph> RenderGraph::compile(const std::vector<std::string>& wante
         if (!visit(visit, it->second)) return makeError("render graph: cycle " + cycle);
     }
     for (const std::size_t i : compiled.order)
-        for (const TextureDesc& texture : passes_[i].writes) compiled.textures.push_back(texture);
+        for (const TextureDesc& texture : physical[i].writes) compiled.textures.push_back(texture);
     for (std::size_t i = 0; i < passes_.size(); ++i)
         if (marks[i] != Mark::Done) compiled.culled.push_back(passes_[i].name);
     return compiled;
@@ -81,6 +137,8 @@ std::string RenderGraph::describe(const CompiledGraph& compiled) const {
         out << " ->";
         for (std::size_t w = 0; w < pass.writes.size(); ++w)
             out << (w ? ", " : " ") << pass.writes[w].name << " (" << toString(pass.writes[w].format) << ")";
+        for (std::size_t m = 0; m < pass.modifies.size(); ++m)
+            out << (m || !pass.writes.empty() ? ", " : " ") << "modifies " << pass.modifies[m];
         out << "\n";
     }
     for (const std::string& name : compiled.culled) out << name << ": culled (nothing wanted reads it)\n";

@@ -31,10 +31,15 @@ FrameContext::FrameContext(QOpenGLFunctions_4_5_Core& gl, FrameResources& resour
     eye_ = glm::vec3(scene.camera.eye());
 }
 
-unsigned FrameContext::texture(const std::string& name) const { return resources_.texture(name); }
+unsigned FrameContext::texture(const std::string& name) const {
+    return resources_.texture(aliases_ ? aliases_->reading(name) : name);
+}
 
 void FrameContext::bindTargets(std::initializer_list<std::string> colour, const std::string& depth) {
-    gl_.glBindFramebuffer(GL_FRAMEBUFFER, resources_.framebuffer(std::vector<std::string>(colour), depth));
+    std::vector<std::string> targets;
+    for (const std::string& name : colour) targets.push_back(aliases_ ? aliases_->writing(name) : name);
+    const std::string depth_target = aliases_ && !depth.empty() ? aliases_->writing(depth) : depth;
+    gl_.glBindFramebuffer(GL_FRAMEBUFFER, resources_.framebuffer(targets, depth_target));
     gl_.glViewport(0, 0, width_, height_);
 }
 

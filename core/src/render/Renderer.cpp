@@ -44,7 +44,7 @@ Status Renderer::initialise() {
         RenderPass& pass = *passes_[index];
         const Status status = pass.initialise(gpu);
         if (!status) return makeError("render pass '" + graph.passes()[index].name + "': " + status.error());
-        active_.push_back({&pass, graph.passes()[index].name});
+        active_.push_back({&pass, graph.passes()[index].name, index});
     }
     timer_queries_.resize(active_.size());
     gl_.glGenQueries(static_cast<GLsizei>(timer_queries_.size()), timer_queries_.data());
@@ -65,6 +65,7 @@ Result<FrameTiming> Renderer::render(const Scene& scene, int width, int height, 
     FrameContext frame(gl_, resources_, scene, gpu_scene_, gpu_environment_, settings, width, height);
     for (std::size_t i = 0; i < active_.size(); ++i) {
         gl_.glBeginQuery(GL_TIME_ELAPSED, timer_queries_[i]);
+        frame.setAliases(&compiled_.aliases[active_[i].declaration]);
         active_[i].pass->execute(frame);
         gl_.glEndQuery(GL_TIME_ELAPSED);
     }

@@ -10,16 +10,24 @@
 
 namespace opal {
 
-ShaderLibrary::ShaderLibrary() {
-    if (const char* path = std::getenv("OPAL_SHADER_PATH"); path && *path) override_dir_ = path;
+std::vector<std::filesystem::path> shaderOverridePath() {
+    std::vector<std::filesystem::path> dirs;
+    if (const char* path = std::getenv("OPAL_SHADER_PATH"); path && *path) {
+        std::stringstream entries(path);
+        std::string entry;
+        while (std::getline(entries, entry, ':'))
+            if (!entry.empty()) dirs.emplace_back(entry);
+    }
+    return dirs;
 }
+
+ShaderLibrary::ShaderLibrary() : override_dirs_(shaderOverridePath()) {}
 
 void ShaderLibrary::setGeneratedFile(const std::string& name, std::string text) { generated_[name] = std::move(text); }
 
 Result<std::string> ShaderLibrary::readFile(const std::string& name) const {
     if (const auto it = generated_.find(name); it != generated_.end()) return it->second;
-    std::vector<std::filesystem::path> dirs;
-    if (!override_dir_.empty()) dirs.push_back(override_dir_);
+    std::vector<std::filesystem::path> dirs = override_dirs_;
     dirs.insert(dirs.end(), extra_dirs_.begin(), extra_dirs_.end());
     for (const auto& dir : dirs) {
         std::ifstream in(dir / name, std::ios::binary);
@@ -31,8 +39,9 @@ Result<std::string> ShaderLibrary::readFile(const std::string& name) const {
     }
     QFile resource(QString::fromStdString(":/opal/shaders/" + name));
     if (resource.open(QIODevice::ReadOnly)) return resource.readAll().toStdString();
-    return makeError("shader '" + name + "' not found (built-in resources" +
-                     (override_dir_.empty() ? std::string() : ", " + override_dir_.string()) + ")");
+    std::string searched = "built-in resources";
+    for (const auto& dir : dirs) searched += ", " + dir.string();
+    return makeError("shader '" + name + "' not found (" + searched + ")");
 }
 
 Status ShaderLibrary::expand(const std::string& name, std::string& out, std::vector<std::string>& files,

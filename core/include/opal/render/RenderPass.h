@@ -64,16 +64,20 @@ public:
     const glm::mat4& projection() const { return projection_; }
     const glm::vec3& eye() const { return eye_; }
 
-    // The GL name of a texture this pass declared (read or write).
+    // The GL name of a texture this pass declared (read or write). For a texture the pass
+    // modifies, the version it reads.
     unsigned texture(const std::string& name) const;
     // Makes the named textures the colour targets (in order) and, if given, the depth target,
-    // and sets the viewport to the frame.
+    // and sets the viewport to the frame. For a texture the pass modifies, the version it writes.
     void bindTargets(std::initializer_list<std::string> colour, const std::string& depth = {});
     // Draws a triangle covering the frame (the vertex shader makes it from gl_VertexID).
     void drawFullscreenTriangle();
     // Binds the environment's radiance texture and sets the uniforms that
     // shaders/include/environment.glsl declares, for the program in use.
     void bindEnvironment(unsigned program);
+
+    // The renderer sets, before each pass, how the pass's plain names map to versions.
+    void setAliases(const TextureAliases* aliases) { aliases_ = aliases; }
 
 private:
     QOpenGLFunctions_4_5_Core& gl_;
@@ -85,6 +89,7 @@ private:
     int width_, height_;
     glm::mat4 view_, projection_;
     glm::vec3 eye_;
+    const TextureAliases* aliases_ = nullptr;
 };
 
 class RenderPass {

@@ -64,6 +64,7 @@ private:
     struct ActivePass {
         RenderPass* pass;
         std::string name;
+        std::size_t declaration;  // index into compiled_.aliases
     };
     std::vector<std::unique_ptr<RenderPass>> passes_;  // as added; the display pass last
     std::vector<ActivePass> active_;                   // in graph order, culled ones left out

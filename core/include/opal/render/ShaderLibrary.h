@@ -1,8 +1,10 @@
 #pragma once
 // GLSL sources come from files: the copies built into the program's resources (":/opal/shaders"),
-// or, for shader development, a directory on disk that overrides them file by file
-// ($OPAL_SHADER_PATH or setOverrideDirectory). `#include "name.glsl"` pulls in shared files from
-// the same places; #line directives keep compiler messages pointing at the right file and line.
+// or, for shader development, directories on disk that override them file by file
+// ($OPAL_SHADER_PATH, ':'-separated, first match wins; or setOverrideDirectory). A plugin's own
+// shaders are built into its library under the same prefix, so `#include "include/optics.glsl"`
+// in a plugin's shader finds the host's shared files. #line directives keep compiler messages
+// pointing at the right file and line.
 
 #include "opal/util/Result.h"
 
@@ -24,7 +26,9 @@ class ShaderLibrary {
 public:
     ShaderLibrary();  // reads $OPAL_SHADER_PATH
 
-    void setOverrideDirectory(std::filesystem::path directory) { override_dir_ = std::move(directory); }
+    // Replaces the override directories with this one.
+    void setOverrideDirectory(std::filesystem::path directory) { override_dirs_ = {std::move(directory)}; }
+    const std::vector<std::filesystem::path>& overrideDirectories() const { return override_dirs_; }
     void addSearchDirectory(std::filesystem::path directory) { extra_dirs_.push_back(std::move(directory)); }
     // A file made at run time (the display transform's GLSL), found before any other.
     void setGeneratedFile(const std::string& name, std::string text);
@@ -43,12 +47,15 @@ public:
 private:
     Status expand(const std::string& name, std::string& out, std::vector<std::string>& files, int depth) const;
 
-    std::filesystem::path override_dir_;
+    std::vector<std::filesystem::path> override_dirs_;
     std::vector<std::filesystem::path> extra_dirs_;
     std::map<std::string, std::string> generated_;
 };
 
 // Rewrites "0(12) : error ..." (Mesa: "0:12(3): error") so that the file index becomes its name.
 std::string annotateCompilerLog(const std::string& log, const std::vector<std::string>& files);
+
+// The directories of $OPAL_SHADER_PATH, in order.
+std::vector<std::filesystem::path> shaderOverridePath();
 
 }  // namespace opal
