@@ -13,6 +13,12 @@ option(OPAL_WARNINGS_AS_ERRORS "Treat compiler warnings in Opal's own code as er
 option(OPAL_BUILD_TESTS "Build the test suite" ON)
 option(OPAL_BUILD_BENCHMARKS "Build the benchmarks in bench/" ON)
 
+# The plugin API this Opal speaks (core/include/opal/plugin/PluginKind.h has the policy): the
+# SDK's opal_add_plugin() stamps it into plugins' metadata.
+set(OPAL_PLUGIN_API_VERSION "1.0")
+# What is installed belongs to the runtime package unless it says otherwise (the SDK does).
+set(CMAKE_INSTALL_DEFAULT_COMPONENT_NAME runtime)
+
 include(GNUInstallDirs)
 include(cmake/OpalWarnings.cmake)
 include(cmake/OpalLayout.cmake)
@@ -40,6 +46,12 @@ if(OPAL_BUILD_TESTS)
   if(EXISTS ${CMAKE_SOURCE_DIR}/tests/CMakeLists.txt)
     add_subdirectory(tests)
   endif()
+endif()
+
+# The example effect plugin of the SDK guide (docs/plugins.md), built and tested in the tree;
+# CI also builds it alone against the installed SDK.
+if(OPAL_BUILD_TESTS)
+  add_subdirectory(examples/stains)
 endif()
 
 if(OPAL_BUILD_BENCHMARKS)

@@ -11,6 +11,7 @@ add_library(opal-core SHARED
   src/scene/ToothKind.cpp
   src/scene/Material.cpp
   src/scene/MaterialParameters.cpp
+  src/scene/EffectSettings.cpp
   src/layers/ToothFrame.cpp
   src/layers/EnamelThickness.cpp
   src/layers/DentineScaling.cpp
@@ -64,4 +65,44 @@ target_link_libraries(opal-core
   PRIVATE PkgConfig::OIIO opal-shaders)
 target_compile_definitions(opal-core PUBLIC GLM_FORCE_CTOR_INIT _USE_MATH_DEFINES)
 opal_set_warnings(opal-core)
-install(TARGETS opal-core LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+string(REPLACE "." ";" api_parts "${OPAL_PLUGIN_API_VERSION}")
+list(GET api_parts 0 api_major)
+list(GET api_parts 1 api_minor)
+set_source_files_properties(src/plugin/PluginKind.cpp PROPERTIES
+  COMPILE_DEFINITIONS "OPAL_PLUGIN_API_MAJOR=${api_major};OPAL_PLUGIN_API_MINOR=${api_minor}")
+
+# The plugin SDK: Opal::SDK is what a plugin links (the core library and its headers);
+# Opal::Testing runs a plugin's passes headless in the plugin's own tests.
+add_library(opal-sdk INTERFACE)
+target_link_libraries(opal-sdk INTERFACE opal-core)
+set_target_properties(opal-sdk PROPERTIES EXPORT_NAME SDK)
+set_target_properties(opal-core PROPERTIES EXPORT_NAME core)
+add_library(Opal::SDK ALIAS opal-sdk)
+
+add_library(opal-testing STATIC src/testing/PassHarness.cpp include/opal/testing/PassHarness.h)
+target_link_libraries(opal-testing PUBLIC opal-core)
+set_target_properties(opal-testing PROPERTIES EXPORT_NAME Testing)
+# Where the harness finds the host's plugins and data: the build tree here; the installed
+# package's config sets the installed places.
+target_compile_definitions(opal-testing INTERFACE
+  $<BUILD_INTERFACE:OPAL_SDK_PLUGIN_DIR="${OPAL_PLUGIN_DIR}";OPAL_SDK_DATA_DIR="${OPAL_DATA_DIR}">)
+add_library(Opal::Testing ALIAS opal-testing)
+opal_set_warnings(opal-testing)
+
+install(TARGETS opal-core opal-sdk opal-testing EXPORT OpalTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT runtime NAMELINK_COMPONENT sdk
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT sdk)
+install(DIRECTORY include/opal DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT sdk)
+
+# The CMake package of the SDK.
+include(CMakePackageConfigHelpers)
+set(config_dir "${CMAKE_INSTALL_LIBDIR}/cmake/Opal")
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/OpalConfig.cmake.in
+  "${CMAKE_CURRENT_BINARY_DIR}/OpalConfig.cmake" INSTALL_DESTINATION "${config_dir}"
+  PATH_VARS OPAL_INSTALL_PLUGIN_DIR OPAL_INSTALL_DATA_DIR)
+# Plugins built for 1.x load in any 1.y host with y at least x: same major version.
+write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/OpalConfigVersion.cmake"
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
+install(EXPORT OpalTargets NAMESPACE Opal:: DESTINATION "${config_dir}" COMPONENT sdk)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/OpalConfig.cmake" "${CMAKE_CURRENT_BINARY_DIR}/OpalConfigVersion.cmake"
+  ${PROJECT_SOURCE_DIR}/cmake/OpalPlugin.cmake DESTINATION "${config_dir}" COMPONENT sdk)

@@ -71,22 +71,40 @@ int main(int argc, char** argv) {
 
     PluginRegistry plugins;
     plugins.discover(pluginSearchPath());
+    const std::vector<EffectParameter> effect_parameters = plugins.effectParameters();
     if (options.list_plugins) {
         std::cout << plugins.report();
+        if (!effect_parameters.empty()) std::cout << "\nSettings of the render-pass plugins (--set NAME=VALUE):\n";
+        for (const EffectParameter& parameter : effect_parameters) {
+            std::cout << "  " << parameter.name << " = ";
+            for (std::size_t i = 0; i < parameter.default_value.size(); ++i)
+                std::cout << (i ? "," : "") << parameter.default_value[i];
+            std::cout << "  (" << parameter.min << " .. " << parameter.max << ")  " << parameter.description << "\n";
+        }
         return 0;
     }
 
     MaterialSettings material;
+    EffectSettings effects;
     if (options.params_file)
         if (const Status ok = material.applyJsonFile(*options.params_file); !ok) return fail(ok.error());
-    for (const std::string& assignment : options.assignments)
-        if (const Status ok = material.setAssignment(assignment); !ok) return fail("--set: " + ok.error());
+    for (const std::string& assignment : options.assignments) {
+        // A plugin's setting if one of them has the name, else the material's (which refuses
+        // names it does not know).
+        const std::string name = assignment.substr(0, assignment.find('='));
+        const EffectParameter* parameter = findParameter(effect_parameters, name);
+        const Status ok = parameter && name.size() < assignment.size()
+                              ? effects.set(*parameter, std::string_view(assignment).substr(name.size() + 1))
+                              : material.setAssignment(assignment);
+        if (!ok) return fail("--set: " + ok.error());
+    }
     for (const std::string& warning : optics::outsideMeasuredIntervals(material.material))
         std::cerr << "opal-render: note: " << warning << "\n";
 
     const auto import_start = std::chrono::steady_clock::now();
     Scene scene;
     scene.material = material.material;
+    scene.effects = effects;
     const std::vector<std::filesystem::path> scans =
         options.scans.empty() ? std::vector<std::filesystem::path>{bundledSampleScan()} : options.scans;
     auto imported = importScans(plugins, scans, scene.teeth);

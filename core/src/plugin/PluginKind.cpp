@@ -45,8 +45,9 @@ std::optional<PluginKind> pluginKindFromString(std::string_view text) {
 }
 
 ApiVersion hostApiVersion(PluginKind) {
-    // Every kind is at 1.0 in this first release; each moves on its own from here.
-    return {1, 0};
+    // OPAL_PLUGIN_API_VERSION in the top CMakeLists.txt, which the SDK stamps into plugins' metadata.
+    // Every kind is at the same version in this first release; each may move on its own later.
+    return {OPAL_PLUGIN_API_MAJOR, OPAL_PLUGIN_API_MINOR};
 }
 
 }  // namespace opal

@@ -179,6 +179,13 @@ std::vector<const RenderPassPlugin*> PluginRegistry::renderPasses() const { retu
 std::vector<const EnvironmentLoader*> PluginRegistry::environmentLoaders() const { return loaded<EnvironmentLoader>(PluginKind::Environment); }
 std::vector<const DisplayTransform*> PluginRegistry::displayTransforms() const { return loaded<DisplayTransform>(PluginKind::DisplayTransform); }
 
+std::vector<EffectParameter> PluginRegistry::effectParameters() const {
+    std::vector<EffectParameter> all;
+    for (const RenderPassPlugin* plugin : renderPasses())
+        for (EffectParameter& parameter : plugin->parameters()) all.push_back(std::move(parameter));
+    return all;
+}
+
 namespace {
 template <typename Plugin, typename Accepts>
 Result<const Plugin*> firstAccepting(const std::vector<const Plugin*>& plugins, const std::filesystem::path& file,

@@ -19,7 +19,10 @@ const DisplayTransform* displayTransformFor(const PluginRegistry& plugins, const
 Result<std::unique_ptr<Renderer>> createRenderer(QOpenGLFunctions_4_5_Core& gl, const PluginRegistry& plugins,
                                                  const PipelineChoice& choice) {
     auto renderer = std::make_unique<Renderer>(gl, ShaderLibrary());
-    for (const RenderPassPlugin* plugin : plugins.renderPasses()) renderer->addPass(plugin->createPass());
+    const auto& left_out = choice.left_out_plugins;
+    for (const RenderPassPlugin* plugin : plugins.renderPasses())
+        if (std::find(left_out.begin(), left_out.end(), plugins.idOf(plugin)) == left_out.end())
+            renderer->addPass(plugin->createPass());
     const DisplayTransform* chosen = displayTransformFor(plugins, choice.display);
     if (!chosen) return makeError("no display-transform plugin offers the display \"" + choice.display + "\"");
     const auto views = chosen->views(choice.display);

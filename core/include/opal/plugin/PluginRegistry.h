@@ -8,6 +8,7 @@
 
 #include "opal/plugin/PluginInterface.h"
 #include "opal/plugin/PluginKind.h"
+#include "opal/scene/EffectSettings.h"
 
 #include <filesystem>
 #include <memory>
@@ -75,6 +76,9 @@ public:
     std::vector<const RenderPassPlugin*> renderPasses() const;
     std::vector<const EnvironmentLoader*> environmentLoaders() const;
     std::vector<const DisplayTransform*> displayTransforms() const;
+
+    // Every parameter the loaded render-pass plugins offer.
+    std::vector<EffectParameter> effectParameters() const;
 
     // The first importer or loader that takes the file's extension, or an error listing the
     // extensions that are supported.

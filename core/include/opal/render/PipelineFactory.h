@@ -6,12 +6,16 @@
 #include "opal/render/Renderer.h"
 
 #include <memory>
+#include <string>
+#include <vector>
 
 namespace opal {
 
 struct PipelineChoice {
     std::string display = "sRGB";
     std::string view = "Standard";
+    // Render-pass plugins (by id) whose passes stay out, to see what a plugin changes.
+    std::vector<std::string> left_out_plugins{};
 };
 
 // The first display-transform plugin that offers the display (OpenColorIO's comes before the

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "opal/scene/Camera.h"
+#include "opal/scene/EffectSettings.h"
 #include "opal/scene/Environment.h"
 #include "opal/scene/Material.h"
 #include "opal/scene/Tooth.h"
@@ -15,6 +16,7 @@ struct Scene {
     Material material = Material::paperDefaults();
     Camera camera;
     Environment environment;
+    EffectSettings effects;  // the render-pass plugins' own settings
 
     Aabb bounds() const;
     std::size_t triangleCount() const;
