@@ -55,7 +55,9 @@ add_library(opal-core SHARED
   include/opal/render/ShaderWatcher.h
 )
 add_library(opal::core ALIAS opal-core)
-set_target_properties(opal-core PROPERTIES OUTPUT_NAME opal-core VERSION ${PROJECT_VERSION} SOVERSION 0)
+set_target_properties(opal-core PROPERTIES OUTPUT_NAME opal-core VERSION ${PROJECT_VERSION} SOVERSION 0
+  # MSVC exports nothing from a DLL unless told; the plugins link against all of core.
+  WINDOWS_EXPORT_ALL_SYMBOLS ON)
 target_include_directories(opal-core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
@@ -82,15 +84,12 @@ add_library(Opal::SDK ALIAS opal-sdk)
 add_library(opal-testing STATIC src/testing/PassHarness.cpp include/opal/testing/PassHarness.h)
 target_link_libraries(opal-testing PUBLIC opal-core)
 set_target_properties(opal-testing PROPERTIES EXPORT_NAME Testing)
-# Where the harness finds the host's plugins and data: the build tree here; the installed
-# package's config sets the installed places.
-target_compile_definitions(opal-testing INTERFACE
-  $<BUILD_INTERFACE:OPAL_SDK_PLUGIN_DIR="${OPAL_PLUGIN_DIR}";OPAL_SDK_DATA_DIR="${OPAL_DATA_DIR}">)
 add_library(Opal::Testing ALIAS opal-testing)
 opal_set_warnings(opal-testing)
 
 install(TARGETS opal-core opal-sdk opal-testing EXPORT OpalTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT runtime NAMELINK_COMPONENT sdk
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT sdk)
 install(DIRECTORY include/opal DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT sdk)
 

@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(
-  cmake ninja-build g++ pkgconf
+  cmake ninja-build g++ pkgconf dpkg-dev
   qt6-base-dev libqt6opengl6-dev qt6-qpa-plugins
   libopenmesh-dev libcgal-dev libeigen3-dev libglm-dev
   libopenimageio-dev libopencolorio-dev

@@ -51,6 +51,9 @@ add_test(NAME opal.screenshot COMMAND opal ${CMAKE_SOURCE_DIR}/resources/samples
   --screenshot ${CMAKE_BINARY_DIR}/tests/opal-window.png)
 set_tests_properties(opal.screenshot PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb" LABELS gl
   PASS_REGULAR_EXPRESSION "opal-window.png")
+add_test(NAME opal.software-gl COMMAND opal --software-gl --screenshot ${CMAKE_BINARY_DIR}/tests/opal-software-gl.png)
+set_tests_properties(opal.software-gl PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb" LABELS gl
+  PASS_REGULAR_EXPRESSION "opal: drawing with software OpenGL\n(.*\n)*.*opal-software-gl.png")
 add_test(NAME opal.screenshot-of-missing-scan COMMAND opal /nonexistent/tooth.ply --screenshot ${CMAKE_BINARY_DIR}/tests/never.png)
 set_tests_properties(opal.screenshot-of-missing-scan PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb" LABELS gl
   PASS_REGULAR_EXPRESSION "opal: /nonexistent/tooth.ply: no such file")

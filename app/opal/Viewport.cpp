@@ -1,5 +1,7 @@
 #include "Viewport.h"
 
+#include "SoftwareOpenGl.h"
+
 #include "opal/render/PipelineFactory.h"
 
 #include <QElapsedTimer>
@@ -47,7 +49,8 @@ void Viewport::initializeGL() {
         // Report after initialisation has returned, so that the dialog does not run inside it.
         QTimer::singleShot(0, this, [this, message] { emit renderError(QString::fromStdString(message)); });
     };
-    if (const Status version = checkOpenGlVersion(); !version) return fail(version.error());
+    if (const Status version = checkOpenGlVersion(); !version)
+        return fail(version.error() + "\n\n" + softwareOpenGlHint());
     gl_ = QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_4_5_Core>(context());
     if (!gl_) return fail("OpenGL 4.5 core functions are not available: " + openGlRendererString());
     auto renderer = createRenderer(*gl_, plugins_);

@@ -1,6 +1,7 @@
 // opal: the desktop application.
 
 #include "MainWindow.h"
+#include "SoftwareOpenGl.h"
 
 #include "opal/app/SceneLoading.h"
 #include "opal/render/OffscreenContext.h"
@@ -8,6 +9,7 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QIcon>
 
 #include <cstdlib>
 #include <iostream>
@@ -30,6 +32,8 @@ int main(int argc, char** argv) {
                          "Opens the scans (STL, PLY, OBJ, OFF), or the bundled sample when none is given.\n"
                          "  --list-plugins  list the plugins found, loaded and failed, and exit\n"
                          "  --screenshot FILE  save the viewport after its first frame as FILE, and exit\n"
+                         "  --software-gl   draw with a software OpenGL (Mesa llvmpipe; on Windows opengl32sw.dll),\n"
+                         "                  for machines whose driver lacks OpenGL 4.5, such as Remote Desktop\n"
                          "  --version       print the version and exit\n"
                          "Environment: OPAL_PLUGIN_PATH, OPAL_SHADER_PATH, OPAL_DATA_DIR (see opal-render --help).\n";
             return 0;
@@ -45,12 +49,18 @@ int main(int argc, char** argv) {
         std::cerr << "opal: no display. Run it on a desktop, or render headless with opal-render.\n";
         return 1;
     }
+    bool software_gl = false;
+    for (int i = 1; i < argc; ++i) software_gl = software_gl || std::string(argv[i]) == "--software-gl";
+    if (opal::gui::chooseOpenGlImplementation(software_gl)) std::cerr << "opal: drawing with software OpenGL\n";
     QApplication app(argc, argv);
+    app.setWindowIcon(QIcon(":/opal/icons/org.opal.Opal.png"));
+    QApplication::setDesktopFileName("org.opal.Opal");
     opal::PluginRegistry plugins;
     plugins.discover(opal::pluginSearchPath());
 
     opal::gui::MainWindow window(plugins);
     QStringList files = app.arguments().mid(1);
+    files.removeAll("--software-gl");
     QString screenshot;
     if (const auto at = files.indexOf("--screenshot"); at >= 0) {
         if (at + 1 >= files.size()) {

@@ -1,5 +1,7 @@
 #include "opal/render/ShaderLibrary.h"
 
+#include "opal/util/Paths.h"
+
 #include <QFile>
 #include <QOpenGLFunctions_4_5_Core>
 
@@ -10,16 +12,7 @@
 
 namespace opal {
 
-std::vector<std::filesystem::path> shaderOverridePath() {
-    std::vector<std::filesystem::path> dirs;
-    if (const char* path = std::getenv("OPAL_SHADER_PATH"); path && *path) {
-        std::stringstream entries(path);
-        std::string entry;
-        while (std::getline(entries, entry, ':'))
-            if (!entry.empty()) dirs.emplace_back(entry);
-    }
-    return dirs;
-}
+std::vector<std::filesystem::path> shaderOverridePath() { return splitPathList(std::getenv("OPAL_SHADER_PATH")); }
 
 ShaderLibrary::ShaderLibrary() : override_dirs_(shaderOverridePath()) {}
 

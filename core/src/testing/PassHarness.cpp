@@ -7,25 +7,44 @@
 
 #include <QGuiApplication>
 
-#include <cstdlib>
+#ifdef _WIN32
+#include <windows.h>
+#else
+#include <dlfcn.h>
+#endif
+
 
 namespace opal::sdk {
 
-std::filesystem::path hostPluginDirectory() {
-#ifdef OPAL_SDK_PLUGIN_DIR
-    return OPAL_SDK_PLUGIN_DIR;
+namespace {
+// The tree the Opal core library was loaded from: the build tree, an installed prefix or an
+// unpacked tarball all have lib/opal/plugins and share/opal above the library (lib/ on Linux,
+// bin/ on Windows). A plugin's test does not run from Opal's bin/, so this, and not the
+// executable's folder, is where the host's plugins are.
+std::filesystem::path coreLibraryTree() {
+    std::filesystem::path library;
+#ifdef _WIN32
+    HMODULE module = nullptr;
+    if (GetModuleHandleExW(GET_MODULE_HANDLE_EX_FLAG_FROM_ADDRESS | GET_MODULE_HANDLE_EX_FLAG_UNCHANGED_REFCOUNT,
+                           reinterpret_cast<LPCWSTR>(&dataDirectory), &module)) {
+        std::wstring path(32768, L'\0');
+        const DWORD length = GetModuleFileNameW(module, path.data(), static_cast<DWORD>(path.size()));
+        library = path.substr(0, length);
+    }
 #else
-    return pluginSearchPath().front();
+    Dl_info info{};
+    if (dladdr(reinterpret_cast<void*>(&dataDirectory), &info) && info.dli_fname) library = info.dli_fname;
 #endif
+    std::error_code error;
+    library = std::filesystem::weakly_canonical(library, error);
+    for (auto dir = library.parent_path(); !dir.empty() && dir != dir.root_path(); dir = dir.parent_path())
+        if (std::filesystem::is_directory(dir / "share" / "opal", error)) return dir;
+    return executableDirectory().parent_path();
 }
+}  // namespace
 
-std::filesystem::path hostDataDirectory() {
-#ifdef OPAL_SDK_DATA_DIR
-    return OPAL_SDK_DATA_DIR;
-#else
-    return dataDirectory();
-#endif
-}
+std::filesystem::path hostPluginDirectory() { return coreLibraryTree() / "lib" / "opal" / "plugins"; }
+std::filesystem::path hostDataDirectory() { return coreLibraryTree() / "share" / "opal"; }
 
 namespace {
 // QGuiApplication keeps references to argc and argv for its whole life.
@@ -43,7 +62,8 @@ void ensureApplication() {
 Result<std::unique_ptr<PassHarness>> PassHarness::create(const HarnessOptions& options) {
     // The bundled files and the plugins' data are found through OPAL_DATA_DIR, since a plugin's
     // test does not run from Opal's bin/.
-    if (!std::getenv("OPAL_DATA_DIR")) ::setenv("OPAL_DATA_DIR", hostDataDirectory().c_str(), 0);
+    if (!qEnvironmentVariableIsSet("OPAL_DATA_DIR"))
+        qputenv("OPAL_DATA_DIR", QByteArray::fromStdString(hostDataDirectory().string()));
     ensureApplication();
     std::unique_ptr<PassHarness> harness(new PassHarness);
     harness->options_ = options;

@@ -4,23 +4,47 @@
 #include <sstream>
 #include <string>
 
+#ifdef _WIN32
+#include <windows.h>
+#endif
+
 namespace opal {
 
+namespace {
+// As in PATH: ':' on Linux, ';' on Windows (where ':' follows drive letters).
+#ifdef _WIN32
+constexpr char path_list_separator = ';';
+#else
+constexpr char path_list_separator = ':';
+#endif
+}  // namespace
+
+std::vector<std::filesystem::path> splitPathList(const char* list) {
+    std::vector<std::filesystem::path> paths;
+    if (!list) return paths;
+    std::stringstream entries(list);
+    std::string entry;
+    while (std::getline(entries, entry, path_list_separator))
+        if (!entry.empty()) paths.emplace_back(entry);
+    return paths;
+}
+
 std::filesystem::path executableDirectory() {
+#ifdef _WIN32
+    std::wstring path(32768, L'\0');
+    const DWORD length = GetModuleFileNameW(nullptr, path.data(), static_cast<DWORD>(path.size()));
+    if (length > 0 && length < path.size()) return std::filesystem::path(path.substr(0, length)).parent_path();
+#else
     std::error_code error;
     const auto exe = std::filesystem::read_symlink("/proc/self/exe", error);
     if (!error) return exe.parent_path();
+#endif
     return std::filesystem::current_path();
 }
 
 std::vector<std::filesystem::path> pluginSearchPath() {
     std::vector<std::filesystem::path> path{executableDirectory() / ".." / "lib" / "opal" / "plugins"};
-    if (const char* extra = std::getenv("OPAL_PLUGIN_PATH"); extra && *extra) {
-        std::stringstream entries(extra);
-        std::string entry;
-        while (std::getline(entries, entry, ':'))
-            if (!entry.empty()) path.emplace_back(entry);
-    }
+    for (auto& entry : splitPathList(std::getenv("OPAL_PLUGIN_PATH"))) path.push_back(std::move(entry));
     for (auto& entry : path) entry = entry.lexically_normal();
     return path;
 }

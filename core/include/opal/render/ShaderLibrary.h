@@ -1,7 +1,7 @@
 #pragma once
 // GLSL sources come from files: the copies built into the program's resources (":/opal/shaders"),
 // or, for shader development, directories on disk that override them file by file
-// ($OPAL_SHADER_PATH, ':'-separated, first match wins; or setOverrideDirectory). A plugin's own
+// ($OPAL_SHADER_PATH, a list like PATH, first match wins; or setOverrideDirectory). A plugin's own
 // shaders are built into its library under the same prefix, so `#include "include/optics.glsl"`
 // in a plugin's shader finds the host's shared files. #line directives keep compiler messages
 // pointing at the right file and line.

@@ -29,7 +29,8 @@ class OffscreenContext;
 
 namespace opal::sdk {
 
-// Where this SDK's Opal keeps its plugins and data (set by the SDK's CMake package).
+// Where the Opal whose core library this test loaded keeps its plugins and data: an installed
+// prefix, an unpacked tarball or Opal's build tree.
 std::filesystem::path hostPluginDirectory();
 std::filesystem::path hostDataDirectory();
 

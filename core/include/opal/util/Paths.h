@@ -9,7 +9,9 @@
 namespace opal {
 
 std::filesystem::path executableDirectory();
-// bin/../lib/opal/plugins, then each entry of $OPAL_PLUGIN_PATH (':'-separated).
+// The entries of a list like PATH ("a:b" on Linux, "a;b" on Windows); empty entries dropped.
+std::vector<std::filesystem::path> splitPathList(const char* list);
+// bin/../lib/opal/plugins, then each entry of $OPAL_PLUGIN_PATH (a list like PATH).
 std::vector<std::filesystem::path> pluginSearchPath();
 // $OPAL_DATA_DIR, or bin/../share/opal.
 std::filesystem::path dataDirectory();
