@@ -38,6 +38,10 @@ add_test(NAME opal-render.list-plugins-reports-broken COMMAND opal-render --list
 set_tests_properties(opal-render.list-plugins-reports-broken PROPERTIES
   ENVIRONMENT "OPAL_PLUGIN_PATH=${CMAKE_BINARY_DIR}/tests/plugins"
   PASS_REGULAR_EXPRESSION "FAILED  scan-importer  org.opal.test.major 0.1.0 \\(api 2.0\\)  [^\n]*wrong_api_major.so\n        wrong API version: built for scan-importer API 2.0")
+# A folder given relative to where Opal is started, as a developer types it.
+add_test(NAME opal-render.relative-plugin-path COMMAND opal-render --list-plugins WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(opal-render.relative-plugin-path PROPERTIES ENVIRONMENT "OPAL_PLUGIN_PATH=tests/plugins"
+  PASS_REGULAR_EXPRESSION "loaded  scan-importer  org.opal.test.good [^\n]*${CMAKE_BINARY_DIR}/tests/plugins/duplicate_id.so")
 add_test(NAME opal-render.missing-scan COMMAND opal-render /nonexistent/scan.stl -o ${CMAKE_BINARY_DIR}/tests/never.png)
 set_tests_properties(opal-render.missing-scan PROPERTIES
   PASS_REGULAR_EXPRESSION "opal-render: /nonexistent/scan.stl: no such file")

@@ -91,7 +91,10 @@ const PluginRecord& PluginRegistry::loadFile(const std::filesystem::path& file) 
         return records_.back();
     };
 
-    auto loader = std::make_unique<QPluginLoader>(QString::fromStdString(file.string()));
+    // An absolute name: QPluginLoader looks a relative one up in Qt's library paths instead.
+    std::error_code absolute_error;
+    const auto absolute = std::filesystem::absolute(file, absolute_error);
+    auto loader = std::make_unique<QPluginLoader>(QString::fromStdString(absolute.string()));
     const QJsonObject qt_metadata = loader->metaData();
     if (qt_metadata.isEmpty()) return finish(PluginState::NotAPlugin, "the file is not a Qt plugin library");
     const QJsonObject metadata = qt_metadata.value(QLatin1String("MetaData")).toObject();

@@ -45,7 +45,9 @@ std::filesystem::path executableDirectory() {
 std::vector<std::filesystem::path> pluginSearchPath() {
     std::vector<std::filesystem::path> path{executableDirectory() / ".." / "lib" / "opal" / "plugins"};
     for (auto& entry : splitPathList(std::getenv("OPAL_PLUGIN_PATH"))) path.push_back(std::move(entry));
-    for (auto& entry : path) entry = entry.lexically_normal();
+    // Absolute: Qt looks a relative plugin file up in its own library paths, not from here.
+    std::error_code error;
+    for (auto& entry : path) entry = std::filesystem::absolute(entry, error).lexically_normal();
     return path;
 }
 
