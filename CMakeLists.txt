@@ -12,6 +12,8 @@ set(CMAKE_AUTOMOC ON)
 option(OPAL_WARNINGS_AS_ERRORS "Treat compiler warnings in Opal's own code as errors" OFF)
 option(OPAL_BUILD_TESTS "Build the test suite" ON)
 option(OPAL_BUILD_BENCHMARKS "Build the benchmarks in bench/" ON)
+option(OPAL_BUILD_CGAL_PLUGINS "Build the plugins that use CGAL (the robust dentine): slow to compile" ON)
+option(OPAL_FUZZ "Build the libFuzzer targets in fuzz/ (clang; the fuzz preset)" OFF)
 
 # The plugin API this Opal speaks (core/include/opal/plugin/PluginKind.h has the policy): the
 # SDK's opal_add_plugin() stamps it into plugins' metadata.
@@ -26,7 +28,9 @@ include(cmake/OpalPlugin.cmake)
 
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Concurrent)
 find_package(OpenMesh REQUIRED)
-find_package(CGAL REQUIRED)
+if(OPAL_BUILD_CGAL_PLUGINS OR OPAL_BUILD_TESTS OR OPAL_BUILD_BENCHMARKS)
+  find_package(CGAL REQUIRED)
+endif()
 find_package(Threads REQUIRED)
 find_package(glm REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -59,6 +63,10 @@ if(OPAL_BUILD_BENCHMARKS)
   if(EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)
     add_subdirectory(bench)
   endif()
+endif()
+
+if(OPAL_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 if(EXISTS ${CMAKE_SOURCE_DIR}/packaging/CMakeLists.txt)

@@ -1,7 +1,9 @@
 # One folder per plugin, each a Qt plugin library with its plugin.json sidecar.
 add_subdirectory(importer-openmesh)
 add_subdirectory(dentine-scaling)
-add_subdirectory(dentine-robust)
+if(OPAL_BUILD_CGAL_PLUGINS)
+  add_subdirectory(dentine-robust)
+endif()
 add_subdirectory(pass-layers)
 add_subdirectory(pass-tooth-shading)
 add_subdirectory(environment-openimageio)

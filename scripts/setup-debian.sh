@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs every Debian 12 package Opal needs to build, test and run. Safe to run again; asks
 # nothing. Run as root (or it re-runs itself with sudo).
+#   bash scripts/setup-debian.sh          what the build and the tests need
+#   bash scripts/setup-debian.sh --fuzz   and clang with libFuzzer, for scripts/fuzz.sh
 set -euo pipefail
 
 packages=(
@@ -11,6 +13,10 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth libgl1-mesa-dri
 )
+
+if [ "${1:-}" = "--fuzz" ]; then
+  packages+=(clang libclang-rt-14-dev)
+fi
 
 if [ "$(id -u)" -ne 0 ]; then
   exec sudo --preserve-env=DEBIAN_FRONTEND bash "$0" "$@"

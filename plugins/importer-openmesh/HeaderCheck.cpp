@@ -98,7 +98,16 @@ Result<FileFormat> checkPly(const std::filesystem::path& file, std::uintmax_t si
     const std::string head = readPrefix(file, 64 * 1024);
     if (head.compare(0, 3, "ply") != 0 || head.size() < 4 || (head[3] != '\n' && head[3] != '\r'))
         return makeError("not a PLY file: it does not start with \"ply\"");
-    const auto end = head.find("end_header");
+    // A line of its own: OpenMesh's reader looks for exactly that line and reads on until it
+    // finds one ("xend_header" is not one).
+    std::size_t end = std::string::npos;
+    for (std::size_t at = head.find("\nend_header"); at != std::string::npos; at = head.find("\nend_header", at + 1)) {
+        const std::size_t after = at + 11;
+        if (after == head.size() || head[after] == '\n' || (head[after] == '\r' && after + 1 < head.size() && head[after + 1] == '\n')) {
+            end = at + 1;
+            break;
+        }
+    }
     if (end == std::string::npos) return makeError("the PLY header has no end_header line (truncated or not a PLY file)");
     const auto body_start = head.find('\n', end);
     const std::uintmax_t header_bytes = body_start == std::string::npos ? head.size() : body_start + 1;
@@ -161,21 +170,67 @@ Result<FileFormat> checkPly(const std::filesystem::path& file, std::uintmax_t si
     return FileFormat{ascii ? "PLY (ascii)" : "PLY (binary)", "ply"};
 }
 
+// The face records of an ASCII OFF file: each line "n i1 ... in" with n indices, each below the
+// vertex count. OpenMesh's reader takes n as it finds it, so a line that is not a face (one more
+// vertex than announced: "-66.07 173.9 157.9") would make it loop four billion times.
+Status checkOffFaces(const std::filesystem::path& file, std::uintmax_t vertices, std::uintmax_t faces,
+                     bool counts_on_signature_line) {
+    std::ifstream in(file, std::ios::binary);
+    std::string line;
+    // Data lines before the faces: the signature, the counts (unless on the signature line), the vertices.
+    std::uintmax_t to_skip = 1 + (counts_on_signature_line ? 0 : 1) + vertices;
+    std::uintmax_t line_number = 0, checked = 0;
+    auto isDigits = [](const std::string& word) {
+        return !word.empty() && word.size() <= 19 && word.find_first_not_of("0123456789") == std::string::npos;
+    };
+    while (checked < faces && std::getline(in, line)) {
+        ++line_number;
+        const auto first = line.find_first_not_of(" \t\r");
+        if (first == std::string::npos || line[first] == '#') continue;
+        if (to_skip > 0) {
+            --to_skip;
+            continue;
+        }
+        std::istringstream words(line);
+        std::string word;
+        words >> word;
+        if (!isDigits(word))
+            return makeError("line " + count(line_number) + " should be a face (a vertex count, then the indices), but starts with \"" +
+                             word.substr(0, 24) + "\"");
+        const std::uintmax_t corners = std::stoull(word);
+        for (std::uintmax_t k = 0; k < corners; ++k) {
+            if (!(words >> word))
+                return makeError("line " + count(line_number) + ": the face announces " + count(corners) +
+                                 " corners but lists " + count(k));
+            if (!isDigits(word) || std::stoull(word) >= vertices)
+                return makeError("line " + count(line_number) + ": the face's corner \"" + word.substr(0, 24) +
+                                 "\" is not one of the " + count(vertices) + " vertices");
+        }
+        ++checked;
+    }
+    if (checked < faces)
+        return makeError("truncated: the OFF header announces " + count(vertices) + " vertices and " + count(faces) +
+                         " faces, one a line, but the file ends after " + count(checked) + " faces");
+    return Status::success();
+}
+
 Result<FileFormat> checkOff(const std::filesystem::path& file, std::uintmax_t size) {
     const std::string head = readPrefix(file, 4096);
     std::istringstream words(head);
     std::string signature;
     words >> signature;
     if (signature.find("OFF") == std::string::npos) return makeError("not an OFF file: it does not start with \"OFF\"");
-    const bool binary = head.find("BINARY") != std::string::npos;
+    // Binary OFF is rare, and its variants (counts in text or not, colours per face or not)
+    // cannot be checked before OpenMesh's reader loops over what it finds.
+    if (head.find("BINARY") != std::string::npos)
+        return makeError("binary OFF files are not read: save the scan as ASCII OFF, PLY or STL");
     // Skip comment lines, then read the counts.
-    std::string token;
     std::uintmax_t vertices = 0, faces = 0;
     std::string line;
     std::getline(words, line);
-    std::string rest_of_signature_line = line;
-    std::istringstream same_line(rest_of_signature_line);
-    if (!(same_line >> vertices >> faces)) {
+    std::istringstream same_line(line);
+    const bool counts_on_signature_line = static_cast<bool>(same_line >> vertices >> faces);
+    if (!counts_on_signature_line) {
         while (std::getline(words, line)) {
             const auto first = line.find_first_not_of(" \t\r");
             if (first == std::string::npos || line[first] == '#') continue;
@@ -184,18 +239,13 @@ Result<FileFormat> checkOff(const std::filesystem::path& file, std::uintmax_t si
             break;
         }
     }
-    const std::uintmax_t per_vertex = binary ? 12 : 6, per_face = binary ? 16 : 8;
+    const std::uintmax_t per_vertex = 6, per_face = 8;
     if (vertices > size / per_vertex || faces > size / per_face)
         return makeError("the OFF header announces " + count(vertices) + " vertices and " + count(faces) +
                          " faces, more than a file of " + count(size) + " bytes can hold (truncated?)");
-    if (!binary) {
-        // The signature line and the counts line (which may be one line) come first.
-        const std::uintmax_t data_lines = countDataLines(file, 0);
-        if (data_lines < vertices + faces + 1)
-            return makeError("truncated: the OFF header announces " + count(vertices) + " vertices and " + count(faces) +
-                             " faces, one a line, but the file has only " + count(data_lines) + " lines");
-    }
-    return FileFormat{binary ? "OFF (binary)" : "OFF (ascii)", "off"};
+    const Status records = checkOffFaces(file, vertices, faces, counts_on_signature_line);
+    if (!records) return makeError(records.error());
+    return FileFormat{"OFF (ascii)", "off"};
 }
 
 Result<FileFormat> checkObj(const std::filesystem::path& file) {

@@ -13,6 +13,9 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <cstdlib>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <fstream>
 #include <random>
 #include <set>
@@ -280,6 +283,99 @@ TEST_F(ImporterTest, RefusesNaNAndInfiniteCoordinates) {
     // to everything); the error must come either way.
     EXPECT_EQ(error.rfind(file.string() + ": ", 0), 0u) << error;
     EXPECT_NE(error.find(" vertices have NaN or infinite coordinates"), std::string::npos) << error;
+}
+
+// Inputs the fuzzers found (scripts/fuzz.sh), kept so that they stay fixed: each must give an
+// error that names the file, or clean teeth, and never crash, hang or run out of memory.
+TEST_F(ImporterTest, EveryInputTheFuzzersFoundGivesAnErrorOrTeeth) {
+    const auto dir = sourceDir() / "tests" / "importer" / "regressions";
+    std::size_t inputs = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+        ++inputs;
+        auto scan = import(entry.path());
+        if (scan) EXPECT_FALSE(scan->scan.components.empty()) << entry.path();
+        else EXPECT_EQ(scan.error().rfind(entry.path().string() + ": ", 0), 0u) << scan.error();
+    }
+    EXPECT_GE(inputs, 2u);
+    // OpenMesh's OFF reader took "-66.0758" for a face's corner count, four billion corners.
+    EXPECT_NE(import(dir / "off_vertex_line_where_a_face_goes.off").error().find(
+                  "line 182 should be a face (a vertex count, then the indices), but starts with \"-66.0758\""),
+              std::string::npos);
+    // And its PLY reader read on for ever looking for an end_header line that was part of a word.
+    EXPECT_NE(import(dir / "ply_end_header_inside_a_word.ply").error().find("no end_header line"), std::string::npos);
+}
+
+TEST_F(ImporterTest, RefusesOffFacesThatAreNotFaces) {
+    const auto file = dir_ / "bad_index.off";
+    writeBytes(file, "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n");
+    EXPECT_NE(import(file).error().find("line 6: the face's corner \"7\" is not one of the 3 vertices"), std::string::npos)
+        << import(file).error();
+    writeBytes(file, "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n4 0 1 2\n");
+    EXPECT_NE(import(file).error().find("line 6: the face announces 4 corners but lists 3"), std::string::npos);
+    writeBytes(file, "OFF BINARY\n");
+    EXPECT_NE(import(file).error().find("binary OFF files are not read"), std::string::npos);
+    writeBytes(file, "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+    EXPECT_TRUE(import(file)) << import(file).error();
+}
+
+TEST_F(ImporterTest, DropsZeroAreaAndNonManifoldFacesOfAFileAndSaysSo) {
+    // A closed tetrahedron, plus a face whose corners are on a line and a fin hung on one of the
+    // tetrahedron's edges (three faces on one edge).
+    const auto file = dir_ / "fin.obj";
+    writeBytes(file,
+               "v 0 0 0\nv 10 0 0\nv 0 10 0\nv 0 0 10\nv 5 0 0\nv 5 -10 5\n"
+               "f 1 3 2\nf 1 2 4\nf 2 3 4\nf 3 1 4\n"
+               "f 1 5 2\n"    // zero area: 5 lies on the edge 1-2
+               "f 1 2 6\n");  // the fin: a third face on edge 1-2
+    auto scan = import(file);
+    ASSERT_TRUE(scan) << scan.error();
+    EXPECT_EQ(scan->scan.report.degenerate_faces_removed, 1u);
+    EXPECT_GE(scan->scan.report.non_manifold_faces_removed, 1u);
+    ASSERT_EQ(scan->scan.components.size(), 1u);
+    EXPECT_EQ(scan->scan.components.front().n_faces(), 4u) << "the tetrahedron itself stays whole";
+}
+
+TEST_F(ImporterTest, ReadsAScanWhosePathIsNotAscii) {
+    const auto dir = dir_ / "Zahnarztpraxis Müller" / "患者 12";
+    std::filesystem::create_directories(dir);
+    const auto file = dir / "Molar unten (geprüft).ply";
+    std::filesystem::copy_file(sampleMolar(), file);
+    auto scan = import(file);
+    ASSERT_TRUE(scan) << scan.error();
+    EXPECT_EQ(scan->scan.components.front().n_faces(), 14296u);
+    const auto missing = dir / "fehlt.stl";
+    EXPECT_EQ(import(missing).error(), missing.string() + ": no such file");
+}
+
+// Unreadable for the user who runs Opal. Root reads everything, so the import runs in a child
+// process that has given up root (where the test runs as root, as in CI) for "nobody".
+TEST_F(ImporterTest, NamesAFileThatCannotBeRead) {
+    const auto file = dir_ / "locked.stl";
+    std::filesystem::copy_file(sampleMolar(), file);
+    std::filesystem::permissions(file, std::filesystem::perms::none);
+    if (::getuid() == 0) std::filesystem::permissions(dir_, std::filesystem::perms::all);
+    const std::string expected = file.string() + ": cannot be opened for reading (permission denied?)";
+    int pipe_ends[2];
+    ASSERT_EQ(::pipe(pipe_ends), 0);
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+        ::close(pipe_ends[0]);
+        if (::getuid() == 0 && (::setgid(65534) != 0 || ::setuid(65534) != 0)) ::_exit(3);
+        const std::string error = import(file).error();
+        const auto written = ::write(pipe_ends[1], error.data(), error.size());
+        ::_exit(written == static_cast<ssize_t>(error.size()) ? 0 : 4);
+    }
+    ::close(pipe_ends[1]);
+    std::string message;
+    char buffer[512];
+    for (ssize_t n; (n = ::read(pipe_ends[0], buffer, sizeof buffer)) > 0;) message.append(buffer, static_cast<std::size_t>(n));
+    ::close(pipe_ends[0]);
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "the child could not give up root or write";
+    EXPECT_EQ(message, expected);
+    std::filesystem::permissions(file, std::filesystem::perms::owner_all);
 }
 
 TEST_F(ImporterTest, ReadsEverySharedScan) {

@@ -11,6 +11,7 @@ struct LayerOptics {
     glm::dvec3 sigma_a{0.0};       // absorption coefficient, mm^-1
     glm::dvec3 sigma_s{0.0};       // scattering coefficient, mm^-1
     double g = 0.0;                // Henyey-Greenstein asymmetry parameter
+    bool operator==(const LayerOptics&) const = default;
 };
 
 // How light crosses the enamel. Paper: reduced intensity and single scattering only (eqs. 1-4).
@@ -30,6 +31,7 @@ struct Material {
     // Table 1 of the paper in mm^-1, its wavelengths mapped onto R, G, B as optics/ToothOptics.h
     // describes.
     static Material paperDefaults();
+    bool operator==(const Material&) const = default;
 };
 
 }  // namespace opal
