@@ -43,6 +43,7 @@ add_library(opal-core SHARED
   src/render/Renderer.cpp
   src/render/PipelineFactory.cpp
   src/render/OffscreenContext.cpp
+  src/render/GlDebugOutput.cpp
   src/app/SceneLoading.cpp
   src/app/DentineWorker.cpp
   # Headers with Q_DECLARE_INTERFACE, listed so that moc sees them.

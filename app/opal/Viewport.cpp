@@ -2,6 +2,7 @@
 
 #include "SoftwareOpenGl.h"
 
+#include "opal/render/GlDebugOutput.h"
 #include "opal/render/PipelineFactory.h"
 
 #include <QElapsedTimer>
@@ -51,6 +52,7 @@ void Viewport::initializeGL() {
     };
     if (const Status version = checkOpenGlVersion(); !version)
         return fail(version.error() + "\n\n" + softwareOpenGlHint());
+    startGlDebugOutput(*context());
     gl_ = QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_4_5_Core>(context());
     if (!gl_) return fail("OpenGL 4.5 core functions are not available: " + openGlRendererString());
     auto renderer = createRenderer(*gl_, plugins_);

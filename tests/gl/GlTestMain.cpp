@@ -7,6 +7,9 @@
 
 int main(int argc, char** argv) {
     ::testing::InitGoogleTest(&argc, argv);
+    // Every GL test runs with the driver's error reports on (KHR_debug); GlDebugTest checks
+    // that the whole pipeline makes none.
+    qputenv("OPAL_GL_DEBUG", "1");
     opal::setDefaultSurfaceFormat();
     QGuiApplication app(argc, argv);
     return RUN_ALL_TESTS();

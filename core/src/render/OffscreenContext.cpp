@@ -1,5 +1,6 @@
 #include "opal/render/OffscreenContext.h"
 
+#include "opal/render/GlDebugOutput.h"
 #include "opal/render/PipelineFactory.h"
 
 #include <QGuiApplication>
@@ -16,6 +17,7 @@ void setDefaultSurfaceFormat() {
     format.setVersion(4, 5);
     format.setProfile(QSurfaceFormat::CoreProfile);
     format.setDepthBufferSize(24);
+    if (glDebugRequested()) format.setOption(QSurfaceFormat::DebugContext);
     QSurfaceFormat::setDefaultFormat(format);
 }
 
@@ -36,6 +38,7 @@ Result<std::unique_ptr<OffscreenContext>> OffscreenContext::create() {
     if (!result->context_->makeCurrent(result->surface_.get()))
         return makeError("OpenGL: the context could not be made current");
     if (const Status version = checkOpenGlVersion(); !version) return makeError(version.error());
+    startGlDebugOutput(*result->context_);
     result->gl_ = QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_4_5_Core>(result->context_.get());
     if (!result->gl_ || !result->gl_->initializeOpenGLFunctions())
         return makeError("OpenGL: the 4.5 core functions could not be resolved: " + openGlRendererString());
