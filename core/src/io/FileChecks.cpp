@@ -4,6 +4,11 @@
 #include <cctype>
 #include <fstream>
 
+#ifndef _WIN32
+#include <fcntl.h>
+#include <unistd.h>
+#endif
+
 namespace opal {
 
 std::string displayName(const std::filesystem::path& file) { return file.string(); }
@@ -31,7 +36,30 @@ std::string lowerExtension(const std::filesystem::path& file) {
     return extension;
 }
 
+namespace {
+// The bytes on the disk, not only in the page cache: after a power cut the renamed file must be
+// the whole new one. (A killed process loses nothing the kernel has; a machine that stops can.)
+bool flushToDisk(const std::filesystem::path& path, bool directory) {
+#ifdef _WIN32
+    (void)path;
+    (void)directory;
+    return true;  // MoveFileEx replaces the file; NTFS journals the rename
+#else
+    const int fd = ::open(path.c_str(), directory ? O_RDONLY | O_DIRECTORY : O_RDONLY);
+    if (fd < 0) return false;
+    const bool flushed = ::fsync(fd) == 0;
+    ::close(fd);
+    return flushed;
+#endif
+}
+}  // namespace
+
 Status replaceWithTemporary(const std::filesystem::path& temporary, const std::filesystem::path& file) {
+    if (!flushToDisk(temporary, false)) {
+        std::error_code ignored;
+        std::filesystem::remove(temporary, ignored);
+        return makeError(displayName(file) + ": cannot write the file to the disk (is it full?)");
+    }
     std::error_code rename_error;
     std::filesystem::rename(temporary, file, rename_error);
     if (rename_error) {
@@ -39,6 +67,8 @@ Status replaceWithTemporary(const std::filesystem::path& temporary, const std::f
         std::filesystem::remove(temporary, ignored);
         return makeError(displayName(file) + ": cannot replace the file: " + rename_error.message());
     }
+    // The rename itself lives in the folder's entry.
+    flushToDisk(file.parent_path().empty() ? std::filesystem::path(".") : file.parent_path(), true);
     return Status::success();
 }
 
