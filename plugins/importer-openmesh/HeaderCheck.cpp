@@ -2,6 +2,7 @@
 
 #include "opal/io/FileChecks.h"
 
+#include <algorithm>
 #include <array>
 #include <cstring>
 #include <fstream>
@@ -78,8 +79,15 @@ Result<FileFormat> checkStl(const std::filesystem::path& file, std::uintmax_t si
                      " bytes) does not match the " + count(triangles) + " triangles its binary header announces");
 }
 
+struct PlyProperty {
+    std::string name;
+    std::uintmax_t size = 0;        // the scalar's, or the list items'
+    std::uintmax_t count_size = 0;  // a list's count field; 0 for a scalar
+};
+
 struct PlyElement {
     std::string name;
+    std::vector<PlyProperty> layout;
     std::uintmax_t count = 0;
     std::uintmax_t fixed_bytes = 0;      // scalar properties, binary
     std::uintmax_t min_list_bytes = 0;   // list properties: count field plus three entries
@@ -92,6 +100,112 @@ std::uintmax_t plyTypeSize(const std::string& type) {
     if (type == "int" || type == "uint" || type == "float" || type == "int32" || type == "uint32" || type == "float32") return 4;
     if (type == "double" || type == "float64") return 8;
     return 0;
+}
+
+// Every record against the header: OpenMesh's reader takes each list's count as it finds it, so
+// a face whose count reads four billion would make it loop and allocate for that many. Lists
+// must fit in their record, and a face's corners must be among the vertices.
+Status checkPlyRecords(const std::filesystem::path& file, std::uintmax_t header_bytes, std::uintmax_t size,
+                       const std::vector<PlyElement>& elements, const std::string& format) {
+    std::uintmax_t vertices = 0;
+    for (const PlyElement& element : elements)
+        if (element.name == "vertex") vertices = element.count;
+    auto isFaceCorners = [](const PlyElement& element, const PlyProperty& property) {
+        return element.name == "face" && (property.name == "vertex_indices" || property.name == "vertex_index");
+    };
+    std::ifstream in(file, std::ios::binary);
+    in.seekg(static_cast<std::streamoff>(header_bytes));
+    if (format == "ascii") {
+        std::string line;
+        std::uintmax_t line_number = 0;
+        for (const PlyElement& element : elements) {
+            for (std::uintmax_t r = 0; r < element.count;) {
+                if (!std::getline(in, line)) return makeError("truncated: the PLY file ends inside its \"" + element.name + "\" elements");
+                ++line_number;
+                if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+                std::istringstream words(line);
+                std::string word;
+                for (const PlyProperty& property : element.layout) {
+                    if (!(words >> word))
+                        return makeError(element.name + " " + count(r) + " (line " + count(line_number) + " after the header) has too few values");
+                    if (!property.count_size) continue;
+                    if (word.empty() || word.size() > 18 || word.find_first_not_of("0123456789") != std::string::npos)
+                        return makeError(element.name + " " + count(r) + ": the list \"" + property.name + "\" has the count \"" +
+                                         word.substr(0, 24) + "\"");
+                    const std::uintmax_t items = std::stoull(word);
+                    for (std::uintmax_t k = 0; k < items; ++k) {
+                        if (!(words >> word))
+                            return makeError(element.name + " " + count(r) + ": the list \"" + property.name + "\" announces " +
+                                             count(items) + " values but has " + count(k));
+                        if (isFaceCorners(element, property) &&
+                            (word.find_first_not_of("0123456789") != std::string::npos || word.size() > 18 || std::stoull(word) >= vertices))
+                            return makeError(element.name + " " + count(r) + ": the corner \"" + word.substr(0, 24) +
+                                             "\" is not one of the " + count(vertices) + " vertices");
+                    }
+                }
+                ++r;
+            }
+        }
+        return Status::success();
+    }
+    // Binary: walk the records through a buffer, reading each list's count in the file's byte order.
+    const bool big_endian = format == "binary_big_endian";
+    std::vector<char> buffer(1 << 16);
+    std::size_t filled = 0, at = 0;
+    std::uintmax_t consumed = header_bytes;
+    auto take = [&](std::uintmax_t bytes, char* out) {
+        while (bytes > 0) {
+            if (at == filled) {
+                in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+                filled = static_cast<std::size_t>(in.gcount());
+                at = 0;
+                if (filled == 0) return false;
+            }
+            const std::size_t n = static_cast<std::size_t>(std::min<std::uintmax_t>(bytes, filled - at));
+            if (out) {
+                std::memcpy(out, buffer.data() + at, n);
+                out += n;
+            }
+            at += n;
+            bytes -= n;
+            consumed += n;
+        }
+        return true;
+    };
+    auto readUnsigned = [&](std::uintmax_t bytes, std::uintmax_t& value) {
+        unsigned char raw[8] = {};
+        if (!take(bytes, reinterpret_cast<char*>(raw))) return false;
+        value = 0;
+        for (std::uintmax_t b = 0; b < bytes; ++b)
+            value |= static_cast<std::uintmax_t>(raw[big_endian ? bytes - 1 - b : b]) << (8 * b);
+        return true;
+    };
+    for (const PlyElement& element : elements) {
+        for (std::uintmax_t r = 0; r < element.count; ++r) {
+            for (const PlyProperty& property : element.layout) {
+                if (!property.count_size) {
+                    if (!take(property.size, nullptr))
+                        return makeError("truncated: the PLY file ends inside " + element.name + " " + count(r));
+                    continue;
+                }
+                std::uintmax_t items = 0;
+                if (!readUnsigned(property.count_size, items))
+                    return makeError("truncated: the PLY file ends inside " + element.name + " " + count(r));
+                if (items > (size - consumed) / property.size)
+                    return makeError(element.name + " " + count(r) + ": the list \"" + property.name + "\" announces " +
+                                     count(items) + " values, more than the rest of the file holds");
+                for (std::uintmax_t k = 0; k < items; ++k) {
+                    std::uintmax_t index = 0;
+                    if (!readUnsigned(property.size, index))
+                        return makeError("truncated: the PLY file ends inside " + element.name + " " + count(r));
+                    if (isFaceCorners(element, property) && property.size >= 4 && index >= vertices)
+                        return makeError(element.name + " " + count(r) + ": the corner " + count(index) +
+                                         " is not one of the " + count(vertices) + " vertices");
+                }
+            }
+        }
+    }
+    return Status::success();
 }
 
 Result<FileFormat> checkPly(const std::filesystem::path& file, std::uintmax_t size) {
@@ -134,13 +248,23 @@ Result<FileFormat> checkPly(const std::filesystem::path& file, std::uintmax_t si
             words >> type;
             PlyElement& element = elements.back();
             ++element.properties;
+            PlyProperty property;
             if (type == "list") {
                 std::string count_type, item_type;
-                words >> count_type >> item_type;
-                element.min_list_bytes += plyTypeSize(count_type) + 3 * plyTypeSize(item_type);
+                words >> count_type >> item_type >> property.name;
+                property.count_size = plyTypeSize(count_type);
+                property.size = plyTypeSize(item_type);
+                if (!property.count_size || !property.size)
+                    return makeError("the PLY header's list \"" + property.name + "\" has an unknown type");
+                element.min_list_bytes += property.count_size + 3 * property.size;
             } else {
-                element.fixed_bytes += plyTypeSize(type);
+                words >> property.name;
+                property.size = plyTypeSize(type);
+                if (!property.size)
+                    return makeError("the PLY header's property \"" + property.name + "\" has an unknown type \"" + type + "\"");
+                element.fixed_bytes += property.size;
             }
+            element.layout.push_back(property);
         }
     }
     if (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian")
@@ -167,6 +291,8 @@ Result<FileFormat> checkPly(const std::filesystem::path& file, std::uintmax_t si
             return makeError("truncated: the PLY header announces " + count(records) + " records (one a line), but only " +
                              count(data_lines) + " lines follow it");
     }
+    if (const Status walked = checkPlyRecords(file, header_bytes, size, elements, format); !walked)
+        return makeError(walked.error());
     return FileFormat{ascii ? "PLY (ascii)" : "PLY (binary)", "ply"};
 }
 
@@ -248,11 +374,43 @@ Result<FileFormat> checkOff(const std::filesystem::path& file, std::uintmax_t si
     return FileFormat{"OFF (ascii)", "off"};
 }
 
+// OBJ has no counts in a header; the reader's memory grows with what it reads. Every face line
+// must name at least three of the vertices defined before it ("f 1 2 3", "f 1/1/1 ...", "f -3 -2
+// -1"): OpenMesh's reader stops on an assertion at a face that names none.
 Result<FileFormat> checkObj(const std::filesystem::path& file) {
-    // OBJ has no counts in a header; the reader's memory grows with what it reads. Refuse
-    // binary content early, with a clear message.
     const std::string head = readPrefix(file, 4096);
     if (!looksLikeText(head)) return makeError("not an OBJ file: it contains binary data");
+    std::ifstream in(file, std::ios::binary);
+    std::string line;
+    std::uintmax_t line_number = 0, vertices = 0;
+    while (std::getline(in, line)) {
+        ++line_number;
+        if (line.find('\0') != std::string::npos)
+            return makeError("not an OBJ file: line " + count(line_number) + " contains binary data");
+        if (line.size() < 2 || (line[1] != ' ' && line[1] != '\t')) continue;
+        if (line[0] == 'v') {
+            ++vertices;
+            continue;
+        }
+        if (line[0] != 'f') continue;
+        std::istringstream words(line.substr(2));
+        std::string corner;
+        int corners = 0;
+        while (words >> corner) {
+            // The vertex index is what comes before the first '/'.
+            const std::string index = corner.substr(0, corner.find('/'));
+            const bool negative = !index.empty() && index[0] == '-';
+            const std::string digits = negative ? index.substr(1) : index;
+            if (digits.empty() || digits.size() > 18 || digits.find_first_not_of("0123456789") != std::string::npos ||
+                std::stoull(digits) == 0 || std::stoull(digits) > vertices)
+                return makeError("line " + count(line_number) + ": the face's corner \"" + corner.substr(0, 24) +
+                                 "\" is not one of the " + count(vertices) + " vertices before it");
+            ++corners;
+        }
+        if (corners < 3)
+            return makeError("line " + count(line_number) + ": a face needs three corners, this one has " +
+                             std::to_string(corners));
+    }
     return FileFormat{"OBJ", "obj"};
 }
 

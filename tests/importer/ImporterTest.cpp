@@ -296,13 +296,20 @@ TEST_F(ImporterTest, EveryInputTheFuzzersFoundGivesAnErrorOrTeeth) {
         if (scan) EXPECT_FALSE(scan->scan.components.empty()) << entry.path();
         else EXPECT_EQ(scan.error().rfind(entry.path().string() + ": ", 0), 0u) << scan.error();
     }
-    EXPECT_GE(inputs, 2u);
+    EXPECT_GE(inputs, 4u);
     // OpenMesh's OFF reader took "-66.0758" for a face's corner count, four billion corners.
     EXPECT_NE(import(dir / "off_vertex_line_where_a_face_goes.off").error().find(
                   "line 182 should be a face (a vertex count, then the indices), but starts with \"-66.0758\""),
               std::string::npos);
     // And its PLY reader read on for ever looking for an end_header line that was part of a word.
     EXPECT_NE(import(dir / "ply_end_header_inside_a_word.ply").error().find("no end_header line"), std::string::npos);
+    // OpenMesh's OBJ reader stopped on an assertion at a face line that named no vertex.
+    EXPECT_NE(import(dir / "obj_face_line_with_junk_corners.obj").error().find("line 288: the face's corner"),
+              std::string::npos);
+    // A face of an ASCII PLY whose corner list ran into a vertex's coordinates.
+    EXPECT_NE(import(dir / "ply_ascii_face_whose_count_reads_a_coordinate.ply").error().find("face 237: the corner \"-188.13\""),
+              std::string::npos)
+        << import(dir / "ply_ascii_face_whose_count_reads_a_coordinate.ply").error();
 }
 
 TEST_F(ImporterTest, RefusesOffFacesThatAreNotFaces) {
@@ -316,6 +323,37 @@ TEST_F(ImporterTest, RefusesOffFacesThatAreNotFaces) {
     EXPECT_NE(import(file).error().find("binary OFF files are not read"), std::string::npos);
     writeBytes(file, "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
     EXPECT_TRUE(import(file)) << import(file).error();
+}
+
+TEST_F(ImporterTest, RefusesPlyListsThatDoNotFitTheirRecord) {
+    // Binary: a face whose corner count (an int here) claims four billion corners.
+    std::string ply = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                      "property float z\nelement face 1\nproperty list int int vertex_indices\nend_header\n";
+    const float corners[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+    ply.append(reinterpret_cast<const char*>(corners), sizeof corners);
+    const std::uint32_t huge = 4000000000u, index = 0;
+    ply.append(reinterpret_cast<const char*>(&huge), 4);
+    for (int i = 0; i < 3; ++i) ply.append(reinterpret_cast<const char*>(&index), 4);
+    const auto file = dir_ / "huge_list.ply";
+    writeBytes(file, ply);
+    EXPECT_NE(import(file).error().find("face 0: the list \"vertex_indices\" announces 4000000000 values"), std::string::npos)
+        << import(file).error();
+    // ASCII: a corner beyond the vertices.
+    writeBytes(file, "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                     "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n");
+    EXPECT_NE(import(file).error().find("face 0: the corner \"3\" is not one of the 3 vertices"), std::string::npos)
+        << import(file).error();
+}
+
+TEST_F(ImporterTest, RefusesObjFacesThatNameNoVertex) {
+    const auto file = dir_ / "faces.obj";
+    writeBytes(file, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n");
+    EXPECT_NE(import(file).error().find("line 4: the face's corner \"4\" is not one of the 3 vertices before it"), std::string::npos)
+        << import(file).error();
+    writeBytes(file, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2\n");
+    EXPECT_NE(import(file).error().find("line 4: a face needs three corners, this one has 2"), std::string::npos);
+    writeBytes(file, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3/1 -2/2/2 -1//3\n");
+    EXPECT_TRUE(import(file)) << "relative indices and texture and normal indices are OBJ: " << import(file).error();
 }
 
 TEST_F(ImporterTest, DropsZeroAreaAndNonManifoldFacesOfAFileAndSaysSo) {
