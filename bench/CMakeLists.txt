@@ -8,6 +8,18 @@ target_link_libraries(opal-bench-subdivide PRIVATE OpenMeshCore)
 opal_set_warnings(opal-bench-subdivide)
 
 
+add_executable(opal-soak soak.cpp)
+target_link_libraries(opal-soak PRIVATE opal::core Qt6::Gui)
+add_dependencies(opal-soak opal-importer-openmesh opal-dentine-scaling opal-pass-layers opal-pass-tooth-shading)
+opal_set_warnings(opal-soak)
+if(OPAL_BUILD_TESTS)
+  # A short long run in the tests: frames with a crown edit and a new dentine every fifth, and
+  # no memory growth after the warm-up (exit status 1 otherwise); docs/reliability.md has the
+  # 10,000-frame runs.
+  add_test(NAME opal-soak.no-memory-growth COMMAND opal-soak --frames 400 --edit-every 5 --max-growth-mb 24)
+  set_tests_properties(opal-soak.no-memory-growth PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb" LABELS gl)
+endif()
+
 add_executable(opal-cross-section cross_section.cpp)
 target_link_libraries(opal-cross-section PRIVATE opal::core)
 add_dependencies(opal-cross-section opal-importer-openmesh opal-dentine-robust opal-dentine-scaling)

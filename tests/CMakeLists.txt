@@ -104,3 +104,4 @@ add_test(NAME opal-render.export-dentine COMMAND opal-render --dentine robust --
   -o ${CMAKE_BINARY_DIR}/tests/robust.png --size 64x48)
 set_tests_properties(opal-render.export-dentine PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb" LABELS gl
   PASS_REGULAR_EXPRESSION "tests/dentine/molar_lower_with_roots_dentine.ply")
+
