@@ -228,10 +228,20 @@ Result<FileFormat> checkPly(const std::filesystem::path& file, std::uintmax_t si
     std::istringstream lines(head.substr(0, end));
     std::string line, format;
     std::vector<PlyElement> elements;
+    std::size_t header_line = 0;
     while (std::getline(lines, line)) {
+        ++header_line;
         std::istringstream words(line);
         std::string keyword;
         words >> keyword;
+        // OpenMesh's reader crashes on some headers it does not understand (a property with no
+        // element before it): anything but the PLY keywords is an error here.
+        if (header_line == 1 || keyword.empty() || keyword == "comment" || keyword == "obj_info") continue;
+        if (keyword != "format" && keyword != "element" && keyword != "property")
+            return makeError("line " + std::to_string(header_line) + " of the PLY header is not a PLY keyword: \"" +
+                             line.substr(0, 40) + "\"");
+        if (keyword == "property" && elements.empty())
+            return makeError("line " + std::to_string(header_line) + " of the PLY header is a property of no element");
         if (keyword == "format") {
             words >> format;
         } else if (keyword == "element") {
@@ -267,6 +277,11 @@ Result<FileFormat> checkPly(const std::filesystem::path& file, std::uintmax_t si
             element.layout.push_back(property);
         }
     }
+    const auto has = [&](const char* name) {
+        return std::any_of(elements.begin(), elements.end(), [&](const PlyElement& e) { return e.name == name; });
+    };
+    if (!has("vertex")) return makeError("the PLY header has no vertex element");
+    if (!has("face")) return makeError("the PLY file has no faces, only points (a point cloud?): Opal needs a surface");
     if (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian")
         return makeError("the PLY header has an unknown format \"" + format + "\"");
     const bool ascii = format == "ascii";

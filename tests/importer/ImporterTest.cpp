@@ -296,7 +296,7 @@ TEST_F(ImporterTest, EveryInputTheFuzzersFoundGivesAnErrorOrTeeth) {
         if (scan) EXPECT_FALSE(scan->scan.components.empty()) << entry.path();
         else EXPECT_EQ(scan.error().rfind(entry.path().string() + ": ", 0), 0u) << scan.error();
     }
-    EXPECT_GE(inputs, 4u);
+    EXPECT_GE(inputs, 5u);
     // OpenMesh's OFF reader took "-66.0758" for a face's corner count, four billion corners.
     EXPECT_NE(import(dir / "off_vertex_line_where_a_face_goes.off").error().find(
                   "line 182 should be a face (a vertex count, then the indices), but starts with \"-66.0758\""),
@@ -305,6 +305,9 @@ TEST_F(ImporterTest, EveryInputTheFuzzersFoundGivesAnErrorOrTeeth) {
     EXPECT_NE(import(dir / "ply_end_header_inside_a_word.ply").error().find("no end_header line"), std::string::npos);
     // OpenMesh's OBJ reader stopped on an assertion at a face line that named no vertex.
     EXPECT_NE(import(dir / "obj_face_line_with_junk_corners.obj").error().find("line 288: the face's corner"),
+              std::string::npos);
+    // OpenMesh's PLY reader crashed (SEGV) on a header whose "element" line was mangled.
+    EXPECT_NE(import(dir / "ply_property_of_no_element.ply").error().find("line 3 of the PLY header is not a PLY keyword"),
               std::string::npos);
     // A face of an ASCII PLY whose corner list ran into a vertex's coordinates.
     EXPECT_NE(import(dir / "ply_ascii_face_whose_count_reads_a_coordinate.ply").error().find("face 237: the corner \"-188.13\""),
@@ -343,6 +346,13 @@ TEST_F(ImporterTest, RefusesPlyListsThatDoNotFitTheirRecord) {
                      "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n");
     EXPECT_NE(import(file).error().find("face 0: the corner \"3\" is not one of the 3 vertices"), std::string::npos)
         << import(file).error();
+}
+
+TEST_F(ImporterTest, SaysSoWhenAPlyIsAPointCloud) {
+    const auto file = dir_ / "points.ply";
+    writeBytes(file, "ply\nformat ascii 1.0\ncomment from a scanner\nelement vertex 3\nproperty float x\nproperty float y\n"
+                     "property float z\nend_header\n0 0 0\n1 0 0\n0 1 0\n");
+    EXPECT_EQ(import(file).error(), file.string() + ": the PLY file has no faces, only points (a point cloud?): Opal needs a surface");
 }
 
 TEST_F(ImporterTest, RefusesObjFacesThatNameNoVertex) {
