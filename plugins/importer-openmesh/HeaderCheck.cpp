@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -315,7 +316,7 @@ Result<FileFormat> checkPly(const std::filesystem::path& file, std::uintmax_t si
 // vertex count. OpenMesh's reader takes n as it finds it, so a line that is not a face (one more
 // vertex than announced: "-66.07 173.9 157.9") would make it loop four billion times.
 Status checkOffFaces(const std::filesystem::path& file, std::uintmax_t vertices, std::uintmax_t faces,
-                     bool counts_on_signature_line) {
+                     bool counts_on_signature_line, std::pair<std::size_t, std::size_t> vertex_words) {
     std::ifstream in(file, std::ios::binary);
     std::string line;
     // Data lines before the faces: the signature, the counts (unless on the signature line), the vertices.
@@ -330,6 +331,24 @@ Status checkOffFaces(const std::filesystem::path& file, std::uintmax_t vertices,
         if (first == std::string::npos || line[first] == '#') continue;
         if (to_skip > 0) {
             --to_skip;
+            // A vertex line: OpenMesh reads its numbers as a stream of words, so a line with too
+            // few or too many shifts every record after it.
+            if (to_skip < vertices) {
+                std::istringstream numbers(line);
+                std::string number;
+                std::size_t n = 0;
+                while (numbers >> number) {
+                    char* end = nullptr;
+                    std::strtod(number.c_str(), &end);
+                    if (end == number.c_str() || *end != '\0')
+                        return makeError("line " + count(line_number) + " should be a vertex, but holds \"" + number.substr(0, 24) + "\"");
+                    ++n;
+                }
+                if (n < vertex_words.first || n > vertex_words.second)
+                    return makeError("line " + count(line_number) + " should be a vertex of " + std::to_string(vertex_words.first) +
+                                     (vertex_words.second != vertex_words.first ? " to " + std::to_string(vertex_words.second) : "") +
+                                     " numbers, but holds " + std::to_string(n));
+            }
             continue;
         }
         std::istringstream words(line);
@@ -347,6 +366,11 @@ Status checkOffFaces(const std::filesystem::path& file, std::uintmax_t vertices,
                 return makeError("line " + count(line_number) + ": the face's corner \"" + word.substr(0, 24) +
                                  "\" is not one of the " + count(vertices) + " vertices");
         }
+        std::size_t extra = 0;
+        while (words >> word) ++extra;
+        if (extra > 4)  // a face's colour, at most RGBA
+            return makeError("line " + count(line_number) + ": the face has " + std::to_string(extra) +
+                             " numbers after its corners, more than a colour");
         ++checked;
     }
     if (checked < faces)
@@ -384,7 +408,14 @@ Result<FileFormat> checkOff(const std::filesystem::path& file, std::uintmax_t si
     if (vertices > size / per_vertex || faces > size / per_face)
         return makeError("the OFF header announces " + count(vertices) + " vertices and " + count(faces) +
                          " faces, more than a file of " + count(size) + " bytes can hold (truncated?)");
-    const Status records = checkOffFaces(file, vertices, faces, counts_on_signature_line);
+    // The numbers a vertex line holds, from the signature's prefixes: [ST][C][N][4]OFF.
+    const std::string prefix = signature.substr(0, signature.find("OFF"));
+    std::pair<std::size_t, std::size_t> vertex_words{3, 3};
+    if (prefix.find('4') != std::string::npos) vertex_words = {4, 4};
+    if (prefix.find('N') != std::string::npos) vertex_words = {vertex_words.first + 3, vertex_words.second + 3};
+    if (prefix.find('C') != std::string::npos) vertex_words = {vertex_words.first + 3, vertex_words.second + 4};
+    if (prefix.find("ST") != std::string::npos) vertex_words = {vertex_words.first + 2, vertex_words.second + 2};
+    const Status records = checkOffFaces(file, vertices, faces, counts_on_signature_line, vertex_words);
     if (!records) return makeError(records.error());
     return FileFormat{"OFF (ascii)", "off"};
 }

@@ -296,10 +296,13 @@ TEST_F(ImporterTest, EveryInputTheFuzzersFoundGivesAnErrorOrTeeth) {
         if (scan) EXPECT_FALSE(scan->scan.components.empty()) << entry.path();
         else EXPECT_EQ(scan.error().rfind(entry.path().string() + ": ", 0), 0u) << scan.error();
     }
-    EXPECT_GE(inputs, 5u);
-    // OpenMesh's OFF reader took "-66.0758" for a face's corner count, four billion corners.
-    EXPECT_NE(import(dir / "off_vertex_line_where_a_face_goes.off").error().find(
-                  "line 182 should be a face (a vertex count, then the indices), but starts with \"-66.0758\""),
+    EXPECT_GE(inputs, 6u);
+    // OpenMesh's OFF reader took a coordinate for a face's corner count, four billion corners:
+    // once after garbage in a vertex line, once after a vertex line of one number.
+    EXPECT_NE(import(dir / "off_vertex_line_where_a_face_goes.off").error().find("line 23 should be a vertex, but holds"),
+              std::string::npos);
+    EXPECT_NE(import(dir / "off_vertex_line_with_one_number.off").error().find(
+                  "line 42 should be a vertex, but holds \"-64.194.053\""),
               std::string::npos);
     // And its PLY reader read on for ever looking for an end_header line that was part of a word.
     EXPECT_NE(import(dir / "ply_end_header_inside_a_word.ply").error().find("no end_header line"), std::string::npos);
@@ -322,6 +325,15 @@ TEST_F(ImporterTest, RefusesOffFacesThatAreNotFaces) {
         << import(file).error();
     writeBytes(file, "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n4 0 1 2\n");
     EXPECT_NE(import(file).error().find("line 6: the face announces 4 corners but lists 3"), std::string::npos);
+    writeBytes(file, "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n0.5 0.5 0\n");
+    EXPECT_NE(import(file).error().find("line 6 should be a face (a vertex count, then the indices), but starts with \"0.5\""),
+              std::string::npos)
+        << import(file).error();
+    writeBytes(file, "OFF\n3 1 0\n0 0 0\n1 0 0 7 7\n0 1 0\n3 0 1 2\n");
+    EXPECT_NE(import(file).error().find("line 4 should be a vertex of 3 numbers, but holds 5"), std::string::npos)
+        << import(file).error();
+    writeBytes(file, "COFF\n3 1 0\n0 0 0 255 0 0 255\n1 0 0 0 255 0 255\n0 1 0 0 0 255 255\n3 0 1 2\n");
+    EXPECT_TRUE(import(file)) << "a coloured OFF has its colours on the vertex lines: " << import(file).error();
     writeBytes(file, "OFF BINARY\n");
     EXPECT_NE(import(file).error().find("binary OFF files are not read"), std::string::npos);
     writeBytes(file, "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
