@@ -59,6 +59,14 @@ set_tests_properties(opal.screenshot PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb
 add_test(NAME opal.software-gl COMMAND opal --software-gl --screenshot ${CMAKE_BINARY_DIR}/tests/opal-software-gl.png)
 set_tests_properties(opal.software-gl PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb" LABELS gl
   PASS_REGULAR_EXPRESSION "opal: drawing with software OpenGL\n(.*\n)*.*opal-software-gl.png")
+# A machine whose OpenGL is older than 4.5 (Mesa told to offer 3.3): a clear message naming what
+# was found, and a clean exit; the window says the same, with the way out (--software-gl).
+add_test(NAME opal-render.no-opengl-4.5 COMMAND opal-render -o ${CMAKE_BINARY_DIR}/tests/never.png)
+set_tests_properties(opal-render.no-opengl-4.5 PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb;MESA_GL_VERSION_OVERRIDE=3.3" LABELS gl
+  PASS_REGULAR_EXPRESSION "opal-render: Opal needs OpenGL 4.5 \\(core profile\\); this context is 3.3")
+add_test(NAME opal.no-opengl-4.5 COMMAND opal --screenshot ${CMAKE_BINARY_DIR}/tests/never.png)
+set_tests_properties(opal.no-opengl-4.5 PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb;MESA_GL_VERSION_OVERRIDE=3.3" LABELS gl
+  PASS_REGULAR_EXPRESSION "opal: Opal needs OpenGL 4.5 \\(core profile\\); this context is 3.3[^\n]*\n\nOpal can draw without the graphics driver: start it with --software-gl")
 add_test(NAME opal.screenshot-of-missing-scan COMMAND opal /nonexistent/tooth.ply --screenshot ${CMAKE_BINARY_DIR}/tests/never.png)
 set_tests_properties(opal.screenshot-of-missing-scan PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb" LABELS gl
   PASS_REGULAR_EXPRESSION "opal: /nonexistent/tooth.ply: no such file")
