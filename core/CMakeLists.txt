@@ -4,6 +4,7 @@ add_library(opal-core SHARED
   src/io/FileChecks.cpp
   src/io/Image.cpp
   src/io/MeshFile.cpp
+  src/io/ExactPly.cpp
   src/mesh/MeshGeometry.cpp
   src/mesh/MeshCleanup.cpp
   src/mesh/BoundaryLoops.cpp
@@ -46,6 +47,7 @@ add_library(opal-core SHARED
   src/render/GlDebugOutput.cpp
   src/app/SceneLoading.cpp
   src/app/DentineWorker.cpp
+  src/app/Session.cpp
   # Headers with Q_DECLARE_INTERFACE, listed so that moc sees them.
   include/opal/plugin/ScanImporter.h
   include/opal/plugin/DentineBuilder.h

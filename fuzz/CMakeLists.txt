@@ -1,8 +1,8 @@
-# libFuzzer targets (clang only; the `fuzz` preset builds everything with
-# -fsanitize=fuzzer-no-link,address,undefined so that the importer's code is instrumented).
+# libFuzzer targets (clang only; the `sanitize` preset builds everything with
+# -fsanitize=address,undefined,fuzzer-no-link so that the importer's code is instrumented).
 # scripts/fuzz.sh makes the seeds from the scans and runs each target for a bounded time.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-  message(FATAL_ERROR "OPAL_FUZZ needs clang (libFuzzer): configure with the fuzz preset")
+  message(FATAL_ERROR "OPAL_FUZZ needs clang (libFuzzer): configure with the sanitize preset")
 endif()
 set(importer_plugin "$<TARGET_FILE:opal-importer-openmesh>")
 

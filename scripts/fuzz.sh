@@ -3,18 +3,18 @@
 # material parameter files, each for a bounded time, under ASan and UBSan.
 #   bash scripts/fuzz.sh [SECONDS_PER_TARGET]     (default 60; CI runs a short smoke)
 # Seeds are patches of the bundled scans and, where ../shared/data/scans is, of the shared ones.
-# The corpus grows in build/fuzz/corpus/ from run to run. A crash stops with the input saved
-# in build/fuzz/crashes/TARGET/: add it to tests/importer/regressions/ (the importer tests
+# The corpus grows in build/sanitize/corpus/ from run to run. A crash stops with the input saved
+# in build/sanitize/crashes/TARGET/: add it to tests/importer/regressions/ (the importer tests
 # read every file there) and fix it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
 
 bash scripts/setup-debian.sh --fuzz
-cmake --preset fuzz >/dev/null
-cmake --build --preset fuzz --target opal-fuzz-import-stl opal-fuzz-import-ply opal-fuzz-import-obj \
+cmake --preset sanitize >/dev/null
+cmake --build --preset sanitize --target opal-fuzz-import-stl opal-fuzz-import-ply opal-fuzz-import-obj \
   opal-fuzz-import-off opal-fuzz-params opal-fuzz-seeds
-build=build/fuzz
+build=build/sanitize
 
 scans=(resources/samples/*.ply resources/samples/*.obj)
 if [ -d ../shared/data/scans ]; then

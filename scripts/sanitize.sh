@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
-# Builds Opal with AddressSanitizer and UndefinedBehaviorSanitizer and runs the whole test suite
-# under them: any report fails its test (halt on error). Leak detection is off, since Mesa and Qt
-# keep allocations alive to the end on purpose. The build takes about a quarter of an hour on two
-# cores, so CI does not run it yet; docs/reliability.md has the last run's result.
+# Builds Opal with clang's AddressSanitizer and UndefinedBehaviorSanitizer (the same build has the
+# fuzz targets of scripts/fuzz.sh) and runs the whole test suite under them, the GL and GUI tests
+# too: any report fails its test (halt on error). Leak detection is off, since Mesa and Qt keep
+# allocations alive to the end on purpose. CI runs it; docs/reliability.md has the figures.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+bash scripts/setup-debian.sh --fuzz
 cmake --preset sanitize >/dev/null
 cmake --build --preset sanitize
 xvfb-run -a -s "-screen 0 1920x1080x24" ctest --preset sanitize -j2

@@ -101,7 +101,7 @@ Status MaterialSettings::set(std::string_view name, std::string_view value) {
     }
     if (head == "enamel") return setLayer(m.enamel, "enamel", field, name, value);
     if (head == "dentine") return setLayer(m.dentine, "dentine", field, name, value);
-    if (name == "saliva") {
+    if (name == "saliva" || name == "saliva.on") {
         if (value == "on" || value == "true" || value == "1") m.saliva = true;
         else if (value == "off" || value == "false" || value == "0") m.saliva = false;
         else return makeError("saliva: \"" + std::string(value) + "\" is not on or off");
@@ -135,14 +135,15 @@ Status MaterialSettings::setAssignment(std::string_view assignment) {
 
 namespace {
 std::string jsonValueText(const QJsonValue& value) {
-    if (value.isDouble()) return std::to_string(value.toDouble());
+    // All 17 digits: a session read back must give the very numbers that were saved.
+    if (value.isDouble()) return QString::number(value.toDouble(), 'g', 17).toStdString();
     if (value.isBool()) return value.toBool() ? "on" : "off";
     if (value.isString()) return value.toString().toStdString();
     if (value.isArray()) {
         std::string text;
         for (const QJsonValue& item : value.toArray()) {
             if (!item.isDouble()) return "?";
-            text += (text.empty() ? "" : ",") + std::to_string(item.toDouble());
+            text += (text.empty() ? "" : ",") + QString::number(item.toDouble(), 'g', 17).toStdString();
         }
         return text;
     }
@@ -155,8 +156,12 @@ Status MaterialSettings::applyJsonFile(const std::filesystem::path& file) {
     if (auto readable = checkReadableFile(file); !readable) return makeError(readable.error());
     QFile in(QString::fromStdString(file.string()));
     if (!in.open(QIODevice::ReadOnly)) return makeError(name + ": " + in.errorString().toStdString());
+    return applyJson(in.readAll().toStdString(), name);
+}
+
+Status MaterialSettings::applyJson(const std::string& json, const std::string& name) {
     QJsonParseError parse_error;
-    const QJsonDocument document = QJsonDocument::fromJson(in.readAll(), &parse_error);
+    const QJsonDocument document = QJsonDocument::fromJson(QByteArray::fromStdString(json), &parse_error);
     if (document.isNull())
         return makeError(name + ": not valid JSON at offset " + std::to_string(parse_error.offset) + ": " +
                          parse_error.errorString().toStdString());

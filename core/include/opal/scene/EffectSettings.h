@@ -33,6 +33,10 @@ public:
     // parameter when the count or the range is wrong; nothing changes then.
     Status set(const EffectParameter& parameter, std::string_view value);
     bool isSet(const std::string& name) const { return values_.count(name) != 0; }
+    // Everything set, by name: for sessions.
+    const std::map<std::string, std::vector<double>>& values() const { return values_; }
+    // A value kept as it is, for a setting whose plugin is not loaded (a session keeps it).
+    void setUnchecked(const std::string& name, std::vector<double> value) { values_[name] = std::move(value); }
     void clear(const std::string& name) { values_.erase(name); }
 
 private:

@@ -17,6 +17,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <string>
 #include <string_view>
 
 namespace opal {
@@ -30,6 +31,8 @@ struct MaterialSettings {
     Status setAssignment(std::string_view assignment);
     // Reads the file; on any error nothing is changed and the message names the file and the key.
     Status applyJsonFile(const std::filesystem::path& file);
+    // The same from JSON text; messages start with `source` (a file name).
+    Status applyJson(const std::string& json, const std::string& source);
     void applyThickness(Tooth& tooth) const;
 };
 

@@ -53,6 +53,7 @@ public:
     enum class DentineCorrespondence { VertexForVertex = 1, Separate };
     std::shared_ptr<const ToothMesh> dentineShared() const { return dentine_; }
     bool hasDentine() const { return dentine_ != nullptr; }
+    DentineCorrespondence dentineCorrespondence() const { return dentine_correspondence_; }
     bool dentineMatchesEnamel() const;
     void setDentine(std::shared_ptr<const ToothMesh> dentine, DentineCorrespondence correspondence) {
         dentine_ = std::move(dentine);

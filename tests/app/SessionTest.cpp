@@ -1,0 +1,207 @@
+// Sessions: saved and opened again, a scene is the very same scene, and renders the very same
+// image; a session from a newer Opal, a damaged one or one that points outside its folder is an
+// error that names the file, and a save killed at any moment leaves the previous session whole.
+#include "../gl/RenderFixture.h"
+
+#include "opal/app/Session.h"
+#include "opal/mesh/Brush.h"
+#include "opal/mesh/MeshGeometry.h"
+
+#include <QFile>
+
+#include <csignal>
+#include <fstream>
+#include <random>
+#include <sys/wait.h>
+#include <unistd.h>
+
+using namespace opal;
+using namespace opal::test;
+
+namespace {
+
+std::string readText(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), {}};
+}
+void writeText(const std::filesystem::path& file, const std::string& text) { std::ofstream(file, std::ios::binary) << text; }
+
+void expectSameMesh(const ToothMesh& a, const ToothMesh& b, const char* what) {
+    ASSERT_EQ(a.n_vertices(), b.n_vertices()) << what;
+    ASSERT_EQ(a.n_faces(), b.n_faces()) << what;
+    for (const auto v : a.vertices()) {
+        ASSERT_EQ(a.point(v), b.point(v)) << what << " vertex " << v.idx();
+        ASSERT_EQ(a.normal(v), b.normal(v)) << what << " normal " << v.idx();
+    }
+    for (const auto f : a.faces()) {
+        auto ia = a.cfv_begin(f), ib = b.cfv_begin(OpenMesh::FaceHandle(f.idx()));
+        for (int k = 0; k < 3; ++k, ++ia, ++ib) ASSERT_EQ(ia->idx(), ib->idx()) << what << " face " << f.idx();
+    }
+}
+
+}  // namespace
+
+class SessionTest : public RenderFixture {
+protected:
+    // The molar as a technician leaves it: a crown edit, its own thickness and height axis, a
+    // material change, an effect's setting and a turned camera.
+    void makeWorkedOnScene() {
+        loadSample(sampleMolar());
+        Tooth& tooth = scene_.teeth.front();
+        const ToothMesh& enamel = tooth.enamel();
+        Tooth edited(tooth.name(), std::make_shared<const ToothMesh>(brushed(enamel, toGlm(enamel.point(OpenMesh::VertexHandle(100))), 2.0, 0.3)),
+                     tooth.type(), tooth.jaw());
+        edited.setEnamelThickness({0.6, 1.8});
+        edited.overrideHeightAxis(-tooth.heightAxis());
+        std::vector<Tooth> teeth{edited};
+        ASSERT_TRUE(buildDentine(plugins_, teeth, "robust"));
+        scene_.teeth = teeth;
+        scene_.material.enamel.sigma_s = {0.123456789012345, 1.05, 1.86};
+        scene_.material.saliva = false;
+        scene_.material.p_t = 0.35;
+        scene_.effects.setUnchecked("stains.severity", {0.25});
+        scene_.camera.orbit(0.7, 0.2);
+        scene_.environment.rotation_degrees = 40.0;
+        scene_.environment.exposure_stops = 0.5;
+    }
+};
+
+TEST_F(SessionTest, SavedAndOpenedItIsTheSameSceneAndTheSameImage) {
+    makeWorkedOnScene();
+    const auto dir = scratchDir("session");
+    const auto file = dir / "Patient 12 (Müller).opal";
+    ASSERT_TRUE(saveSession(file, scene_));
+    auto opened = openSession(file, plugins_);
+    ASSERT_TRUE(opened) << opened.error();
+    EXPECT_EQ(opened->warning, "");
+    const Scene& back = opened->scene;
+    ASSERT_EQ(back.teeth.size(), 1u);
+    const Tooth& a = scene_.teeth.front();
+    const Tooth& b = back.teeth.front();
+    EXPECT_EQ(b.name(), a.name());
+    EXPECT_EQ(b.type(), a.type());
+    EXPECT_EQ(b.jaw(), a.jaw());
+    EXPECT_EQ(b.enamelThickness().t_min_mm, 0.6);
+    EXPECT_EQ(b.enamelThickness().t_max_mm, 1.8);
+    EXPECT_TRUE(b.heightAxisOverridden());
+    EXPECT_EQ(b.heightAxis(), a.heightAxis());
+    expectSameMesh(a.enamel(), b.enamel(), "enamel");
+    ASSERT_TRUE(b.hasDentine());
+    EXPECT_EQ(b.dentineCorrespondence(), a.dentineCorrespondence());
+    expectSameMesh(*a.dentineShared(), *b.dentineShared(), "dentine");
+    EXPECT_TRUE(back.material == scene_.material);
+    EXPECT_EQ(back.effects.values(), scene_.effects.values());
+    EXPECT_EQ(back.camera.eye(), scene_.camera.eye());
+    EXPECT_EQ(back.camera.target(), scene_.camera.target());
+    EXPECT_EQ(back.camera.up(), scene_.camera.up());
+    EXPECT_EQ(back.environment.source, scene_.environment.source);
+    EXPECT_EQ(back.environment.rotation_degrees, 40.0);
+
+    const FloatImage before = render("display", 200, 150);
+    const Scene original = scene_;
+    scene_ = back;
+    const FloatImage after = render("display", 200, 150);
+    scene_ = original;
+    ASSERT_EQ(before.pixels.size(), after.pixels.size());
+    EXPECT_EQ(before.pixels, after.pixels) << "the reopened session should render the identical image";
+
+    // Saved again unchanged, it writes no mesh anew and leaves no stray file.
+    const auto meshes = sessionMeshFolder(file);
+    const auto listing = [&] {
+        std::set<std::string> names;
+        for (const auto& entry : std::filesystem::directory_iterator(meshes)) names.insert(entry.path().filename().string());
+        return names;
+    };
+    const auto first = listing();
+    EXPECT_EQ(first.size(), 2u);
+    ASSERT_TRUE(saveSession(file, back));
+    EXPECT_EQ(listing(), first);
+}
+
+TEST_F(SessionTest, ASessionOfANewerOpalIsRefusedAndSaysSo) {
+    loadSample(sampleIncisor());
+    const auto file = scratchDir("session-newer") / "crown.opal";
+    ASSERT_TRUE(saveSession(file, scene_));
+    std::string json = readText(file);
+    const auto at = json.find("\"opal_session\": 1");
+    ASSERT_NE(at, std::string::npos) << json.substr(0, 200);
+    json.replace(at, std::strlen("\"opal_session\": 1"), "\"opal_session\": 7");
+    writeText(file, json);
+    auto opened = openSession(file, plugins_);
+    ASSERT_FALSE(opened);
+    EXPECT_EQ(opened.error(), file.string() + ": the session was saved by a newer Opal (session format 7; this Opal reads up to 1): update Opal to open it");
+}
+
+TEST_F(SessionTest, DamagedSessionsAreErrorsThatNameTheFile) {
+    loadSample(sampleIncisor());
+    const auto dir = scratchDir("session-damaged");
+    const auto file = dir / "crown.opal";
+    ASSERT_TRUE(saveSession(file, scene_));
+    const std::string json = readText(file);
+
+    writeText(file, json.substr(0, json.size() / 2));
+    EXPECT_EQ(openSession(file, plugins_).error().rfind(file.string() + ": not an Opal session: not valid JSON", 0), 0u);
+
+    // A mesh cut short.
+    writeText(file, json);
+    std::filesystem::path enamel;
+    for (const auto& entry : std::filesystem::directory_iterator(sessionMeshFolder(file)))
+        if (entry.path().filename().string().rfind("enamel-", 0) == 0) enamel = entry.path();
+    const std::string bytes = readText(enamel);
+    writeText(enamel, bytes.substr(0, bytes.size() - 100));
+    const std::string truncated = openSession(file, plugins_).error();
+    EXPECT_NE(truncated.find(enamel.string() + ": the file's size does not match"), std::string::npos) << truncated;
+    writeText(enamel, bytes);
+
+    // A session that points outside its own folder.
+    std::string escaping = json;
+    const auto mesh_at = escaping.find("crown.opal-meshes/enamel-");
+    ASSERT_NE(mesh_at, std::string::npos);
+    escaping.replace(mesh_at, std::strlen("crown.opal-meshes/"), "../../");
+    writeText(file, escaping);
+    EXPECT_NE(openSession(file, plugins_).error().find("tooth 1's enamel must name a file in crown.opal-meshes/"), std::string::npos)
+        << openSession(file, plugins_).error();
+
+    writeText(file, "{\"teeth\": []}");
+    EXPECT_EQ(openSession(file, plugins_).error(), file.string() + ": not an Opal session (no \"opal_session\" version)");
+    writeText(file, json);
+    EXPECT_TRUE(openSession(file, plugins_));
+}
+
+// kill -9 while saving, at random moments: the session on disk opens, and is one of the two
+// versions that were being saved, whole.
+TEST_F(SessionTest, ASaveKilledAtAnyMomentLeavesTheSessionWhole) {
+    loadSample(sampleMolar());
+    const auto file = scratchDir("session-killed") / "crown.opal";
+    Scene a = scene_, b = scene_;
+    {
+        const Tooth& tooth = scene_.teeth.front();
+        Tooth edited(tooth.name(), std::make_shared<const ToothMesh>(brushed(tooth.enamel(), tooth.barycentre(), 3.0, 0.2)),
+                     tooth.type(), tooth.jaw());
+        edited.setDentine(tooth.dentineShared(), tooth.dentineCorrespondence());
+        b.teeth = {edited};
+        b.material.p_t = 0.2;
+    }
+    ASSERT_TRUE(saveSession(file, a));
+    std::mt19937 random(5);
+    std::uniform_int_distribution<int> microseconds(0, 30000);
+    for (int kill = 0; kill < 25; ++kill) {
+        const pid_t child = ::fork();
+        ASSERT_GE(child, 0);
+        if (child == 0) {
+            for (int i = 0;; ++i)
+                if (!saveSession(file, i % 2 ? a : b)) ::_exit(3);
+        }
+        ::usleep(static_cast<useconds_t>(microseconds(random)));
+        ::kill(child, SIGKILL);
+        int status = 0;
+        ::waitpid(child, &status, 0);
+        ASSERT_TRUE(WIFSIGNALED(status));
+        auto opened = openSession(file, plugins_);
+        ASSERT_TRUE(opened) << "after kill " << kill << ": " << opened.error();
+        const double p_t = opened->scene.material.p_t;
+        ASSERT_TRUE(p_t == a.material.p_t || p_t == b.material.p_t);
+        const ToothMesh& expected = (p_t == a.material.p_t ? a : b).teeth.front().enamel();
+        expectSameMesh(opened->scene.teeth.front().enamel(), expected, "enamel after a kill");
+    }
+}
