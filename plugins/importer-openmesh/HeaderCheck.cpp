@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <vector>
 
@@ -129,7 +130,14 @@ Status checkPlyRecords(const std::filesystem::path& file, std::uintmax_t header_
                 for (const PlyProperty& property : element.layout) {
                     if (!(words >> word))
                         return makeError(element.name + " " + count(r) + " (line " + count(line_number) + " after the header) has too few values");
-                    if (!property.count_size) continue;
+                    if (!property.count_size) {
+                        char* end = nullptr;
+                        std::strtod(word.c_str(), &end);
+                        if (end == word.c_str() || *end != '\0')
+                            return makeError(element.name + " " + count(r) + " (line " + count(line_number) +
+                                             " after the header) holds \"" + word.substr(0, 24) + "\", not a number");
+                        continue;
+                    }
                     if (word.empty() || word.size() > 18 || word.find_first_not_of("0123456789") != std::string::npos)
                         return makeError(element.name + " " + count(r) + ": the list \"" + property.name + "\" has the count \"" +
                                          word.substr(0, 24) + "\"");
@@ -144,6 +152,11 @@ Status checkPlyRecords(const std::filesystem::path& file, std::uintmax_t header_
                                              "\" is not one of the " + count(vertices) + " vertices");
                     }
                 }
+                // OpenMesh reads the values as a stream of words: one too many on a line shifts
+                // every record after it.
+                if (words >> word)
+                    return makeError(element.name + " " + count(r) + " (line " + count(line_number) +
+                                     " after the header) has more values than the header gives it");
                 ++r;
             }
         }
@@ -327,6 +340,8 @@ Status checkOffFaces(const std::filesystem::path& file, std::uintmax_t vertices,
     };
     while (checked < faces && std::getline(in, line)) {
         ++line_number;
+        if (line.find('\0') != std::string::npos)
+            return makeError("not an OFF file: line " + count(line_number) + " contains binary data");
         const auto first = line.find_first_not_of(" \t\r");
         if (first == std::string::npos || line[first] == '#') continue;
         if (to_skip > 0) {
@@ -385,6 +400,11 @@ Result<FileFormat> checkOff(const std::filesystem::path& file, std::uintmax_t si
     std::string signature;
     words >> signature;
     if (signature.find("OFF") == std::string::npos) return makeError("not an OFF file: it does not start with \"OFF\"");
+    // The signature is OFF with its optional prefixes, and nothing else (OpenMesh's reader hung
+    // on "OFFA" followed by zero bytes).
+    static const std::regex signatures(R"((ST)?C?N?4?n?OFF(BINARY)?)");
+    if (!std::regex_match(signature, signatures) || !looksLikeText(head.substr(0, std::min<std::size_t>(head.size(), 256))))
+        return makeError("not an OFF file: its first word \"" + signature.substr(0, 16) + "\" is not an OFF signature");
     // Binary OFF is rare, and its variants (counts in text or not, colours per face or not)
     // cannot be checked before OpenMesh's reader loops over what it finds.
     if (head.find("BINARY") != std::string::npos)

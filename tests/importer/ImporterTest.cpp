@@ -296,13 +296,19 @@ TEST_F(ImporterTest, EveryInputTheFuzzersFoundGivesAnErrorOrTeeth) {
         if (scan) EXPECT_FALSE(scan->scan.components.empty()) << entry.path();
         else EXPECT_EQ(scan.error().rfind(entry.path().string() + ": ", 0), 0u) << scan.error();
     }
-    EXPECT_GE(inputs, 6u);
+    EXPECT_GE(inputs, 8u);
+    // OpenMesh's ASCII PLY reader, like its OFF reader, reads a stream of words: a vertex line of
+    // four numbers shifted the faces (four billion corners).
+    EXPECT_NE(import(dir / "ply_ascii_vertex_line_with_four_numbers.ply").error().find(
+                  "vertex 75 (line 76 after the header) has more values than the header gives it"),
+              std::string::npos);
+    // And its OFF reader hung on a signature followed by zero bytes.
+    EXPECT_NE(import(dir / "off_signature_with_zero_bytes.off").error().find("is not an OFF signature"), std::string::npos);
     // OpenMesh's OFF reader took a coordinate for a face's corner count, four billion corners:
     // once after garbage in a vertex line, once after a vertex line of one number.
     EXPECT_NE(import(dir / "off_vertex_line_where_a_face_goes.off").error().find("line 23 should be a vertex, but holds"),
               std::string::npos);
-    EXPECT_NE(import(dir / "off_vertex_line_with_one_number.off").error().find(
-                  "line 42 should be a vertex, but holds \"-64.194.053\""),
+    EXPECT_NE(import(dir / "off_vertex_line_with_one_number.off").error().find("line 29 contains binary data"),
               std::string::npos);
     // And its PLY reader read on for ever looking for an end_header line that was part of a word.
     EXPECT_NE(import(dir / "ply_end_header_inside_a_word.ply").error().find("no end_header line"), std::string::npos);
@@ -313,7 +319,8 @@ TEST_F(ImporterTest, EveryInputTheFuzzersFoundGivesAnErrorOrTeeth) {
     EXPECT_NE(import(dir / "ply_property_of_no_element.ply").error().find("line 3 of the PLY header is not a PLY keyword"),
               std::string::npos);
     // A face of an ASCII PLY whose corner list ran into a vertex's coordinates.
-    EXPECT_NE(import(dir / "ply_ascii_face_whose_count_reads_a_coordinate.ply").error().find("face 237: the corner \"-188.13\""),
+    EXPECT_NE(import(dir / "ply_ascii_face_whose_count_reads_a_coordinate.ply").error().find(
+                  "vertex 90 (line 91 after the header) holds \"3-.8019\", not a number"),
               std::string::npos)
         << import(dir / "ply_ascii_face_whose_count_reads_a_coordinate.ply").error();
 }
@@ -331,6 +338,9 @@ TEST_F(ImporterTest, RefusesOffFacesThatAreNotFaces) {
         << import(file).error();
     writeBytes(file, "OFF\n3 1 0\n0 0 0\n1 0 0 7 7\n0 1 0\n3 0 1 2\n");
     EXPECT_NE(import(file).error().find("line 4 should be a vertex of 3 numbers, but holds 5"), std::string::npos)
+        << import(file).error();
+    writeBytes(file, "OFF\n3 1 0\n0 0 0\n-64.194.053\n0 1 0\n3 0 1 2\n");
+    EXPECT_NE(import(file).error().find("line 4 should be a vertex, but holds \"-64.194.053\""), std::string::npos)
         << import(file).error();
     writeBytes(file, "COFF\n3 1 0\n0 0 0 255 0 0 255\n1 0 0 0 255 0 255\n0 1 0 0 0 255 255\n3 0 1 2\n");
     EXPECT_TRUE(import(file)) << "a coloured OFF has its colours on the vertex lines: " << import(file).error();
