@@ -48,6 +48,7 @@ add_library(opal-core SHARED
   src/app/SceneLoading.cpp
   src/app/DentineWorker.cpp
   src/app/Session.cpp
+  src/app/Autosave.cpp
   # Headers with Q_DECLARE_INTERFACE, listed so that moc sees them.
   include/opal/plugin/ScanImporter.h
   include/opal/plugin/DentineBuilder.h
@@ -56,6 +57,7 @@ add_library(opal-core SHARED
   include/opal/plugin/DisplayTransform.h
   include/opal/app/DentineWorker.h
   include/opal/render/ShaderWatcher.h
+  include/opal/app/Autosave.h
 )
 add_library(opal::core ALIAS opal-core)
 set_target_properties(opal-core PROPERTIES OUTPUT_NAME opal-core VERSION ${PROJECT_VERSION} SOVERSION 0

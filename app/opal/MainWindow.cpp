@@ -1,6 +1,7 @@
 #include "MainWindow.h"
 
 #include "opal/app/SceneLoading.h"
+#include "opal/app/Session.h"
 #include "opal/plugin/ScanImporter.h"
 #include "opal/render/ShaderLibrary.h"
 
@@ -10,6 +11,7 @@
 #include <QDragEnterEvent>
 #include <QDropEvent>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QLabel>
 #include <QListWidget>
 #include <QLocale>
@@ -53,6 +55,10 @@ MainWindow::MainWindow(const PluginRegistry& plugins, QWidget* parent) : QMainWi
             qWarning("opal: shaders not reloaded: %s", qPrintable(error));
         }
     });
+    autosave_ = new Autosave([this]() -> const Scene& { return scene_; }, this);
+    connect(autosave_, &Autosave::failed, this, [this](const QString& message) {
+        statusBar()->showMessage("Autosave failed: " + message, 30000);
+    });
     dentine_worker_ = new DentineWorker(plugins_, this);
     connect(dentine_worker_, &DentineWorker::built, this, &MainWindow::adoptDentine);
     buildMenus();
@@ -76,6 +82,18 @@ void MainWindow::buildMenus() {
                                                           "Surfaces (*.stl *.ply *.obj *.off)");
         if (!path.isEmpty()) openDentineSurface(path);
     });
+    file->addSeparator();
+    file->addAction("Open &session…", this, [this] {
+        const QString path = QFileDialog::getOpenFileName(this, "Open session", {}, "Opal sessions (*.opal)");
+        if (!path.isEmpty()) openSessionFile(path);
+    });
+    QAction* save = file->addAction("&Save session", this, [this] {
+        if (session_file_.isEmpty()) saveSessionWithDialog();
+        else saveSessionFile(session_file_);
+    });
+    save->setShortcut(QKeySequence::Save);
+    QAction* save_as = file->addAction("Save session &as…", this, &MainWindow::saveSessionWithDialog);
+    save_as->setShortcut(QKeySequence::SaveAs);
     file->addSeparator();
     QAction* quit = file->addAction("&Quit", this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
@@ -123,6 +141,7 @@ void MainWindow::openWithDialog() {
 }
 
 bool MainWindow::openFiles(const QStringList& files) {
+    if (files.size() == 1 && files.front().endsWith(".opal", Qt::CaseInsensitive)) return openSessionFile(files.front());
     std::vector<std::filesystem::path> paths;
     for (const QString& file : files) paths.emplace_back(file.toStdString());
     std::vector<Tooth> teeth;
@@ -138,6 +157,8 @@ bool MainWindow::openFiles(const QStringList& files) {
         return false;
     }
     scene_.teeth = std::move(teeth);
+    session_file_.clear();
+    autosave_->markChanged();
     requestRobustDentine();
     applyStandardView(scene_, StandardView::Front, static_cast<double>(viewport_->width()) / std::max(viewport_->height(), 1),
                       scene_.camera);
@@ -162,6 +183,7 @@ bool MainWindow::openDentineSurface(const QString& file) {
         return false;
     }
     scene_.teeth.front() = std::move(tooth);
+    autosave_->markChanged();
     statusBar()->showMessage(QString("Dentine from %1").arg(file), 10000);
     viewport_->update();
     return true;
@@ -174,8 +196,87 @@ bool MainWindow::loadEnvironmentFile(const QString& file) {
         return false;
     }
     scene_.environment = std::move(environment).value();
+    autosave_->markChanged();
     viewport_->update();
     return true;
+}
+
+bool MainWindow::openSessionFile(const QString& file) {
+    auto opened = openSession(file.toStdString(), plugins_);
+    if (!opened) {
+        showError(QString::fromStdString(opened.error()));
+        return false;
+    }
+    adoptSession(std::move(opened->scene));
+    session_file_ = file;
+    autosave_->markSaved();
+    setWindowTitle(QString("%1 — Opal").arg(QFileInfo(file).fileName()));
+    statusBar()->showMessage(opened->warning.empty() ? QString("Opened %1").arg(file) : QString::fromStdString(opened->warning), 15000);
+    return true;
+}
+
+void MainWindow::adoptSession(Scene scene) {
+    // The dentines come with the session: nothing to build, and a worker's result for the
+    // scene before is for other enamel, so it is dropped when it comes.
+    dentine_pending_ = false;
+    replaced_dentines_.clear();
+    scene_ = std::move(scene);
+    refreshTeeth();
+    viewport_->update();
+}
+
+bool MainWindow::saveSessionFile(const QString& file) {
+    if (scene_.teeth.empty()) {
+        showError("There is nothing to save: open a scan first.");
+        return false;
+    }
+    if (const Status saved = saveSession(file.toStdString(), scene_); !saved) {
+        showError(QString::fromStdString(saved.error()));
+        return false;
+    }
+    session_file_ = file;
+    autosave_->markSaved();
+    setWindowTitle(QString("%1 — Opal").arg(QFileInfo(file).fileName()));
+    statusBar()->showMessage(QString("Saved %1").arg(file), 10000);
+    return true;
+}
+
+void MainWindow::saveSessionWithDialog() {
+    QString path = QFileDialog::getSaveFileName(this, "Save session", session_file_, "Opal sessions (*.opal)");
+    if (path.isEmpty()) return;
+    if (!path.endsWith(".opal", Qt::CaseInsensitive)) path += ".opal";
+    saveSessionFile(path);
+}
+
+std::vector<std::filesystem::path> MainWindow::recoverableAutosaves() const { return Autosave::orphans(autosave_->directory()); }
+
+bool MainWindow::recoverAutosave(const std::filesystem::path& autosave) {
+    auto opened = openSession(autosave, plugins_);
+    if (!opened) {
+        showError(QString::fromStdString(opened.error()));
+        return false;
+    }
+    adoptSession(std::move(opened->scene));
+    // Recovered work is not saved anywhere yet: it stays marked as changed.
+    session_file_.clear();
+    autosave_->markChanged();
+    Autosave::discard(autosave);
+    setWindowTitle("Recovered session — Opal");
+    statusBar()->showMessage("Recovered the session autosaved before Opal stopped. Save it to keep it.", 30000);
+    return true;
+}
+
+void MainWindow::offerRecovery() {
+    const auto autosaves = recoverableAutosaves();
+    if (autosaves.empty()) return;
+    const auto when = QFileInfo(QString::fromStdString(autosaves.front().string())).lastModified();
+    const auto answer = QMessageBox::question(
+        this, "Recover unsaved work",
+        QString("Opal did not close properly last time. Recover the work autosaved at %1?")
+            .arg(QLocale().toString(when, QLocale::ShortFormat)),
+        QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes);
+    if (answer == QMessageBox::Yes) recoverAutosave(autosaves.front());
+    else Autosave::discard(autosaves.front());
 }
 
 void MainWindow::refreshTeeth() {
@@ -212,6 +313,7 @@ bool MainWindow::flipHeightAxis(int index) {
         return false;
     }
     scene_.teeth[std::size_t(index)] = std::move(turned.front());
+    autosave_->markChanged();
     requestRobustDentine();
     statusBar()->showMessage(QString("%1: occlusal end turned over").arg(QString::fromStdString(scene_.teeth[std::size_t(index)].name())),
                              10000);
@@ -237,6 +339,7 @@ void MainWindow::adoptDentine(int, const DentineWorker::Outcome& outcome) {
     }
     for (std::size_t i = 0; i < outcome.teeth.size(); ++i)
         scene_.teeth[i].setDentine(outcome.teeth[i].dentineShared(), Tooth::DentineCorrespondence::VertexForVertex);
+    autosave_->markChanged();
     statusBar()->showMessage(QString("Dentine built in %1 ms").arg(outcome.milliseconds, 0, 'f', 0), 10000);
     viewport_->update();
     emit dentineAdopted();

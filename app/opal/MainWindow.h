@@ -5,6 +5,7 @@
 
 #include "Viewport.h"
 
+#include "opal/app/Autosave.h"
 #include "opal/app/DentineWorker.h"
 #include "opal/plugin/PluginRegistry.h"
 #include "opal/render/ShaderWatcher.h"
@@ -33,6 +34,18 @@ public:
     // follows eq. 5 along the axis) is built again.
     bool flipHeightAxis(int index);
 
+    // Sessions (.opal, opal/app/Session.h): opening one replaces the scene, dentines included;
+    // a failure shows its error and leaves the scene as it was.
+    bool openSessionFile(const QString& file);
+    bool saveSessionFile(const QString& file);
+    const QString& sessionFile() const { return session_file_; }
+    Autosave& autosave() { return *autosave_; }
+    // What a crashed Opal left (opal/app/Autosave.h), and taking it back.
+    std::vector<std::filesystem::path> recoverableAutosaves() const;
+    bool recoverAutosave(const std::filesystem::path& autosave);
+    // Asks whether to recover, if there is something to recover (at start-up).
+    void offerRecovery();
+
     const Scene& scene() const { return scene_; }
     Viewport& viewport() { return *viewport_; }
     QListWidget& toothList() { return *tooth_list_; }
@@ -54,6 +67,8 @@ protected:
 private:
     void buildMenus();
     void requestRobustDentine();
+    void adoptSession(Scene scene);
+    void saveSessionWithDialog();
     void adoptDentine(int request, const DentineWorker::Outcome& outcome);
     void openWithDialog();
     void showError(const QString& message);
@@ -71,6 +86,8 @@ private:
     bool error_dialogs_ = true;
     DentineWorker* dentine_worker_ = nullptr;
     ShaderWatcher* shader_watcher_ = nullptr;
+    Autosave* autosave_ = nullptr;
+    QString session_file_;
     bool dentine_pending_ = false;
     std::vector<std::shared_ptr<const ToothMesh>> replaced_dentines_;  // what the robust ones replace
 };

@@ -83,8 +83,11 @@ int main(int argc, char** argv) {
             app.exit(1);
         }, Qt::QueuedConnection);
     }
-    if (files.isEmpty()) files << QString::fromStdString(opal::bundledSampleScan().string());
+    // Work a crashed Opal left is offered back first; then the sample is not opened over it.
     window.show();
+    if (screenshot.isEmpty() && !window.recoverableAutosaves().empty()) window.offerRecovery();
+    if (files.isEmpty() && window.scene().teeth.empty()) files << QString::fromStdString(opal::bundledSampleScan().string());
+    if (files.isEmpty()) return app.exec();
     if (!window.openFiles(files) && !screenshot.isEmpty()) {
         std::cerr << "opal: " << window.lastError().toStdString() << "\n";
         return 1;

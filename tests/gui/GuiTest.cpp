@@ -13,6 +13,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QListWidget>
+#include <QProcess>
 #include <QSignalSpy>
 #include <QTest>
 
@@ -126,6 +127,9 @@ TEST_F(GuiTest, StandardViewsAndFitMoveTheCamera) {
 
 int main(int argc, char** argv) {
     ::testing::InitGoogleTest(&argc, argv);
+    // Autosaves go to a folder of the tests' own, not the user's.
+    const auto autosaves = opal::test::scratchDir("autosave");
+    qputenv("OPAL_AUTOSAVE_DIR", QByteArray::fromStdString(autosaves.string()));
     opal::setDefaultSurfaceFormat();
     QApplication app(argc, argv);
     return RUN_ALL_TESTS();
@@ -240,4 +244,97 @@ TEST_F(GuiTest, ASavedShaderReloadsWhileOpalRunsAndABrokenOneKeepsTheLastGoodPip
     EXPECT_NE(error.find("display.frag:3"), std::string::npos) << error;
     waitForFrame();
     EXPECT_EQ(centre(), QColor(255, 0, 0)) << "the last shaders that compiled should keep running";
+}
+
+// A session saved and opened again, in another window: the same teeth and the same picture.
+TEST_F(GuiTest, ASessionSavedAndOpenedAgainShowsTheSameImage) {
+    ASSERT_TRUE(window_->openFiles({QString::fromStdString(sampleMolar().string())}));
+    waitForRobustDentine();
+    ASSERT_TRUE(window_->flipHeightAxis(0));
+    waitForRobustDentine();
+    window_->viewport().showStandardView(StandardView::Buccal);
+    waitForFrame();
+    const QImage before = window_->viewport().grabFramebuffer();
+    const auto file = scratchDir("gui-session") / "crown for Mrs. Ødegård.opal";
+    ASSERT_TRUE(window_->saveSessionFile(QString::fromStdString(file.string()))) << window_->lastError().toStdString();
+    EXPECT_FALSE(window_->autosave().changed()) << "a saved session leaves nothing to autosave";
+
+    auto reopened = std::make_unique<gui::MainWindow>(plugins_);
+    reopened->setErrorDialogsEnabled(false);
+    reopened->resize(window_->size());
+    reopened->show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(reopened.get()));
+    ASSERT_TRUE(reopened->openFiles({QString::fromStdString(file.string())})) << reopened->lastError().toStdString();
+    EXPECT_FALSE(reopened->dentinePending()) << "the dentine comes with the session";
+    EXPECT_TRUE(reopened->scene().teeth.front().heightAxisOverridden());
+    QSignalSpy frames(&reopened->viewport(), &gui::Viewport::frameRendered);
+    reopened->viewport().update();
+    ASSERT_TRUE(frames.wait(10000));
+    const QImage after = reopened->viewport().grabFramebuffer();
+    ASSERT_EQ(before.size(), after.size());
+    EXPECT_TRUE(before == after) << "the reopened session should show the identical image";
+    EXPECT_EQ(reopened->sessionFile().toStdString(), file.string());
+}
+
+TEST_F(GuiTest, ASessionThatFailsToOpenLeavesTheSceneAsItWas) {
+    ASSERT_TRUE(window_->openFiles({QString::fromStdString(sampleIncisor().string())}));
+    const auto enamel = window_->scene().teeth.front().enamelShared();
+    const auto file = scratchDir("gui-bad-session") / "broken.opal";
+    std::ofstream(file) << "{\"opal_session\": 99, \"teeth\": []}";
+    EXPECT_FALSE(window_->openFiles({QString::fromStdString(file.string())}));
+    EXPECT_NE(window_->lastError().toStdString().find("saved by a newer Opal"), std::string::npos) << window_->lastError().toStdString();
+    ASSERT_EQ(window_->scene().teeth.size(), 1u);
+    EXPECT_EQ(window_->scene().teeth.front().enamelShared(), enamel);
+}
+
+// The real thing: opal is started on a scan, autosaves, and is killed (kill -9); the next
+// window finds what it left and takes it back.
+TEST_F(GuiTest, WorkAutosavedBeforeACrashIsRecovered) {
+    const auto dir = scratchDir("crash-autosave");
+    QProcess opal;
+    auto environment = QProcessEnvironment::systemEnvironment();
+    environment.insert("OPAL_AUTOSAVE_DIR", QString::fromStdString(dir.string()));
+    environment.insert("OPAL_AUTOSAVE_INTERVAL_MS", "200");
+    environment.insert("QT_QPA_PLATFORM", "xcb");
+    opal.setProcessEnvironment(environment);
+    opal.start(QString::fromStdString((buildDir() / "bin" / "opal").string()),
+               {QString::fromStdString(sampleIncisor().string())});
+    ASSERT_TRUE(opal.waitForStarted(10000));
+    const auto autosave = dir / ("opal-" + std::to_string(opal.processId()) + ".opal");
+    for (int waited = 0; !std::filesystem::exists(autosave) && waited < 30000; waited += 100) QTest::qWait(100);
+    ASSERT_TRUE(std::filesystem::exists(autosave)) << "opal did not autosave into " << dir;
+    QTest::qWait(300);  // let a save in progress finish or not: either way the last one is whole
+    opal.kill();        // SIGKILL: no clean-up runs
+    ASSERT_TRUE(opal.waitForFinished(10000));
+
+    ASSERT_EQ(::setenv("OPAL_AUTOSAVE_DIR", dir.c_str(), 1), 0);
+    auto next = std::make_unique<gui::MainWindow>(plugins_);
+    ::setenv("OPAL_AUTOSAVE_DIR", (scratchDir("autosave")).c_str(), 1);
+    next->setErrorDialogsEnabled(false);
+    const auto found = next->recoverableAutosaves();
+    ASSERT_EQ(found.size(), 1u);
+    EXPECT_EQ(found.front(), autosave);
+    ASSERT_TRUE(next->recoverAutosave(found.front())) << next->lastError().toStdString();
+    ASSERT_EQ(next->scene().teeth.size(), 1u);
+    EXPECT_EQ(next->scene().teeth.front().triangleCount(), 3512u);
+    EXPECT_TRUE(next->autosave().changed()) << "recovered work is unsaved work";
+    EXPECT_FALSE(std::filesystem::exists(autosave)) << "taken back, the autosave goes";
+}
+
+TEST_F(GuiTest, AClosedOpalLeavesNoAutosaveBehind) {
+    const auto dir = scratchDir("clean-exit");
+    QProcess opal;
+    auto environment = QProcessEnvironment::systemEnvironment();
+    environment.insert("OPAL_AUTOSAVE_DIR", QString::fromStdString(dir.string()));
+    environment.insert("QT_QPA_PLATFORM", "xcb");
+    opal.setProcessEnvironment(environment);
+    const auto shot = dir / "window.png";
+    opal.start(QString::fromStdString((buildDir() / "bin" / "opal").string()),
+               {QString::fromStdString(sampleIncisor().string()), "--screenshot", QString::fromStdString(shot.string())});
+    ASSERT_TRUE(opal.waitForFinished(60000));
+    EXPECT_EQ(opal.exitCode(), 0) << opal.readAllStandardError().toStdString();
+    std::vector<std::string> left;
+    for (const auto& entry : std::filesystem::directory_iterator(dir))
+        if (entry.path() != shot) left.push_back(entry.path().filename().string());
+    EXPECT_TRUE(left.empty()) << left.front();
 }
