@@ -257,7 +257,11 @@ Result<FileFormat> checkPly(const std::filesystem::path& file, std::uintmax_t si
         if (keyword == "property" && elements.empty())
             return makeError("line " + std::to_string(header_line) + " of the PLY header is a property of no element");
         if (keyword == "format") {
-            words >> format;
+            std::string version, extra;
+            words >> format >> version;
+            // OpenMesh's reader hung on a version it could not read ("1.0" is the only one).
+            if (version != "1.0" || (words >> extra))
+                return makeError("the PLY header's format line \"" + line.substr(0, 60) + "\" is not \"format TYPE 1.0\"");
         } else if (keyword == "element") {
             PlyElement element;
             std::string count_text;

@@ -296,7 +296,9 @@ TEST_F(ImporterTest, EveryInputTheFuzzersFoundGivesAnErrorOrTeeth) {
         if (scan) EXPECT_FALSE(scan->scan.components.empty()) << entry.path();
         else EXPECT_EQ(scan.error().rfind(entry.path().string() + ": ", 0), 0u) << scan.error();
     }
-    EXPECT_GE(inputs, 8u);
+    EXPECT_GE(inputs, 9u);
+    // OpenMesh's PLY reader hung on a format version it could not read.
+    EXPECT_NE(import(dir / "ply_format_version_unreadable.ply").error().find("is not \"format TYPE 1.0\""), std::string::npos);
     // OpenMesh's ASCII PLY reader, like its OFF reader, reads a stream of words: a vertex line of
     // four numbers shifted the faces (four billion corners).
     EXPECT_NE(import(dir / "ply_ascii_vertex_line_with_four_numbers.ply").error().find(
