@@ -333,11 +333,11 @@ Result<FileFormat> checkPly(const std::filesystem::path& file, std::uintmax_t si
 // vertex count. OpenMesh's reader takes n as it finds it, so a line that is not a face (one more
 // vertex than announced: "-66.07 173.9 157.9") would make it loop four billion times.
 Status checkOffFaces(const std::filesystem::path& file, std::uintmax_t vertices, std::uintmax_t faces,
-                     bool counts_on_signature_line, std::pair<std::size_t, std::size_t> vertex_words) {
+                     std::pair<std::size_t, std::size_t> vertex_words) {
     std::ifstream in(file, std::ios::binary);
     std::string line;
-    // Data lines before the faces: the signature, the counts (unless on the signature line), the vertices.
-    std::uintmax_t to_skip = 1 + (counts_on_signature_line ? 0 : 1) + vertices;
+    // Data lines before the faces: the signature, the counts, the vertices.
+    std::uintmax_t to_skip = 2 + vertices;
     std::uintmax_t line_number = 0, checked = 0;
     auto isDigits = [](const std::string& word) {
         return !word.empty() && word.size() <= 19 && word.find_first_not_of("0123456789") == std::string::npos;
@@ -417,17 +417,29 @@ Result<FileFormat> checkOff(const std::filesystem::path& file, std::uintmax_t si
     std::uintmax_t vertices = 0, faces = 0;
     std::string line;
     std::getline(words, line);
-    std::istringstream same_line(line);
-    const bool counts_on_signature_line = static_cast<bool>(same_line >> vertices >> faces);
-    if (!counts_on_signature_line) {
-        while (std::getline(words, line)) {
-            const auto first = line.find_first_not_of(" \t\r");
-            if (first == std::string::npos || line[first] == '#') continue;
-            std::istringstream counts(line);
-            if (!(counts >> vertices >> faces)) return makeError("the OFF header has no vertex and face counts");
-            break;
-        }
+    // The signature alone on its line, then the counts alone on theirs: OpenMesh's reader reads
+    // the counts from the line after the signature whatever comes first, and hung on counts it
+    // took from a vertex.
+    if (line.find_first_not_of(" \t\r") != std::string::npos)
+        return makeError("the OFF signature line holds more than the signature (put the counts on the next line)");
+    auto isCount = [](const std::string& word) {
+        return !word.empty() && word.size() <= 18 && word.find_first_not_of("0123456789") == std::string::npos;
+    };
+    bool found_counts = false;
+    while (std::getline(words, line)) {
+        const auto first = line.find_first_not_of(" \t\r");
+        if (first == std::string::npos || line[first] == '#') continue;
+        std::istringstream counts(line);
+        std::string v, f, e, extra;
+        counts >> v >> f >> e;
+        if (!isCount(v) || !isCount(f) || (!e.empty() && !isCount(e)) || (counts >> extra))
+            return makeError("the OFF header's counts line \"" + line.substr(0, 40) + "\" is not three counts");
+        vertices = std::stoull(v);
+        faces = std::stoull(f);
+        found_counts = true;
+        break;
     }
+    if (!found_counts) return makeError("the OFF header has no vertex and face counts");
     const std::uintmax_t per_vertex = 6, per_face = 8;
     if (vertices > size / per_vertex || faces > size / per_face)
         return makeError("the OFF header announces " + count(vertices) + " vertices and " + count(faces) +
@@ -439,7 +451,7 @@ Result<FileFormat> checkOff(const std::filesystem::path& file, std::uintmax_t si
     if (prefix.find('N') != std::string::npos) vertex_words = {vertex_words.first + 3, vertex_words.second + 3};
     if (prefix.find('C') != std::string::npos) vertex_words = {vertex_words.first + 3, vertex_words.second + 4};
     if (prefix.find("ST") != std::string::npos) vertex_words = {vertex_words.first + 2, vertex_words.second + 2};
-    const Status records = checkOffFaces(file, vertices, faces, counts_on_signature_line, vertex_words);
+    const Status records = checkOffFaces(file, vertices, faces, vertex_words);
     if (!records) return makeError(records.error());
     return FileFormat{"OFF (ascii)", "off"};
 }

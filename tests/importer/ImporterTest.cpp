@@ -296,7 +296,10 @@ TEST_F(ImporterTest, EveryInputTheFuzzersFoundGivesAnErrorOrTeeth) {
         if (scan) EXPECT_FALSE(scan->scan.components.empty()) << entry.path();
         else EXPECT_EQ(scan.error().rfind(entry.path().string() + ": ", 0), 0u) << scan.error();
     }
-    EXPECT_GE(inputs, 9u);
+    EXPECT_GE(inputs, 10u);
+    // OpenMesh's OFF reader took a vertex for the counts when they were on the signature line.
+    EXPECT_NE(import(dir / "off_counts_on_the_signature_line.off").error().find("the OFF signature line holds more than the signature"),
+              std::string::npos);
     // OpenMesh's PLY reader hung on a format version it could not read.
     EXPECT_NE(import(dir / "ply_format_version_unreadable.ply").error().find("is not \"format TYPE 1.0\""), std::string::npos);
     // OpenMesh's ASCII PLY reader, like its OFF reader, reads a stream of words: a vertex line of
