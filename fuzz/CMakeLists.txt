@@ -19,6 +19,17 @@ add_executable(opal-fuzz-params ParamsFuzzer.cpp)
 target_link_libraries(opal-fuzz-params PRIVATE opal::core)
 target_link_options(opal-fuzz-params PRIVATE -fsanitize=fuzzer)
 
+add_executable(opal-fuzz-session SessionFuzzer.cpp)
+target_link_libraries(opal-fuzz-session PRIVATE opal::core)
+target_compile_definitions(opal-fuzz-session PRIVATE
+  OPAL_FUZZ_ENVIRONMENT_PLUGIN="$<TARGET_FILE:opal-environment-openimageio>")
+target_link_options(opal-fuzz-session PRIVATE -fsanitize=fuzzer)
+add_dependencies(opal-fuzz-session opal-environment-openimageio)
+
+add_executable(opal-fuzz-session-mesh SessionMeshFuzzer.cpp)
+target_link_libraries(opal-fuzz-session-mesh PRIVATE opal::core)
+target_link_options(opal-fuzz-session-mesh PRIVATE -fsanitize=fuzzer)
+
 add_executable(opal-fuzz-seeds SeedMaker.cpp)
 target_link_libraries(opal-fuzz-seeds PRIVATE opal::core)
 target_compile_definitions(opal-fuzz-seeds PRIVATE OPAL_FUZZ_IMPORTER_PLUGIN="${importer_plugin}")

@@ -2,6 +2,11 @@
 // a few hundred triangles: small enough for the fuzzer to mutate quickly, real enough to reach
 // every branch of the readers) written in every format and encoding the importer reads.
 //   opal-fuzz-seeds OUT_DIR SCAN...   ->  OUT_DIR/{stl,ply,obj,off}/<scan>_<encoding>.<ext>
+// and a session of the first scan's patch: OUT_DIR/session/seed.opal with its meshes, and those
+// meshes again in OUT_DIR/session-mesh/.
+#include "opal/app/Session.h"
+#include "opal/io/ExactPly.h"
+#include "opal/layers/DentineScaling.h"
 #include "opal/plugin/PluginRegistry.h"
 #include "opal/plugin/ScanImporter.h"
 
@@ -47,6 +52,7 @@ int main(int argc, char** argv) {
                    {"ply", "binary", Options::Binary}, {"ply", "ascii", Options::Default},
                    {"obj", "ascii", Options::Default}, {"off", "ascii", Options::Default}};
     int written = 0;
+    bool session_written = false;
     for (int i = 2; i < argc; ++i) {
         const std::filesystem::path scan = argv[i];
         auto importer = plugins.importerFor(scan);
@@ -57,6 +63,21 @@ int main(int argc, char** argv) {
             continue;
         }
         const opal::ToothMesh patch = patchOf(imported->scan.components.front());
+        if (!session_written) {
+            opal::Scene scene;
+            opal::Tooth tooth("seed", std::make_shared<const opal::ToothMesh>(patch), opal::ToothType::Molar, opal::Jaw::Lower);
+            scene.teeth.push_back(tooth);
+            scene.effects.setUnchecked("stains.severity", {0.5});
+            std::filesystem::create_directories(out / "session");
+            const auto session = out / "session" / "seed.opal";
+            if (opal::saveSession(session, scene)) {
+                std::filesystem::create_directories(out / "session-mesh");
+                for (const auto& mesh : std::filesystem::directory_iterator(opal::sessionMeshFolder(session)))
+                    std::filesystem::copy_file(mesh.path(), out / "session-mesh" / mesh.path().filename(),
+                                               std::filesystem::copy_options::overwrite_existing);
+                session_written = true;
+            }
+        }
         for (const auto& format : formats) {
             const auto dir = out / format.extension;
             std::filesystem::create_directories(dir);

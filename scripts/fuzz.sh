@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Fuzzes the scan importer (one libFuzzer target per format: STL, PLY, OBJ, OFF) and the
-# material parameter files, each for a bounded time, under ASan and UBSan.
+# Fuzzes the scan importer (one libFuzzer target per format: STL, PLY, OBJ, OFF), the session
+# loader and its mesh reader, and the material parameter files, each for a bounded time, under
+# ASan and UBSan.
 #   bash scripts/fuzz.sh [SECONDS_PER_TARGET]     (default 60; CI runs a short smoke)
 # Seeds are patches of the bundled scans and, where ../shared/data/scans is, of the shared ones.
 # The corpus grows in build/sanitize/corpus/ from run to run. A crash stops with the input saved
@@ -13,7 +14,7 @@ seconds=${1:-60}
 bash scripts/setup-debian.sh --fuzz
 cmake --preset sanitize >/dev/null
 cmake --build --preset sanitize --target opal-fuzz-import-stl opal-fuzz-import-ply opal-fuzz-import-obj \
-  opal-fuzz-import-off opal-fuzz-params opal-fuzz-seeds
+  opal-fuzz-import-off opal-fuzz-params opal-fuzz-session opal-fuzz-session-mesh opal-fuzz-seeds
 build=build/sanitize
 
 scans=(resources/samples/*.ply resources/samples/*.obj)
@@ -40,7 +41,11 @@ status=0
 report="$build/fuzz-report.md"
 echo "| target | seconds | executions | corpus | crashes |" >"$report"
 echo "|---|---|---|---|---|" >>"$report"
-for target in import-stl import-ply import-obj import-off params; do
+# The session fuzzer's JSON refers to the seed session's meshes; they move out of its seeds (only
+# the JSON is fuzzed) to where the fuzzer copies them from.
+mv "$build/seeds/session/seed.opal-meshes" "$build/seeds/meshes-of-the-seed-session"
+export OPAL_FUZZ_SESSION_MESHES="$PWD/$build/seeds/meshes-of-the-seed-session"
+for target in import-stl import-ply import-obj import-off params session session-mesh; do
   seeds="$build/seeds/${target#import-}"
   corpus="$build/corpus/$target"
   crashes="$build/crashes/$target"

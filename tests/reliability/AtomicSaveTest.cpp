@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <csignal>
+#include <cstring>
 #include <fstream>
 #include <random>
 #include <sys/wait.h>
@@ -100,3 +101,4 @@ TEST(AtomicSave, AnImageSaveKilledAtAnyMomentLeavesAWholeFile) {
     }
     killDuringSaves(target, versions, [&](std::size_t i) { return static_cast<bool>(writeImage(target, images[i])); }, 30);
 }
+

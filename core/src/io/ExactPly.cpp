@@ -2,8 +2,10 @@
 
 #include "opal/io/FileChecks.h"
 
+#include <charconv>
 #include <cmath>
 #include <cstring>
+#include <exception>
 #include <fstream>
 #include <sstream>
 
@@ -70,9 +72,16 @@ Result<ToothMesh> readExactPly(const std::filesystem::path& file) {
     {
         std::istringstream lines(bytes.substr(0, end));
         std::string line;
+        // The counts as written: digits only (a fuzzer found the exception a bad one threw).
+        auto countAfter = [&](const std::string& prefix, std::size_t& count) {
+            if (line.rfind(prefix, 0) != 0) return;
+            const char* first = line.data() + prefix.size();
+            const char* last = line.data() + line.size();
+            if (std::from_chars(first, last, count).ptr != last) count = 0;
+        };
         while (std::getline(lines, line)) {
-            if (line.rfind("element vertex ", 0) == 0) vertices = std::stoull(line.substr(15));
-            if (line.rfind("element face ", 0) == 0) faces = std::stoull(line.substr(13));
+            countAfter("element vertex ", vertices);
+            countAfter("element face ", faces);
         }
     }
     // Only the layout this file writes: the header must be the very one it would write.
@@ -116,8 +125,15 @@ Result<ToothMesh> readExactPly(const std::filesystem::path& file) {
             if (k < 0 || static_cast<std::size_t>(k) >= vertices)
                 return makeError(name + ": triangle " + std::to_string(i) + " has the corner " + std::to_string(k) +
                                  ", not one of the " + std::to_string(vertices) + " vertices");
-        const auto face =
-            mesh.add_face(OpenMesh::VertexHandle(index[0]), OpenMesh::VertexHandle(index[1]), OpenMesh::VertexHandle(index[2]));
+        if (index[0] == index[1] || index[1] == index[2] || index[0] == index[2])
+            return makeError(name + ": triangle " + std::to_string(i) + " names one corner twice");
+        // OpenMesh throws on some faces it cannot join to the surface (a fuzzer found one).
+        OpenMesh::FaceHandle face;
+        try {
+            face = mesh.add_face(OpenMesh::VertexHandle(index[0]), OpenMesh::VertexHandle(index[1]),
+                                 OpenMesh::VertexHandle(index[2]));
+        } catch (const std::exception&) {
+        }
         if (!face.is_valid())
             return makeError(name + ": triangle " + std::to_string(i) + " does not fit the surface (not a manifold)");
         mesh.set_color(face, colour);
