@@ -385,11 +385,13 @@ Status checkOffFaces(const std::filesystem::path& file, std::uintmax_t vertices,
                 return makeError("line " + count(line_number) + ": the face's corner \"" + word.substr(0, 24) +
                                  "\" is not one of the " + count(vertices) + " vertices");
         }
-        std::size_t extra = 0;
-        while (words >> word) ++extra;
-        if (extra > 4)  // a face's colour, at most RGBA
-            return makeError("line " + count(line_number) + ": the face has " + std::to_string(extra) +
-                             " numbers after its corners, more than a colour");
+        // Nothing after the corners: OpenMesh's reader reads a stream of words, so a face colour
+        // or a stray number shifted every face after it (a fuzzer finding: 6 GB asked for).
+        if (words >> word)
+            return makeError("line " + count(line_number) + ": the face has more numbers than its " + count(corners) +
+                             " corners (face colours are not read)");
+        if (corners < 3)
+            return makeError("line " + count(line_number) + ": a face needs three corners, this one has " + count(corners));
         ++checked;
     }
     if (checked < faces)

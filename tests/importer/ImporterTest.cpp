@@ -296,7 +296,11 @@ TEST_F(ImporterTest, EveryInputTheFuzzersFoundGivesAnErrorOrTeeth) {
         if (scan) EXPECT_FALSE(scan->scan.components.empty()) << entry.path();
         else EXPECT_EQ(scan.error().rfind(entry.path().string() + ": ", 0), 0u) << scan.error();
     }
-    EXPECT_GE(inputs, 10u);
+    EXPECT_GE(inputs, 11u);
+    // Numbers after a face's corners shifted OpenMesh's OFF reader into a 6 GB allocation.
+    EXPECT_NE(import(dir / "off_face_with_numbers_after_its_corners.off").error().find("line 222: the face has more numbers than its 2 corners"),
+              std::string::npos)
+        << import(dir / "off_face_with_numbers_after_its_corners.off").error();
     // OpenMesh's OFF reader took a vertex for the counts when they were on the signature line.
     EXPECT_NE(import(dir / "off_counts_on_the_signature_line.off").error().find("the OFF signature line holds more than the signature"),
               std::string::npos);
