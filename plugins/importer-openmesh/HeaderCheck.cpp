@@ -25,34 +25,6 @@ std::string readPrefix(const std::filesystem::path& file, std::size_t bytes) {
 
 std::string count(std::uintmax_t n) { return std::to_string(n); }
 
-// Lines that hold data: not empty, not only white space, not a '#' comment. Readers of the text
-// formats loop over the counts their header gives, and some of them (OpenMesh's OFF reader)
-// keep "reading" past the end of a cut file; counting the lines first catches the cut.
-std::uintmax_t countDataLines(const std::filesystem::path& file, std::uintmax_t skip_bytes) {
-    std::ifstream in(file, std::ios::binary);
-    in.seekg(static_cast<std::streamoff>(skip_bytes));
-    std::uintmax_t lines = 0;
-    bool has_data = false, comment = false, line_start = true;
-    std::vector<char> buffer(1 << 16);
-    while (in.read(buffer.data(), static_cast<std::streamsize>(buffer.size())) || in.gcount() > 0) {
-        const auto n = static_cast<std::size_t>(in.gcount());
-        for (std::size_t i = 0; i < n; ++i) {
-            const char c = buffer[i];
-            if (c == '\n') {
-                lines += has_data && !comment;
-                has_data = comment = false;
-                line_start = true;
-                continue;
-            }
-            if (c == ' ' || c == '\t' || c == '\r') continue;
-            if (line_start && c == '#') comment = true;
-            line_start = false;
-            has_data = true;
-        }
-    }
-    return lines + (has_data && !comment);
-}
-
 bool looksLikeText(const std::string& bytes) {
     for (const unsigned char c : bytes)
         if (c == 0 || (c < 32 && c != '\n' && c != '\r' && c != '\t' && c != '\f' && c != '\v')) return false;
@@ -316,14 +288,7 @@ Result<FileFormat> checkPly(const std::filesystem::path& file, std::uintmax_t si
                              count(body) + " bytes follow the header (truncated?)");
         needed += element.count * per_record;
     }
-    if (ascii) {
-        std::uintmax_t records = 0;
-        for (const PlyElement& element : elements) records += element.count;
-        const std::uintmax_t data_lines = countDataLines(file, header_bytes);
-        if (data_lines < records)
-            return makeError("truncated: the PLY header announces " + count(records) + " records (one a line), but only " +
-                             count(data_lines) + " lines follow it");
-    }
+    // The walk also finds a cut file: it ends inside an element.
     if (const Status walked = checkPlyRecords(file, header_bytes, size, elements, format); !walked)
         return makeError(walked.error());
     return FileFormat{ascii ? "PLY (ascii)" : "PLY (binary)", "ply"};
