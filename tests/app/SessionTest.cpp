@@ -2,6 +2,7 @@
 // image; a session from a newer Opal, a damaged one or one that points outside its folder is an
 // error that names the file, and a save killed at any moment leaves the previous session whole.
 #include "../gl/RenderFixture.h"
+#include "FileBytes.h"
 
 #include "opal/app/Session.h"
 #include "opal/mesh/Brush.h"
@@ -19,12 +20,6 @@ using namespace opal;
 using namespace opal::test;
 
 namespace {
-
-std::string readText(const std::filesystem::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), {}};
-}
-void writeText(const std::filesystem::path& file, const std::string& text) { std::ofstream(file, std::ios::binary) << text; }
 
 void expectSameMesh(const ToothMesh& a, const ToothMesh& b, const char* what) {
     ASSERT_EQ(a.n_vertices(), b.n_vertices()) << what;
@@ -122,11 +117,11 @@ TEST_F(SessionTest, ASessionOfANewerOpalIsRefusedAndSaysSo) {
     loadSample(sampleIncisor());
     const auto file = scratchDir("session-newer") / "crown.opal";
     ASSERT_TRUE(saveSession(file, scene_));
-    std::string json = readText(file);
+    std::string json = readBytes(file);
     const auto at = json.find("\"opal_session\": 1");
     ASSERT_NE(at, std::string::npos) << json.substr(0, 200);
     json.replace(at, std::strlen("\"opal_session\": 1"), "\"opal_session\": 7");
-    writeText(file, json);
+    writeBytes(file, json);
     auto opened = openSession(file, plugins_);
     ASSERT_FALSE(opened);
     EXPECT_EQ(opened.error(), file.string() + ": the session was saved by a newer Opal (session format 7; this Opal reads up to 1): update Opal to open it");
@@ -137,34 +132,34 @@ TEST_F(SessionTest, DamagedSessionsAreErrorsThatNameTheFile) {
     const auto dir = scratchDir("session-damaged");
     const auto file = dir / "crown.opal";
     ASSERT_TRUE(saveSession(file, scene_));
-    const std::string json = readText(file);
+    const std::string json = readBytes(file);
 
-    writeText(file, json.substr(0, json.size() / 2));
+    writeBytes(file, json.substr(0, json.size() / 2));
     EXPECT_EQ(openSession(file, plugins_).error().rfind(file.string() + ": not an Opal session: not valid JSON", 0), 0u);
 
     // A mesh cut short.
-    writeText(file, json);
+    writeBytes(file, json);
     std::filesystem::path enamel;
     for (const auto& entry : std::filesystem::directory_iterator(sessionMeshFolder(file)))
         if (entry.path().filename().string().rfind("enamel-", 0) == 0) enamel = entry.path();
-    const std::string bytes = readText(enamel);
-    writeText(enamel, bytes.substr(0, bytes.size() - 100));
+    const std::string bytes = readBytes(enamel);
+    writeBytes(enamel, bytes.substr(0, bytes.size() - 100));
     const std::string truncated = openSession(file, plugins_).error();
     EXPECT_NE(truncated.find(enamel.string() + ": the file's size does not match"), std::string::npos) << truncated;
-    writeText(enamel, bytes);
+    writeBytes(enamel, bytes);
 
     // A session that points outside its own folder.
     std::string escaping = json;
     const auto mesh_at = escaping.find("crown.opal-meshes/enamel-");
     ASSERT_NE(mesh_at, std::string::npos);
     escaping.replace(mesh_at, std::strlen("crown.opal-meshes/"), "../../");
-    writeText(file, escaping);
+    writeBytes(file, escaping);
     EXPECT_NE(openSession(file, plugins_).error().find("tooth 1's enamel must name a file in crown.opal-meshes/"), std::string::npos)
         << openSession(file, plugins_).error();
 
-    writeText(file, "{\"teeth\": []}");
+    writeBytes(file, "{\"teeth\": []}");
     EXPECT_EQ(openSession(file, plugins_).error(), file.string() + ": not an Opal session (no \"opal_session\" version)");
-    writeText(file, json);
+    writeBytes(file, json);
     EXPECT_TRUE(openSession(file, plugins_));
 }
 

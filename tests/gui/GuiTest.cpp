@@ -287,18 +287,25 @@ TEST_F(GuiTest, ASessionThatFailsToOpenLeavesTheSceneAsItWas) {
     EXPECT_EQ(window_->scene().teeth.front().enamelShared(), enamel);
 }
 
+namespace {
+// The real opal, with its autosaves in `autosave_dir` (every `interval_ms` when given).
+void startOpal(QProcess& opal, const std::filesystem::path& autosave_dir, const QStringList& arguments,
+               const QString& interval_ms = {}) {
+    auto environment = QProcessEnvironment::systemEnvironment();
+    environment.insert("OPAL_AUTOSAVE_DIR", QString::fromStdString(autosave_dir.string()));
+    if (!interval_ms.isEmpty()) environment.insert("OPAL_AUTOSAVE_INTERVAL_MS", interval_ms);
+    environment.insert("QT_QPA_PLATFORM", "xcb");
+    opal.setProcessEnvironment(environment);
+    opal.start(QString::fromStdString((buildDir() / "bin" / "opal").string()), arguments);
+}
+}  // namespace
+
 // The real thing: opal is started on a scan, autosaves, and is killed (kill -9); the next
 // window finds what it left and takes it back.
 TEST_F(GuiTest, WorkAutosavedBeforeACrashIsRecovered) {
     const auto dir = scratchDir("crash-autosave");
     QProcess opal;
-    auto environment = QProcessEnvironment::systemEnvironment();
-    environment.insert("OPAL_AUTOSAVE_DIR", QString::fromStdString(dir.string()));
-    environment.insert("OPAL_AUTOSAVE_INTERVAL_MS", "200");
-    environment.insert("QT_QPA_PLATFORM", "xcb");
-    opal.setProcessEnvironment(environment);
-    opal.start(QString::fromStdString((buildDir() / "bin" / "opal").string()),
-               {QString::fromStdString(sampleIncisor().string())});
+    startOpal(opal, dir, {QString::fromStdString(sampleIncisor().string())}, "200");
     ASSERT_TRUE(opal.waitForStarted(10000));
     const auto autosave = dir / ("opal-" + std::to_string(opal.processId()) + ".opal");
     for (int waited = 0; !std::filesystem::exists(autosave) && waited < 30000; waited += 100) QTest::qWait(100);
@@ -324,13 +331,8 @@ TEST_F(GuiTest, WorkAutosavedBeforeACrashIsRecovered) {
 TEST_F(GuiTest, AClosedOpalLeavesNoAutosaveBehind) {
     const auto dir = scratchDir("clean-exit");
     QProcess opal;
-    auto environment = QProcessEnvironment::systemEnvironment();
-    environment.insert("OPAL_AUTOSAVE_DIR", QString::fromStdString(dir.string()));
-    environment.insert("QT_QPA_PLATFORM", "xcb");
-    opal.setProcessEnvironment(environment);
     const auto shot = dir / "window.png";
-    opal.start(QString::fromStdString((buildDir() / "bin" / "opal").string()),
-               {QString::fromStdString(sampleIncisor().string()), "--screenshot", QString::fromStdString(shot.string())});
+    startOpal(opal, dir, {QString::fromStdString(sampleIncisor().string()), "--screenshot", QString::fromStdString(shot.string())});
     ASSERT_TRUE(opal.waitForFinished(60000));
     EXPECT_EQ(opal.exitCode(), 0) << opal.readAllStandardError().toStdString();
     std::vector<std::string> left;

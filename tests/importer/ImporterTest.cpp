@@ -1,6 +1,7 @@
 // The scan importer plugin, loaded through the plugin host as the application loads it, on
 // files written in every format and on broken files made from real ones.
 
+#include "FileBytes.h"
 #include "TestPaths.h"
 
 #include "opal/app/SceneLoading.h"
@@ -42,14 +43,6 @@ protected:
 };
 PluginRegistry* ImporterTest::registry_ = nullptr;
 
-std::string readBytes(const std::filesystem::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), {}};
-}
-void writeBytes(const std::filesystem::path& file, const std::string& bytes) {
-    std::ofstream out(file, std::ios::binary);
-    out << bytes;
-}
 
 // The bundled molar in another format, written by OpenMesh's own writers.
 std::filesystem::path writeMolarAs(const ImportedScan& molar, const std::filesystem::path& file,

@@ -1,5 +1,6 @@
 // A save killed at any moment (kill -9 in the middle of the write) never damages the file that
 // was there: the file is always one whole version, the old one or the new one.
+#include "FileBytes.h"
 #include "TestPaths.h"
 
 #include "opal/io/Image.h"
@@ -20,11 +21,6 @@ using namespace opal;
 using namespace opal::test;
 
 namespace {
-
-std::string readBytes(const std::filesystem::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), {}};
-}
 
 ToothMesh molar() {
     ToothMesh mesh;
