@@ -9,9 +9,11 @@ add_library(opal-core SHARED
   src/mesh/MeshCleanup.cpp
   src/mesh/BoundaryLoops.cpp
   src/mesh/Brush.cpp
+  src/mesh/SurfacePick.cpp
   src/scene/ToothKind.cpp
   src/scene/Material.cpp
   src/scene/MaterialParameters.cpp
+  src/scene/MaterialControls.cpp
   src/scene/EffectSettings.cpp
   src/layers/ToothFrame.cpp
   src/layers/EnamelThickness.cpp

@@ -85,4 +85,14 @@ glm::dmat4 Camera::projection(double aspect) const {
     return glm::perspective(glm::radians(fov_y_degrees_), aspect, near_, far_);
 }
 
+Camera::Ray Camera::rayThrough(double ndc_x, double ndc_y, double aspect) const {
+    // Through the camera's own frame rather than an inverted matrix: exact at any clip range.
+    const glm::dvec3 forward = glm::normalize(target_ - eye_);
+    const glm::dvec3 right = glm::normalize(glm::cross(forward, up_));
+    const glm::dvec3 up = glm::cross(right, forward);
+    const double half_height = std::tan(0.5 * glm::radians(fov_y_degrees_));
+    const glm::dvec3 direction = forward + (ndc_x * half_height * aspect) * right + (ndc_y * half_height) * up;
+    return {eye_, glm::normalize(direction)};
+}
+
 }  // namespace opal

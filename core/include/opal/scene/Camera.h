@@ -25,6 +25,13 @@ public:
     glm::dmat4 view() const;
     glm::dmat4 projection(double aspect) const;
 
+    // The ray from the eye through a point of the image, given in normalised device coordinates
+    // (-1..1, +y up): what a click in the viewport points at.
+    struct Ray {
+        glm::dvec3 origin, direction;  // direction is a unit vector
+    };
+    Ray rayThrough(double ndc_x, double ndc_y, double aspect) const;
+
     const glm::dvec3& eye() const { return eye_; }
     const glm::dvec3& target() const { return target_; }
     const glm::dvec3& up() const { return up_; }

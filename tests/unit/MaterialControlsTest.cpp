@@ -1,0 +1,66 @@
+#include "opal/optics/ToothOptics.h"
+#include "opal/scene/MaterialControls.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+using namespace opal;
+
+TEST(MaterialControls, EveryControlStartsInsideItsRangeAndTheRangesAreTableOnes) {
+    const Material defaults = Material::paperDefaults();
+    std::set<std::pair<std::string, int>> seen;
+    for (const MaterialControl& control : materialControls()) {
+        EXPECT_TRUE(seen.insert({control.name, control.channel}).second) << control.name << " twice";
+        EXPECT_LT(control.low, control.high) << control.name;
+        const double value = control.value(defaults);
+        EXPECT_GE(value, control.low - 1e-12) << control.name << " " << control.channel;
+        EXPECT_LE(value, control.high + 1e-12) << control.name << " " << control.channel;
+        EXPECT_FALSE(control.source.empty());
+    }
+    EXPECT_EQ(materialControls().size(), 2u * 8u + 3u);
+    // Spot checks against Table 1 (cm^-1 there, mm^-1 here).
+    const auto find = [](const std::string& name, int channel) {
+        for (const auto& c : materialControls())
+            if (c.name == name && c.channel == channel) return c;
+        ADD_FAILURE() << name;
+        return MaterialControl{};
+    };
+    EXPECT_DOUBLE_EQ(find("enamel.sigma_s", 1).low, 7.5);   // 105 - 30 cm^-1
+    EXPECT_DOUBLE_EQ(find("enamel.sigma_s", 1).high, 13.5);
+    EXPECT_DOUBLE_EQ(find("dentine.sigma_s", 0).low, 19.6);  // 280 - 84
+    EXPECT_DOUBLE_EQ(find("dentine.g", -1).high, 0.95);
+    EXPECT_DOUBLE_EQ(find("p_t", -1).high, 1.0);
+}
+
+TEST(MaterialControls, EachControlSetsItsOwnNumberAndNoOther) {
+    for (const MaterialControl& control : materialControls()) {
+        Material material = Material::paperDefaults();
+        const double target = 0.25 * control.low + 0.75 * control.high;
+        control.set(material, target);
+        EXPECT_DOUBLE_EQ(control.value(material), target) << control.name;
+        for (const MaterialControl& other : materialControls()) {
+            if (other.name == control.name && other.channel == control.channel) continue;
+            EXPECT_DOUBLE_EQ(other.value(material), other.value(Material::paperDefaults()))
+                << "setting " << control.name << "[" << control.channel << "] changed " << other.name << "["
+                << other.channel << "]";
+        }
+    }
+}
+
+TEST(MaterialControls, PresetsStayInsideTheMeasuredIntervalsAndVaryWhatTheirCaptionsSay) {
+    const auto& presets = materialPresets();
+    ASSERT_GE(presets.size(), 7u);
+    EXPECT_EQ(presets.front().material, Material::paperDefaults());
+    for (const MaterialPreset& preset : presets)
+        EXPECT_TRUE(optics::outsideMeasuredIntervals(preset.material).empty()) << preset.name;
+    const Material defaults = Material::paperDefaults();
+    const Material& enamel = presets[1].material;
+    EXPECT_GT(enamel.enamel.sigma_s.g, defaults.enamel.sigma_s.g);
+    EXPECT_EQ(enamel.dentine, defaults.dentine);
+    const Material& dentine = presets[2].material;
+    EXPECT_EQ(dentine.enamel, defaults.enamel);
+    EXPECT_NE(dentine.dentine, defaults.dentine);
+    EXPECT_LT(presets[4].t_min_scale, 1.0);
+    EXPECT_GT(presets[4].t_max_scale, 1.0);
+}
