@@ -1,5 +1,12 @@
 # The GUI's widgets live in a library, so that the GUI tests drive the very same classes.
-add_library(opal-gui STATIC MainWindow.cpp MainWindow.h Viewport.cpp Viewport.h SoftwareOpenGl.cpp SoftwareOpenGl.h)
+add_library(opal-gui STATIC
+  MainWindow.cpp MainWindow.h
+  Viewport.cpp Viewport.h ViewportTool.h
+  SceneEditor.cpp SceneEditor.h
+  SculptTool.cpp SculptTool.h
+  MaterialPanel.cpp MaterialPanel.h
+  ToothPanel.cpp ToothPanel.h
+  SoftwareOpenGl.cpp SoftwareOpenGl.h)
 target_link_libraries(opal-gui PUBLIC opal::core Qt6::Widgets Qt6::OpenGLWidgets)
 target_include_directories(opal-gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 opal_set_warnings(opal-gui)

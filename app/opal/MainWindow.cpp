@@ -5,7 +5,19 @@
 #include "opal/plugin/ScanImporter.h"
 #include "opal/render/ShaderLibrary.h"
 
+#include "opal/layers/EnamelThickness.h"
+#include "opal/plugin/DentineBuilder.h"
+#include "opal/mesh/SurfacePick.h"
+#include "opal/scene/MaterialControls.h"
+
 #include <QAction>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QScrollArea>
+#include <QSlider>
+#include <QUndoStack>
 #include <QApplication>
 #include <QDockWidget>
 #include <QDragEnterEvent>
@@ -28,18 +40,22 @@ MainWindow::MainWindow(const PluginRegistry& plugins, QWidget* parent) : QMainWi
     setAcceptDrops(true);
     viewport_ = new Viewport(plugins_, scene_, this);
     setCentralWidget(viewport_);
-
-    tooth_list_ = new QListWidget(this);
-    auto* dock = new QDockWidget("Teeth", this);
-    dock->setObjectName("teeth");
-    dock->setWidget(tooth_list_);
-    addDockWidget(Qt::LeftDockWidgetArea, dock);
+    editor_ = new SceneEditor(scene_, this);
+    connect(editor_, &SceneEditor::changed, this, &MainWindow::sceneChanged);
+    sculpt_tool_ = new SculptTool(scene_, *editor_, plugins_, this);
+    connect(sculpt_tool_, &SculptTool::dabApplied, this, [this] {
+        autosave_->markChanged();
+        viewport_->update();
+    });
+    connect(sculpt_tool_, &SculptTool::failed, this, &MainWindow::showError);
+    connect(viewport_, &Viewport::clicked, this, &MainWindow::selectToothAt);
 
     triangles_label_ = new QLabel(this);
     frame_label_ = new QLabel(this);
     statusBar()->addPermanentWidget(triangles_label_);
     statusBar()->addPermanentWidget(frame_label_);
     connect(viewport_, &Viewport::frameRendered, this, [this](double gpu_ms, double wall_ms) {
+        sculpt_tool_->frameShown();
         frame_label_->setText(QString("frame %1 ms (GPU %2 ms)").arg(wall_ms, 0, 'f', 1).arg(gpu_ms, 0, 'f', 1));
     });
     connect(viewport_, &Viewport::renderError, this, &MainWindow::showError);
@@ -62,7 +78,8 @@ MainWindow::MainWindow(const PluginRegistry& plugins, QWidget* parent) : QMainWi
     dentine_worker_ = new DentineWorker(plugins_, this);
     connect(dentine_worker_, &DentineWorker::built, this, &MainWindow::adoptDentine);
     buildMenus();
-    resize(1280, 800);
+    buildPanels();
+    resize(1400, 860);
     refreshTeeth();
 
     if (!loadEnvironmentFile(QString::fromStdString(bundledEnvironment().string())))
@@ -98,12 +115,30 @@ void MainWindow::buildMenus() {
     QAction* quit = file->addAction("&Quit", this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
 
+    QMenu* edit = menuBar()->addMenu("&Edit");
+    QAction* undo = editor_->undoStack().createUndoAction(this, "&Undo");
+    undo->setShortcut(QKeySequence::Undo);
+    QAction* redo = editor_->undoStack().createRedoAction(this, "&Redo");
+    redo->setShortcut(QKeySequence::Redo);
+    edit->addAction(undo);
+    edit->addAction(redo);
+    edit->addSeparator();
+    sculpt_action_ = edit->addAction("&Sculpt");
+    sculpt_action_->setCheckable(true);
+    sculpt_action_->setShortcut(Qt::Key_S);
+    sculpt_action_->setToolTip("The left button sculpts the tooth under it (S); right drag turns the camera");
+    connect(sculpt_action_, &QAction::toggled, this, &MainWindow::setSculpting);
+
     QMenu* view = menuBar()->addMenu("&View");
     QToolBar* toolbar = addToolBar("Views");
     toolbar->setObjectName("views");
     QAction* fit = view->addAction("&Fit", viewport_, &Viewport::fitView);
     fit->setShortcut(Qt::Key_F);
     toolbar->addAction(fit);
+    toolbar->addAction(sculpt_action_);
+    toolbar->addAction(undo);
+    toolbar->addAction(redo);
+    toolbar->addSeparator();
     QAction* reload = view->addAction("&Reload shaders", viewport_, [this] { (void)viewport_->reloadShaders(); });
     reload->setShortcut(Qt::Key_F5);
     view->addSeparator();
@@ -124,7 +159,7 @@ void MainWindow::buildMenus() {
     // The height axis (cervical to occlusal end) is estimated from each tooth's shape; where the
     // estimate picked the wrong end, the technician turns it over.
     QMenu* tooth = menuBar()->addMenu("&Tooth");
-    tooth->addAction("&Flip height axis", this, [this] { flipHeightAxis(std::max(tooth_list_->currentRow(), 0)); });
+    tooth->addAction("&Flip height axis", this, [this] { flipHeightAxis(std::max(tooth_panel_->currentTooth(), 0)); });
 
     QMenu* help = menuBar()->addMenu("&Help");
     help->addAction("&Mouse and keys", this, &MainWindow::showMouseHelp);
@@ -157,9 +192,12 @@ bool MainWindow::openFiles(const QStringList& files) {
         return false;
     }
     scene_.teeth = std::move(teeth);
+    for (const Tooth& tooth : scene_.teeth)
+        if (tooth.dentineMethod() == "scaling") markFinal(tooth);
+    editor_->resetHistory();
     session_file_.clear();
     autosave_->markChanged();
-    requestRobustDentine();
+    requestDentines();
     applyStandardView(scene_, StandardView::Front, static_cast<double>(viewport_->width()) / std::max(viewport_->height(), 1),
                       scene_.camera);
     QStringList names;
@@ -182,10 +220,9 @@ bool MainWindow::openDentineSurface(const QString& file) {
         showError(QString::fromStdString(loaded.error()));
         return false;
     }
-    scene_.teeth.front() = std::move(tooth);
-    autosave_->markChanged();
+    markFinal(tooth);
+    editor_->setTeeth({std::move(tooth)}, "Dentine from a file");
     statusBar()->showMessage(QString("Dentine from %1").arg(file), 10000);
-    viewport_->update();
     return true;
 }
 
@@ -219,8 +256,11 @@ void MainWindow::adoptSession(Scene scene) {
     // The dentines come with the session: nothing to build, and a worker's result for the
     // scene before is for other enamel, so it is dropped when it comes.
     dentine_pending_ = false;
-    replaced_dentines_.clear();
+    pending_.clear();
     scene_ = std::move(scene);
+    for (const Tooth& tooth : scene_.teeth) markFinal(tooth);
+    editor_->resetHistory();
+    material_panel_->showMaterial(scene_.material);
     refreshTeeth();
     viewport_->update();
 }
@@ -280,23 +320,59 @@ void MainWindow::offerRecovery() {
 }
 
 void MainWindow::refreshTeeth() {
-    tooth_list_->clear();
+    tooth_panel_->showTeeth(scene_.teeth);
     const QLocale locale;
-    for (const Tooth& tooth : scene_.teeth) {
-        tooth_list_->addItem(QString("%1\n%2, %3 jaw, %4 triangles")
-                                 .arg(QString::fromStdString(tooth.name()))
-                                 .arg(QString::fromUtf8(toString(tooth.type()).data()))
-                                 .arg(QString::fromUtf8(toString(tooth.jaw()).data()))
-                                 .arg(locale.toString(static_cast<qulonglong>(tooth.triangleCount()))));
-    }
     triangles_label_->setText(QString("%1 triangles").arg(locale.toString(static_cast<qulonglong>(scene_.triangleCount()))));
 }
 
-void MainWindow::requestRobustDentine() {
-    dentine_pending_ = true;
-    replaced_dentines_.clear();
-    for (const Tooth& tooth : scene_.teeth) replaced_dentines_.push_back(tooth.dentineShared());
-    dentine_worker_->request(scene_.teeth, "robust");
+bool MainWindow::hasFinalDentine(const Tooth& tooth) const {
+    const auto dentine = tooth.dentineShared();
+    if (!dentine) return false;
+    for (const auto& final_dentine : final_dentines_)
+        if (final_dentine.lock() == dentine) return true;
+    return false;
+}
+
+void MainWindow::markFinal(const Tooth& tooth) {
+    std::erase_if(final_dentines_, [](const auto& weak) { return weak.expired(); });
+    if (tooth.hasDentine()) final_dentines_.push_back(tooth.dentineShared());
+}
+
+void MainWindow::requestDentines() {
+    pending_.clear();
+    std::vector<Tooth> teeth;
+    for (std::size_t i = 0; i < scene_.teeth.size(); ++i) {
+        const Tooth& tooth = scene_.teeth[i];
+        if (hasFinalDentine(tooth)) continue;
+        pending_.push_back({i, tooth.enamelShared(), tooth.dentineShared()});
+        teeth.push_back(tooth);
+    }
+    dentine_pending_ = !teeth.empty();
+    if (dentine_pending_) dentine_worker_->request(std::move(teeth));
+}
+
+void MainWindow::editTooth(int index, Tooth edited, const QString& text) {
+    if (index < 0 || std::size_t(index) >= scene_.teeth.size()) return;
+    // A stand-in dentine at once (the paper's scaling, a millisecond), its own from the worker.
+    std::vector<Tooth> one = {std::move(edited)};
+    if (const Status dentine = buildDentine(plugins_, one, "scaling"); !dentine) {
+        showError(QString::fromStdString(dentine.error()));
+        return;
+    }
+    if (one.front().dentineMethod() == "scaling") markFinal(one.front());
+    std::vector<Tooth> teeth = scene_.teeth;
+    teeth[std::size_t(index)] = std::move(one.front());
+    editor_->setTeeth(std::move(teeth), text);
+}
+
+void MainWindow::sceneChanged(SceneChange change) {
+    autosave_->markChanged();
+    if (change == SceneChange::Material) material_panel_->showMaterial(scene_.material);
+    if (change == SceneChange::Teeth) {
+        refreshTeeth();
+        requestDentines();
+    }
+    viewport_->update();
 }
 
 bool MainWindow::flipHeightAxis(int index) {
@@ -304,45 +380,148 @@ bool MainWindow::flipHeightAxis(int index) {
         showError(QString("There is no tooth %1 to turn over.").arg(index + 1));
         return false;
     }
-    // The tooth with its axis turned, and at once the scaled dentine for it; the robust one
-    // follows from the worker, as when a scan is opened.
-    std::vector<Tooth> turned = {scene_.teeth[std::size_t(index)]};
-    turned.front().overrideHeightAxis(-turned.front().heightAxis());
-    if (const Status dentine = buildDentine(plugins_, turned, "scaling"); !dentine) {
-        showError(QString::fromStdString(dentine.error()));
-        return false;
-    }
-    scene_.teeth[std::size_t(index)] = std::move(turned.front());
-    autosave_->markChanged();
-    requestRobustDentine();
+    Tooth turned = scene_.teeth[std::size_t(index)];
+    turned.overrideHeightAxis(-turned.heightAxis());
+    const int before = editor_->undoStack().count();
+    editTooth(index, std::move(turned), "Flip height axis");
+    if (editor_->undoStack().count() == before) return false;
     statusBar()->showMessage(QString("%1: occlusal end turned over").arg(QString::fromStdString(scene_.teeth[std::size_t(index)].name())),
                              10000);
-    viewport_->update();
     return true;
 }
 
 void MainWindow::adoptDentine(int, const DentineWorker::Outcome& outcome) {
-    dentine_pending_ = false;
-    // Only onto the enamel it was built from, in place of the scaled dentine it was requested
-    // for: a scan opened since has its own request (the worker delivers the newest only), and a
+    // Each onto the enamel it was built from, in place of the stand-in it was requested for: a
+    // tooth edited since has its own request (the worker delivers the newest only), and a
     // dentine read from a file since is the user's.
-    bool same = outcome.teeth.size() == scene_.teeth.size() && replaced_dentines_.size() == scene_.teeth.size();
-    for (std::size_t i = 0; same && i < outcome.teeth.size(); ++i)
-        same = outcome.teeth[i].enamelShared() == scene_.teeth[i].enamelShared() &&
-               scene_.teeth[i].dentineShared() == replaced_dentines_[i];
-    if (!same) return;
+    const std::vector<PendingDentine> pending = std::move(pending_);
+    pending_.clear();
+    dentine_pending_ = false;
     if (!outcome.error.empty()) {
-        statusBar()->showMessage(QString("The robust dentine failed (%1); showing the scaled one")
-                                     .arg(QString::fromStdString(outcome.error)),
+        statusBar()->showMessage(QString("A dentine failed (%1); showing the scaled one").arg(QString::fromStdString(outcome.error)),
                                  15000);
         return;
     }
-    for (std::size_t i = 0; i < outcome.teeth.size(); ++i)
-        scene_.teeth[i].setDentine(outcome.teeth[i].dentineShared(), Tooth::DentineCorrespondence::VertexForVertex);
+    bool adopted = false;
+    for (std::size_t k = 0; k < pending.size() && k < outcome.teeth.size(); ++k) {
+        const PendingDentine& wanted = pending[k];
+        if (wanted.index >= scene_.teeth.size()) continue;
+        Tooth& tooth = scene_.teeth[wanted.index];
+        if (tooth.enamelShared() != wanted.enamel || tooth.dentineShared() != wanted.stand_in) continue;
+        if (outcome.teeth[k].enamelShared() != wanted.enamel) continue;
+        tooth.setDentine(outcome.teeth[k].dentineShared(), outcome.teeth[k].dentineCorrespondence());
+        markFinal(tooth);
+        adopted = true;
+    }
+    if (!adopted) return;
     autosave_->markChanged();
     statusBar()->showMessage(QString("Dentine built in %1 ms").arg(outcome.milliseconds, 0, 'f', 0), 10000);
     viewport_->update();
     emit dentineAdopted();
+}
+
+void MainWindow::setSculpting(bool on) {
+    if (sculpt_action_->isChecked() != on) sculpt_action_->setChecked(on);  // comes back here
+    else viewport_->setTool(on ? sculpt_tool_ : nullptr);
+}
+
+void MainWindow::applyMaterialPreset(int index) {
+    const auto& presets = materialPresets();
+    if (index < 0 || std::size_t(index) >= presets.size()) return;
+    const MaterialPreset& preset = presets[std::size_t(index)];
+    QUndoStack& stack = editor_->undoStack();
+    stack.beginMacro(QString::fromStdString(preset.name));
+    editor_->setMaterial(preset.material, QString::fromStdString(preset.name));
+    // The thickness scales apply to each tooth type's own range, so a preset applied twice
+    // gives the same teeth.
+    std::vector<Tooth> teeth = scene_.teeth;
+    bool thickness_changed = false;
+    for (Tooth& tooth : teeth) {
+        const EnamelThickness base = layers::defaultEnamelThickness(tooth.type());
+        const EnamelThickness wanted{base.t_min_mm * preset.t_min_scale, base.t_max_mm * preset.t_max_scale};
+        if (wanted.t_min_mm == tooth.enamelThickness().t_min_mm && wanted.t_max_mm == tooth.enamelThickness().t_max_mm) continue;
+        tooth.setEnamelThickness(wanted);
+        thickness_changed = true;
+    }
+    if (thickness_changed) {
+        if (const Status dentine = buildDentine(plugins_, teeth, "scaling"); !dentine) showError(QString::fromStdString(dentine.error()));
+        else {
+            for (const Tooth& tooth : teeth)
+                if (tooth.dentineMethod() == "scaling") markFinal(tooth);
+            editor_->setTeeth(std::move(teeth), "Enamel thickness");
+        }
+    }
+    stack.endMacro();
+}
+
+void MainWindow::selectToothAt(const Camera::Ray& ray) {
+    std::optional<double> nearest;
+    int index = -1;
+    for (std::size_t i = 0; i < scene_.teeth.size(); ++i)
+        if (const auto hit = firstHit(scene_.teeth[i].enamel(), ray.origin, ray.direction); hit && (!nearest || hit->distance < *nearest)) {
+            nearest = hit->distance;
+            index = int(i);
+        }
+    if (index >= 0) tooth_panel_->selectTooth(index);
+}
+
+void MainWindow::buildPanels() {
+    std::vector<std::string> methods;
+    for (const DentineBuilder* builder : plugins_.dentineBuilders()) methods.push_back(builder->method());
+    tooth_panel_ = new ToothPanel(methods, this);
+    connect(tooth_panel_, &ToothPanel::toothEdited, this, &MainWindow::editTooth);
+    connect(tooth_panel_, &ToothPanel::flipRequested, this, &MainWindow::flipHeightAxis);
+    auto* teeth_dock = new QDockWidget("Teeth", this);
+    teeth_dock->setObjectName("teeth");
+    teeth_dock->setWidget(tooth_panel_);
+    addDockWidget(Qt::LeftDockWidgetArea, teeth_dock);
+
+    auto* sculpt_panel = new QWidget(this);
+    buildSculptPanel(sculpt_panel);
+    auto* sculpt_dock = new QDockWidget("Sculpt", this);
+    sculpt_dock->setObjectName("sculpt");
+    sculpt_dock->setWidget(sculpt_panel);
+    addDockWidget(Qt::LeftDockWidgetArea, sculpt_dock);
+
+    material_panel_ = new MaterialPanel(this);
+    connect(material_panel_, &MaterialPanel::materialEdited, editor_, &SceneEditor::setMaterial);
+    connect(material_panel_, &MaterialPanel::presetChosen, this, &MainWindow::applyMaterialPreset);
+    auto* scroll = new QScrollArea(this);
+    scroll->setWidget(material_panel_);
+    scroll->setWidgetResizable(true);
+    auto* material_dock = new QDockWidget("Material", this);
+    material_dock->setObjectName("material");
+    material_dock->setWidget(scroll);
+    addDockWidget(Qt::RightDockWidgetArea, material_dock);
+}
+
+void MainWindow::buildSculptPanel(QWidget* panel) {
+    auto* form = new QFormLayout(panel);
+    auto* enable = new QCheckBox("Sculpt with the left button (S)", panel);
+    connect(sculpt_action_, &QAction::toggled, enable, &QCheckBox::setChecked);
+    connect(enable, &QCheckBox::toggled, this, &MainWindow::setSculpting);
+    auto* kind = new QComboBox(panel);
+    for (BrushKind k : {BrushKind::Inflate, BrushKind::Deflate, BrushKind::Smooth, BrushKind::Flatten})
+        kind->addItem(QString::fromUtf8(toString(k).data()), int(k));
+    kind->setObjectName("brush");
+    auto* radius = new QDoubleSpinBox(panel);
+    radius->setRange(0.2, 8.0);
+    radius->setSingleStep(0.1);
+    radius->setSuffix(" mm");
+    radius->setValue(sculpt_tool_->settings().radius_mm);
+    auto* strength = new QSlider(Qt::Horizontal, panel);
+    strength->setRange(1, 100);
+    strength->setValue(int(std::lround(sculpt_tool_->settings().strength * 100)));
+    strength->setToolTip("Inflate and deflate: strength × 10% of the radius per dab; smooth and flatten: the share of "
+                         "the way per dab");
+    form->addRow(enable);
+    form->addRow("Brush", kind);
+    form->addRow("Radius", radius);
+    form->addRow("Strength", strength);
+    connect(kind, &QComboBox::currentIndexChanged, this,
+            [this, kind] { sculpt_tool_->settings().kind = static_cast<BrushKind>(kind->currentData().toInt()); });
+    connect(radius, &QDoubleSpinBox::valueChanged, this, [this](double mm) { sculpt_tool_->settings().radius_mm = mm; });
+    connect(strength, &QSlider::valueChanged, this, [this](int percent) { sculpt_tool_->settings().strength = percent / 100.0; });
 }
 
 QString MainWindow::statusText() const { return triangles_label_->text() + " | " + frame_label_->text(); }

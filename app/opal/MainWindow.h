@@ -1,8 +1,13 @@
 #pragma once
-// Opal's main window: the viewport in the middle, the list of teeth beside it, the triangle
-// count and frame time in the status bar. Scans open from the File menu, by drag and drop, or
-// from the command line; a scan that fails to open leaves the scene as it was and says why.
+// Opal's main window: the viewport in the middle; the teeth, the material and the tools in
+// panels beside it; the triangle count and frame time in the status bar. Scans open from the File
+// menu, by drag and drop, or from the command line; a scan that fails to open leaves the scene as
+// it was and says why. Every change to the scene goes through the SceneEditor's undo stack.
 
+#include "MaterialPanel.h"
+#include "SceneEditor.h"
+#include "SculptTool.h"
+#include "ToothPanel.h"
 #include "Viewport.h"
 
 #include "opal/app/Autosave.h"
@@ -48,7 +53,17 @@ public:
 
     const Scene& scene() const { return scene_; }
     Viewport& viewport() { return *viewport_; }
-    QListWidget& toothList() { return *tooth_list_; }
+    QListWidget& toothList() { return tooth_panel_->list(); }
+    ToothPanel& toothPanel() { return *tooth_panel_; }
+    MaterialPanel& materialPanel() { return *material_panel_; }
+    SceneEditor& editor() { return *editor_; }
+    SculptTool& sculptTool() { return *sculpt_tool_; }
+    // Turns the sculpt brush on (the left button sculpts) or off (it turns the camera).
+    void setSculpting(bool on);
+    // Applies preset `index` of materialPresets() as one undoable step.
+    void applyMaterialPreset(int index);
+    // The tooth a click at the ray selects (or none).
+    void selectToothAt(const Camera::Ray& ray);
     QString statusText() const;
     QString lastError() const { return last_error_; }
     // Whether the robust dentine of the scan shown is still being built (the scaled one is shown).
@@ -66,7 +81,16 @@ protected:
 
 private:
     void buildMenus();
-    void requestRobustDentine();
+    void buildPanels();
+    void buildSculptPanel(QWidget* panel);
+    // Builds, on the worker, the dentine of every tooth whose dentine was not made by its own
+    // method (the scaled stand-in shown meanwhile); at once when there is none.
+    void requestDentines();
+    bool hasFinalDentine(const Tooth& tooth) const;
+    void markFinal(const Tooth& tooth);
+    void sceneChanged(SceneChange change);
+    // A tooth edited in the panel: its stand-in dentine now, its own from the worker.
+    void editTooth(int index, Tooth edited, const QString& text);
     void adoptSession(Scene scene);
     void saveSessionWithDialog();
     void adoptDentine(int request, const DentineWorker::Outcome& outcome);
@@ -79,7 +103,11 @@ private:
     const PluginRegistry& plugins_;
     Scene scene_;
     Viewport* viewport_ = nullptr;
-    QListWidget* tooth_list_ = nullptr;
+    SceneEditor* editor_ = nullptr;
+    ToothPanel* tooth_panel_ = nullptr;
+    MaterialPanel* material_panel_ = nullptr;
+    SculptTool* sculpt_tool_ = nullptr;
+    QAction* sculpt_action_ = nullptr;
     QLabel* triangles_label_ = nullptr;
     QLabel* frame_label_ = nullptr;
     QString last_error_;
@@ -89,7 +117,14 @@ private:
     Autosave* autosave_ = nullptr;
     QString session_file_;
     bool dentine_pending_ = false;
-    std::vector<std::shared_ptr<const ToothMesh>> replaced_dentines_;  // what the robust ones replace
+    // The request on the worker: which teeth, on which enamel, replacing which stand-in.
+    struct PendingDentine {
+        std::size_t index;
+        std::shared_ptr<const ToothMesh> enamel, stand_in;
+    };
+    std::vector<PendingDentine> pending_;
+    // Dentines made by their tooth's own method (or given by the user): no rebuild is needed.
+    std::vector<std::weak_ptr<const ToothMesh>> final_dentines_;
 };
 
 }  // namespace opal::gui

@@ -11,6 +11,7 @@
 #include <QOpenGLFunctions>
 #include <QOpenGLFunctions_4_5_Core>
 #include <QOpenGLVersionFunctionsFactory>
+#include <QPainter>
 #include <QTimer>
 #include <QWheelEvent>
 
@@ -18,10 +19,40 @@
 
 namespace opal::gui {
 
+namespace {
+// Handles and the brush outline, drawn by QPainter in a transparent child: moving the pointer
+// repaints it alone, without rendering a frame.
+class ToolOverlay : public QWidget {
+public:
+    explicit ToolOverlay(Viewport& viewport) : QWidget(&viewport), viewport_(viewport) {
+        setAttribute(Qt::WA_TransparentForMouseEvents);
+        setAttribute(Qt::WA_NoSystemBackground);
+        setAttribute(Qt::WA_TranslucentBackground);
+    }
+
+protected:
+    void paintEvent(QPaintEvent*) override {
+        if (!viewport_.tool()) return;
+        QPainter painter(this);
+        painter.setRenderHint(QPainter::Antialiasing);
+        viewport_.tool()->paintOverlay(painter);
+    }
+
+private:
+    Viewport& viewport_;
+};
+}  // namespace
+
 Viewport::Viewport(const PluginRegistry& plugins, Scene& scene, QWidget* parent)
     : QOpenGLWidget(parent), plugins_(plugins), scene_(scene) {
     setMinimumSize(320, 240);
     setFocusPolicy(Qt::StrongFocus);
+    overlay_ = new ToolOverlay(*this);
+}
+
+void Viewport::resizeEvent(QResizeEvent* event) {
+    QOpenGLWidget::resizeEvent(event);
+    overlay_->setGeometry(rect());
 }
 
 Viewport::~Viewport() {
@@ -95,6 +126,7 @@ void Viewport::paintGL() {
         return;
     }
     renderer_->blitOutput(display_output, defaultFramebufferObject(), w, h);
+    overlay_->update();
     emit frameRendered(timing->gpu_ms, static_cast<double>(timer.nsecsElapsed()) * 1e-6);
 }
 
@@ -108,12 +140,59 @@ void Viewport::showStandardView(StandardView view) {
     update();
 }
 
-void Viewport::mousePressEvent(QMouseEvent* event) { last_mouse_ = event->position().toPoint(); }
+void Viewport::setTool(ViewportTool* tool) {
+    if (tool_dragging_ && tool_) tool_->release();
+    tool_dragging_ = false;
+    tool_ = tool;
+    setMouseTracking(tool != nullptr);  // the brush's ring follows the pointer
+    update();
+}
+
+Camera::Ray Viewport::rayAt(QPointF position) const {
+    if (tool_) tool_->setFocalPixels(0.5 * height() / std::tan(0.5 * scene_.camera.fovYDegrees() * M_PI / 180.0));
+    const double x = 2.0 * position.x() / std::max(width(), 1) - 1.0;
+    const double y = 1.0 - 2.0 * position.y() / std::max(height(), 1);
+    return scene_.camera.rayThrough(x, y, aspect());
+}
+
+void Viewport::mousePressEvent(QMouseEvent* event) {
+    last_mouse_ = press_position_ = event->position().toPoint();
+    dragged_ = false;
+    const bool plain_left = event->button() == Qt::LeftButton && !(event->modifiers() & Qt::ShiftModifier);
+    if (tool_ && plain_left) {
+        scene_.camera.setClipRangeFor(scene_.bounds());
+        tool_dragging_ = tool_->press(rayAt(event->position()), event->position());
+        if (tool_dragging_) update();
+    }
+}
+
+void Viewport::mouseReleaseEvent(QMouseEvent* event) {
+    if (event->button() != Qt::LeftButton) return;
+    if (tool_dragging_) {
+        tool_dragging_ = false;
+        tool_->release();
+        update();
+        return;
+    }
+    if (!dragged_) emit clicked(rayAt(event->position()));
+}
 
 void Viewport::mouseMoveEvent(QMouseEvent* event) {
     const QPoint position = event->position().toPoint();
     const QPoint delta = position - last_mouse_;
     last_mouse_ = position;
+    if ((position - press_position_).manhattanLength() > 3) dragged_ = true;
+    if (tool_dragging_) {
+        tool_->drag(rayAt(event->position()), event->position());
+        update();
+        overlay_->update();
+        return;
+    }
+    if (tool_ && event->buttons() == Qt::NoButton) {
+        tool_->hover(rayAt(event->position()), event->position());
+        overlay_->update();  // the overlay follows the pointer without a new frame
+        return;
+    }
     const bool pan = (event->buttons() & Qt::MiddleButton) ||
                      ((event->buttons() & Qt::LeftButton) && (event->modifiers() & Qt::ShiftModifier));
     if (pan) {

@@ -1,7 +1,10 @@
 #pragma once
 // The OpenGL viewport: renders the scene with the plugin pipeline and turns the camera with the
 // mouse. Left drag orbits, middle drag (or Shift + left drag) pans, the wheel zooms towards the
-// target, a double click fits the teeth into view.
+// target, a double click fits the teeth into view. With a tool active (a brush, the gizmo), a
+// left press on what the tool acts on goes to the tool, and right drag orbits.
+
+#include "ViewportTool.h"
 
 #include "opal/plugin/PluginRegistry.h"
 #include "opal/render/Renderer.h"
@@ -29,11 +32,20 @@ public:
     // fails (a GLSL error, say), the pipeline that was running stays, and the error is returned.
     Status reloadShaders();
 
+    // The tool the left button drives (nullptr: the camera only). Not owned.
+    void setTool(ViewportTool* tool);
+    ViewportTool* tool() const { return tool_; }
+    // The camera ray through a point of the widget (pixels, from the top left).
+    Camera::Ray rayAt(QPointF position) const;
+    double aspect() const;
+
 signals:
     void frameRendered(double gpu_ms, double wall_ms);
     void renderError(const QString& message);
     // After reloadShaders: an empty message when the new shaders run, else why they do not.
     void shadersReloaded(const QString& error);
+    // A left click that did not drag (selecting a tooth), with the ray through it.
+    void clicked(const opal::Camera::Ray& ray);
 
 protected:
     void initializeGL() override;
@@ -42,9 +54,10 @@ protected:
     void mouseMoveEvent(QMouseEvent* event) override;
     void wheelEvent(QWheelEvent* event) override;
     void mouseDoubleClickEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
 
 private:
-    double aspect() const;
     void releaseGl();
 
     const PluginRegistry& plugins_;
@@ -52,6 +65,11 @@ private:
     QOpenGLFunctions_4_5_Core* gl_ = nullptr;
     std::unique_ptr<Renderer> renderer_;
     QPoint last_mouse_;
+    QPoint press_position_;
+    ViewportTool* tool_ = nullptr;
+    QWidget* overlay_ = nullptr;
+    bool tool_dragging_ = false;
+    bool dragged_ = false;
     bool reported_error_ = false;
 };
 

@@ -19,6 +19,8 @@ DentineWorker::~DentineWorker() {
     }
 }
 
+int DentineWorker::request(std::vector<Tooth> teeth) { return request(std::move(teeth), std::string()); }
+
 int DentineWorker::request(std::vector<Tooth> teeth, const std::string& method) {
     const int number = ++newest_;
     auto* watcher = new QFutureWatcher<Outcome>();
@@ -33,7 +35,8 @@ int DentineWorker::request(std::vector<Tooth> teeth, const std::string& method) 
     watcher->setFuture(QtConcurrent::run([plugins, teeth = std::move(teeth), method]() mutable {
         Outcome outcome;
         const auto start = std::chrono::steady_clock::now();
-        if (const Status status = buildDentine(*plugins, teeth, method); !status) outcome.error = status.error();
+        const Status status = method.empty() ? buildEachToothsDentine(*plugins, teeth) : buildDentine(*plugins, teeth, method);
+        if (!status) outcome.error = status.error();
         outcome.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         outcome.teeth = std::move(teeth);
         return outcome;

@@ -81,6 +81,15 @@ Status buildDentine(const PluginRegistry& plugins, std::vector<Tooth>& teeth, co
     return Status::success();
 }
 
+Status buildEachToothsDentine(const PluginRegistry& plugins, std::vector<Tooth>& teeth) {
+    for (Tooth& tooth : teeth) {
+        std::vector<Tooth> one = {tooth};
+        if (const Status built = buildDentine(plugins, one, tooth.dentineMethod()); !built) return built;
+        tooth = std::move(one.front());
+    }
+    return Status::success();
+}
+
 Status loadDentineMesh(const PluginRegistry& plugins, const std::filesystem::path& file, Tooth& tooth) {
     auto importer = plugins.importerFor(file);
     if (!importer) return makeError(importer.error());

@@ -91,7 +91,10 @@ Status saveSession(const std::filesystem::path& file, const Scene& scene) {
                           {"enamel_thickness", QJsonObject{{"t_min", tooth.enamelThickness().t_min_mm},
                                                            {"t_max", tooth.enamelThickness().t_max_mm}}},
                           {"colours", QJsonObject{{"vertex", tooth.hasVertexColours()}, {"face", tooth.hasFaceColours()}}}};
-        if (tooth.heightAxisOverridden()) entry["height_axis"] = vec3(tooth.heightAxis());
+        // The axis is kept even when it was estimated: an edited crown would estimate another.
+        entry["height_axis"] = vec3(tooth.heightAxis());
+        entry["height_axis_overridden"] = tooth.heightAxisOverridden();
+        entry["dentine_method"] = QString::fromStdString(tooth.dentineMethod());
         if (tooth.hasDentine()) {
             auto dentine = writeMeshOf(*tooth.dentineShared(), "dentine", file);
             if (!dentine) return makeError(dentine.error());
@@ -205,7 +208,14 @@ Result<OpenedSession> openSession(const std::filesystem::path& file, const Plugi
             auto axis = readVec3(entry.value("height_axis"), what + "'s height axis");
             if (!axis) return fail(axis.error());
             if (glm::dvec3 a = *axis; !(a.x * a.x + a.y * a.y + a.z * a.z > 0.0)) return fail(what + "'s height axis is zero");
-            tooth.overrideHeightAxis(*axis);
+            // Sessions before "height_axis_overridden" stored the axis only when it was overridden.
+            if (entry.value("height_axis_overridden").toBool(true)) tooth.overrideHeightAxis(*axis);
+            else tooth = tooth.withEnamel(*enamel, *axis);
+        }
+        if (entry.contains("dentine_method")) {
+            const std::string method = entry.value("dentine_method").toString().toStdString();
+            if (method.empty()) return fail(what + ": an empty dentine method");
+            tooth.setDentineMethod(method);
         }
         if (entry.contains("dentine")) {
             const QJsonObject dentine = entry.value("dentine").toObject();

@@ -25,6 +25,19 @@ bool Tooth::dentineMatchesEnamel() const {
            dentine_->n_vertices() == enamel_->n_vertices();
 }
 
+Tooth Tooth::withEnamel(std::shared_ptr<const ToothMesh> enamel) const { return withEnamel(std::move(enamel), height_axis_); }
+
+Tooth Tooth::withEnamel(std::shared_ptr<const ToothMesh> enamel, const glm::dvec3& height_axis) const {
+    Tooth edited = *this;
+    edited.enamel_ = std::move(enamel);
+    edited.dentine_.reset();
+    edited.dentine_correspondence_ = DentineCorrespondence::Separate;
+    edited.bounds_ = boundingBox(*edited.enamel_);
+    edited.barycentre_ = surfaceBarycentre(*edited.enamel_);
+    if (glm::length(height_axis) > 0.0) edited.height_axis_ = glm::normalize(height_axis);
+    return edited;
+}
+
 void Tooth::overrideHeightAxis(const glm::dvec3& axis) {
     if (!(glm::length(axis) > 0.0)) return;
     height_axis_ = glm::normalize(axis);

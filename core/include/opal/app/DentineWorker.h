@@ -28,6 +28,8 @@ public:
     // Starts building the teeth's dentines by `method` on a worker thread; returns the
     // request's number.
     int request(std::vector<Tooth> teeth, const std::string& method);
+    // The same, each tooth by its own method (Tooth::dentineMethod()).
+    int request(std::vector<Tooth> teeth);
 
     int newestRequest() const { return newest_; }
     bool busy() const { return !running_.empty(); }

@@ -31,6 +31,8 @@ Result<std::vector<ImportSummary>> importScans(const PluginRegistry& plugins,
 // Builds every tooth's dentine with the dentine-builder plugin of the given method (the paper's
 // "scaling", or the default "robust"). On failure no tooth is changed.
 Status buildDentine(const PluginRegistry& plugins, std::vector<Tooth>& teeth, const std::string& method = "robust");
+// The same, each tooth by its own method (Tooth::dentineMethod()).
+Status buildEachToothsDentine(const PluginRegistry& plugins, std::vector<Tooth>& teeth);
 
 // Writes each tooth's dentine as `folder`/NAME_dentine.ply, creating the folder; returns the
 // files written.

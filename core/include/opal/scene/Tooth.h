@@ -60,6 +60,17 @@ public:
         dentine_correspondence_ = correspondence;
     }
 
+    // The same tooth with another enamel surface, as an edit makes it: name, type, jaw, enamel
+    // thickness and dentine method are kept, and so is the height axis (an edit should not turn
+    // the tooth over; a rotation passes the turned axis). The bounds follow the new surface. It
+    // has no dentine until one is built for it.
+    Tooth withEnamel(std::shared_ptr<const ToothMesh> enamel) const;
+    Tooth withEnamel(std::shared_ptr<const ToothMesh> enamel, const glm::dvec3& height_axis) const;
+
+    // How this tooth's dentine is made: a dentine-builder plugin's method ("robust", "scaling").
+    const std::string& dentineMethod() const { return dentine_method_; }
+    void setDentineMethod(std::string method) { dentine_method_ = std::move(method); }
+
     bool hasVertexColours() const { return has_vertex_colours_; }
     bool hasFaceColours() const { return has_face_colours_; }
     void setColourFlags(bool vertex, bool face) { has_vertex_colours_ = vertex; has_face_colours_ = face; }
@@ -78,6 +89,7 @@ private:
     glm::dvec3 barycentre_{0.0};
     bool has_vertex_colours_ = false;
     bool has_face_colours_ = false;
+    std::string dentine_method_ = "robust";
 };
 
 // The automatic height axis: for a crown shell open at the cervical margin, the normal of the

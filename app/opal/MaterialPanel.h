@@ -1,0 +1,52 @@
+#pragma once
+// The material: a slider and a number for each optical parameter of the layer model, bounded by
+// the measured intervals of the paper's Table 1 (scene/MaterialControls.h; the tooltip gives the
+// interval and its source), the enamel's scattering model, the saliva coat, presets and reset.
+// Every move is live: the panel asks for the change, the scene editor makes it (undoably), and
+// the panel is told what the material now is.
+
+#include "opal/scene/Material.h"
+
+#include <QWidget>
+
+#include <vector>
+
+class QComboBox;
+class QCheckBox;
+class QDoubleSpinBox;
+class QSlider;
+
+namespace opal::gui {
+
+class MaterialPanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit MaterialPanel(QWidget* parent = nullptr);
+
+    // Shows the material (without asking for a change).
+    void showMaterial(const Material& material);
+
+    // For tests and scripting: the slider of control `index` of materialControls().
+    QSlider& slider(std::size_t index) { return *rows_[index].slider; }
+    QComboBox& presets() { return *presets_; }
+
+signals:
+    // `merge_key`: changes with the same key in a row are one undo step (a slider being dragged).
+    void materialEdited(const opal::Material& material, const QString& text, int merge_key);
+    void presetChosen(int index);  // of materialPresets()
+
+private:
+    struct Row {
+        QSlider* slider;
+        QDoubleSpinBox* number;
+    };
+    void edit(std::size_t control, double value);
+
+    Material shown_;
+    std::vector<Row> rows_;
+    QComboBox* presets_ = nullptr;
+    QComboBox* enamel_model_ = nullptr;
+    QCheckBox* saliva_ = nullptr;
+};
+
+}  // namespace opal::gui

@@ -1,0 +1,54 @@
+#pragma once
+// The teeth: a list, and for the tooth selected its type and jaw (which choose eq. 5's thickness
+// range and reference direction), its enamel thickness range, how its dentine is made, and its
+// height axis (estimated, turned over, or given). The panel asks for a change; the window makes
+// it through the scene editor, so that it can be undone.
+
+#include "opal/scene/Tooth.h"
+
+#include <QWidget>
+
+#include <string>
+#include <vector>
+
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QListWidget;
+class QPushButton;
+
+namespace opal::gui {
+
+class ToothPanel : public QWidget {
+    Q_OBJECT
+public:
+    ToothPanel(std::vector<std::string> dentine_methods, QWidget* parent = nullptr);
+
+    void showTeeth(const std::vector<Tooth>& teeth);
+    int currentTooth() const;  // -1 when there is none
+    void selectTooth(int index);
+    QListWidget& list() { return *list_; }
+
+signals:
+    void toothEdited(int index, const opal::Tooth& edited, const QString& text);
+    void flipRequested(int index);
+    void selectionChanged(int index);
+
+private:
+    void showDetails();
+    void edit(const QString& text, const std::function<void(Tooth&)>& change);
+
+    std::vector<Tooth> teeth_;
+    QListWidget* list_ = nullptr;
+    QWidget* details_ = nullptr;
+    QComboBox* type_ = nullptr;
+    QComboBox* jaw_ = nullptr;
+    QDoubleSpinBox* t_min_ = nullptr;
+    QDoubleSpinBox* t_max_ = nullptr;
+    QComboBox* dentine_ = nullptr;
+    QLabel* axis_ = nullptr;
+    QPushButton* flip_ = nullptr;
+    QPushButton* auto_axis_ = nullptr;
+};
+
+}  // namespace opal::gui
