@@ -1,7 +1,6 @@
 // Starts Opal's main window with a scan under Xvfb, as a user would, and looks at the viewport.
 
-#include "MainWindow.h"
-#include "TestPaths.h"
+#include "GuiFixture.h"
 
 #include "opal/app/SceneLoading.h"
 #include "opal/mesh/MeshGeometry.h"
@@ -24,44 +23,6 @@
 
 using namespace opal;
 using namespace opal::test;
-
-namespace {
-// The share of pixels that differ clearly from the top-left corner (the background).
-double foregroundFraction(const QImage& image) {
-    const QColor corner = image.pixelColor(2, 2);
-    std::size_t differing = 0;
-    for (int y = 0; y < image.height(); ++y)
-        for (int x = 0; x < image.width(); ++x) {
-            const QColor c = image.pixelColor(x, y);
-            if (std::abs(c.red() - corner.red()) + std::abs(c.green() - corner.green()) + std::abs(c.blue() - corner.blue()) > 60)
-                ++differing;
-        }
-    return static_cast<double>(differing) / (image.width() * image.height());
-}
-}  // namespace
-
-class GuiTest : public ::testing::Test {
-protected:
-    void SetUp() override {
-        plugins_.discover({pluginDir()});
-        window_ = std::make_unique<gui::MainWindow>(plugins_);
-        window_->setErrorDialogsEnabled(false);
-        window_->resize(900, 600);
-        window_->show();
-        ASSERT_TRUE(QTest::qWaitForWindowExposed(window_.get()));
-    }
-    void waitForFrame() {
-        QSignalSpy frames(&window_->viewport(), &gui::Viewport::frameRendered);
-        window_->viewport().update();
-        ASSERT_TRUE(frames.wait(10000)) << "no frame was rendered";
-    }
-    // Until the worker's dentine has come, or a minute has passed.
-    void waitForRobustDentine() {
-        for (int waited = 0; window_->dentinePending() && waited < 60000; waited += 50) QTest::qWait(50);
-    }
-    PluginRegistry plugins_;
-    std::unique_ptr<gui::MainWindow> window_;
-};
 
 TEST_F(GuiTest, ShowsAScanInTheViewportWithItsTeethAndTriangles) {
     ASSERT_TRUE(window_->openFiles({QString::fromStdString(sampleMolar().string())})) << window_->lastError().toStdString();
@@ -252,6 +213,8 @@ TEST_F(GuiTest, ASessionSavedAndOpenedAgainShowsTheSameImage) {
     waitForRobustDentine();
     ASSERT_TRUE(window_->flipHeightAxis(0));
     waitForRobustDentine();
+    // The same viewport size in both windows (the panels beside it size themselves to what they show).
+    window_->viewport().setFixedSize(480, 360);
     window_->viewport().showStandardView(StandardView::Buccal);
     waitForFrame();
     const QImage before = window_->viewport().grabFramebuffer();
@@ -264,6 +227,7 @@ TEST_F(GuiTest, ASessionSavedAndOpenedAgainShowsTheSameImage) {
     reopened->resize(window_->size());
     reopened->show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(reopened.get()));
+    reopened->viewport().setFixedSize(480, 360);
     ASSERT_TRUE(reopened->openFiles({QString::fromStdString(file.string())})) << reopened->lastError().toStdString();
     EXPECT_FALSE(reopened->dentinePending()) << "the dentine comes with the session";
     EXPECT_TRUE(reopened->scene().teeth.front().heightAxisOverridden());

@@ -1,0 +1,254 @@
+// The technician's edits in the real window: material sliders, presets, tooth settings and
+// sculpt strokes, each live in the viewport and each undone back to exactly what was there.
+
+#include "GuiFixture.h"
+
+#include "opal/mesh/MeshGeometry.h"
+#include "opal/scene/MaterialControls.h"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QMouseEvent>
+#include <QSlider>
+#include <QUndoStack>
+
+#include <glm/geometric.hpp>
+
+using namespace opal;
+using namespace opal::test;
+
+namespace {
+std::size_t controlIndex(const std::string& name, int channel) {
+    const auto& controls = materialControls();
+    for (std::size_t i = 0; i < controls.size(); ++i)
+        if (controls[i].name == name && controls[i].channel == channel) return i;
+    ADD_FAILURE() << "no control " << name;
+    return 0;
+}
+
+double meanAbsoluteDifference(const QImage& a, const QImage& b) {
+    double sum = 0.0;
+    for (int y = 0; y < a.height(); ++y)
+        for (int x = 0; x < a.width(); ++x) {
+            const QColor p = a.pixelColor(x, y), q = b.pixelColor(x, y);
+            sum += std::abs(p.red() - q.red()) + std::abs(p.green() - q.green()) + std::abs(p.blue() - q.blue());
+        }
+    return sum / (3.0 * a.width() * a.height());
+}
+
+// The mean of one channel (0 red, 1 green, 2 blue) over the pixels that differ from the
+// background (the top-left corner) in either image.
+double meanChannel(const QImage& image, int channel) {
+    double sum = 0.0;
+    const QColor corner = image.pixelColor(2, 2);
+    std::size_t count = 0;
+    for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x) {
+            const QColor p = image.pixelColor(x, y);
+            if (std::abs(p.red() - corner.red()) + std::abs(p.green() - corner.green()) + std::abs(p.blue() - corner.blue()) < 30) continue;
+            sum += channel == 0 ? p.red() : channel == 1 ? p.green() : p.blue();
+            ++count;
+        }
+    return count ? sum / double(count) : 0.0;
+}
+
+bool samePoints(const ToothMesh& a, const ToothMesh& b) {
+    if (a.n_vertices() != b.n_vertices()) return false;
+    for (const auto v : a.vertices())
+        if (a.point(v) != b.point(v)) return false;
+    return true;
+}
+
+void sendMouse(QWidget& widget, QEvent::Type type, QPointF position, Qt::MouseButton button, Qt::MouseButtons buttons) {
+    QMouseEvent event(type, position, widget.mapToGlobal(position), button, buttons, Qt::NoModifier);
+    QApplication::sendEvent(&widget, &event);
+}
+}  // namespace
+
+class EditingTest : public GuiTest {
+protected:
+    void openMolar() {
+        ASSERT_TRUE(window_->openFiles({QString::fromStdString(sampleMolar().string())})) << window_->lastError().toStdString();
+        waitForRobustDentine();
+        ASSERT_FALSE(window_->dentinePending());
+        waitForFrame();
+    }
+    QImage frame() {
+        waitForFrame();
+        return window_->viewport().grabFramebuffer();
+    }
+    // A stroke across the middle of the viewport, where the fitted tooth is.
+    void strokeAcrossTheMiddle(int dabs) {
+        gui::Viewport& viewport = window_->viewport();
+        const QPointF centre(viewport.width() / 2.0, viewport.height() / 2.0);
+        sendMouse(viewport, QEvent::MouseButtonPress, centre, Qt::LeftButton, Qt::LeftButton);
+        for (int i = 1; i <= dabs; ++i) {
+            sendMouse(viewport, QEvent::MouseMove, centre + QPointF(3.0 * i, 1.0 * i), Qt::NoButton, Qt::LeftButton);
+            QApplication::processEvents();
+        }
+        sendMouse(viewport, QEvent::MouseButtonRelease, centre + QPointF(3.0 * dabs, 1.0 * dabs), Qt::LeftButton, Qt::NoButton);
+    }
+};
+
+TEST_F(EditingTest, MovingAMaterialSliderChangesTheRenderAndUndoBringsItBack) {
+    openMolar();
+    const QImage before = frame();
+    // Enamel scattering up to the top of Table 1's interval, on the panel's own slider.
+    QSlider& slider = window_->materialPanel().slider(controlIndex("enamel.sigma_s", 1));
+    const double start = window_->scene().material.enamel.sigma_s.g;
+    slider.setValue(slider.maximum());
+    EXPECT_DOUBLE_EQ(window_->scene().material.enamel.sigma_s.g, 13.5);  // 105 + 30 cm^-1
+    EXPECT_EQ(window_->scene().material.enamel.sigma_s.r, Material::paperDefaults().enamel.sigma_s.r);
+    const QImage after = frame();
+    EXPECT_GT(meanAbsoluteDifference(before, after), 0.05) << "the render should follow the slider";
+    // More scattering in green alone: the enamel sends back more green, and the other channels
+    // hardly change (fig. 6, one channel at a time).
+    const double green = meanChannel(after, 1) - meanChannel(before, 1);
+    EXPECT_GT(green, 0.1);
+    EXPECT_GT(green, std::abs(meanChannel(after, 0) - meanChannel(before, 0)) + std::abs(meanChannel(after, 2) - meanChannel(before, 2)));
+
+    // A drag in steps is one undo step.
+    slider.setValue(slider.maximum() - 10);
+    slider.setValue(slider.maximum() - 20);
+    QUndoStack& stack = window_->editor().undoStack();
+    EXPECT_EQ(stack.count(), 1);
+    stack.undo();
+    EXPECT_DOUBLE_EQ(window_->scene().material.enamel.sigma_s.g, start);
+    EXPECT_EQ(window_->scene().material, Material::paperDefaults());
+    EXPECT_EQ(slider.value(), (slider.maximum() * 1) / 2) << "the panel shows the material it has";
+    EXPECT_TRUE(frame() == before) << "undo should give back the identical image";
+}
+
+TEST_F(EditingTest, APresetSetsMaterialAndThicknessAsOneStep) {
+    openMolar();
+    const EnamelThickness thickness = window_->scene().teeth.front().enamelThickness();
+    const auto& presets = materialPresets();
+    int both = -1;
+    for (std::size_t i = 0; i < presets.size(); ++i)
+        if (presets[i].t_max_scale != 1.0 && presets[i].material != Material::paperDefaults()) both = int(i);
+    ASSERT_GE(both, 0);
+    window_->applyMaterialPreset(both);
+    EXPECT_EQ(window_->scene().material, presets[std::size_t(both)].material);
+    EXPECT_NEAR(window_->scene().teeth.front().enamelThickness().t_max_mm, thickness.t_max_mm * presets[std::size_t(both)].t_max_scale, 1e-12);
+    EXPECT_TRUE(window_->dentinePending()) << "a new thickness needs a new dentine";
+    waitForRobustDentine();
+    EXPECT_EQ(window_->editor().undoStack().count(), 1);
+    window_->editor().undoStack().undo();
+    EXPECT_EQ(window_->scene().material, Material::paperDefaults());
+    EXPECT_EQ(window_->scene().teeth.front().enamelThickness().t_max_mm, thickness.t_max_mm);
+}
+
+TEST_F(EditingTest, ASculptStrokeChangesTheCrownAndUndoGivesBackTheIdenticalMesh) {
+    openMolar();
+    const Tooth original = window_->scene().teeth.front();
+    const QImage before = frame();
+    window_->setSculpting(true);
+    window_->sculptTool().settings() = {BrushKind::Inflate, 1.5, 1.0};
+    strokeAcrossTheMiddle(12);
+
+    const Tooth& stroked = window_->scene().teeth.front();
+    ASSERT_NE(stroked.enamelShared(), original.enamelShared()) << "the stroke did not reach the tooth";
+    EXPECT_EQ(stroked.enamel().n_vertices(), original.enamel().n_vertices());
+    // Inflate moves vertices outwards, some by about a tenth of the radius per dab.
+    double largest = 0.0;
+    for (const auto v : original.enamel().vertices())
+        largest = std::max(largest, double((stroked.enamel().point(v) - original.enamel().point(v)).length()));
+    EXPECT_GT(largest, 0.15);
+    EXPECT_LT(largest, 12 * 0.15 + 1e-3);
+    EXPECT_TRUE(stroked.dentineMatchesEnamel()) << "every dab brings a dentine for its own enamel";
+    EXPECT_EQ(window_->editor().undoStack().count(), 1) << "a stroke is one step";
+    EXPECT_EQ(window_->editor().undoStack().undoText(), "Inflate stroke");
+    EXPECT_FALSE(window_->sculptTool().dabLatenciesMs().empty());
+    const QImage after = frame();
+    EXPECT_GT(meanAbsoluteDifference(before, after), 0.05);
+    waitForRobustDentine();
+    const auto stroked_enamel = window_->scene().teeth.front().enamelShared();
+    const auto stroked_dentine = window_->scene().teeth.front().dentineShared();
+
+    window_->editor().undoStack().undo();
+    const Tooth& undone = window_->scene().teeth.front();
+    EXPECT_EQ(undone.enamelShared(), original.enamelShared());
+    EXPECT_TRUE(samePoints(undone.enamel(), original.enamel()));
+    EXPECT_EQ(undone.dentineShared(), original.dentineShared()) << "and the dentine there was";
+    EXPECT_FALSE(window_->dentinePending()) << "nothing to rebuild after an undo";
+    EXPECT_TRUE(frame() == before) << "undo should give back the identical image";
+
+    window_->editor().undoStack().redo();
+    EXPECT_EQ(window_->scene().teeth.front().enamelShared(), stroked_enamel);
+    waitForRobustDentine();
+    EXPECT_TRUE(samePoints(*window_->scene().teeth.front().dentineShared(), *stroked_dentine))
+        << "the redone stroke gets the dentine of its enamel again";
+}
+
+TEST_F(EditingTest, EachBrushDoesWhatItsNameSays) {
+    openMolar();
+    window_->setSculpting(true);
+    const auto volumeChange = [this](BrushKind kind) {
+        const Tooth before = window_->scene().teeth.front();
+        window_->sculptTool().settings() = {kind, 2.0, 1.0};
+        strokeAcrossTheMiddle(6);
+        const Tooth& after = window_->scene().teeth.front();
+        // The mean displacement along the original normals: out for inflate, in for deflate.
+        double along = 0.0, moved = 0.0;
+        for (const auto v : before.enamel().vertices()) {
+            const auto d = after.enamel().point(v) - before.enamel().point(v);
+            along += OpenMesh::dot(d, before.enamel().normal(v));
+            moved += d.length();
+        }
+        window_->editor().undoStack().undo();
+        return std::pair{along, moved};
+    };
+    const auto inflate = volumeChange(BrushKind::Inflate);
+    const auto deflate = volumeChange(BrushKind::Deflate);
+    const auto smooth = volumeChange(BrushKind::Smooth);
+    EXPECT_GT(inflate.first, 0.5 * inflate.second);
+    EXPECT_LT(deflate.first, -0.5 * deflate.second);
+    EXPECT_GT(smooth.second, 0.0);
+    EXPECT_LT(smooth.second, inflate.second) << "smoothing a scan moves it less than building it up";
+    EXPECT_EQ(window_->editor().undoStack().index(), 0);
+}
+
+TEST_F(EditingTest, AThicknessSetInTheToothPanelRebuildsTheDentineAndCanBeUndone) {
+    openMolar();
+    const Tooth original = window_->scene().teeth.front();
+    gui::ToothPanel& panel = window_->toothPanel();
+    ASSERT_EQ(panel.currentTooth(), 0);
+    QDoubleSpinBox* t_max = nullptr;
+    for (QDoubleSpinBox* box : panel.findChildren<QDoubleSpinBox*>())
+        if (box->toolTip().contains("t_max")) t_max = box;
+    ASSERT_NE(t_max, nullptr);
+    t_max->setValue(original.enamelThickness().t_max_mm + 0.5);
+    const Tooth& thicker = window_->scene().teeth.front();
+    EXPECT_NEAR(thicker.enamelThickness().t_max_mm, original.enamelThickness().t_max_mm + 0.5, 1e-9);
+    EXPECT_EQ(thicker.enamelShared(), original.enamelShared());
+    ASSERT_NE(thicker.dentineShared(), original.dentineShared());
+    waitForRobustDentine();
+    // A thicker enamel puts the dentine deeper: its vertices move towards the inside.
+    const Tooth& rebuilt = window_->scene().teeth.front();
+    double deeper = 0.0;
+    for (const auto v : original.enamel().vertices()) {
+        const double before = (original.dentineShared()->point(v) - original.enamel().point(v)).length();
+        const double after = (rebuilt.dentineShared()->point(v) - rebuilt.enamel().point(v)).length();
+        deeper += after - before;
+    }
+    EXPECT_GT(deeper / double(original.enamel().n_vertices()), 0.05);
+    window_->editor().undoStack().undo();
+    EXPECT_EQ(window_->scene().teeth.front().dentineShared(), original.dentineShared());
+    EXPECT_EQ(t_max->value(), original.enamelThickness().t_max_mm) << "the panel shows the tooth it has";
+}
+
+TEST_F(EditingTest, AClickOnAToothSelectsItAndOffTheTeethLeavesTheSelection) {
+    ASSERT_TRUE(window_->openFiles({QString::fromStdString(sampleMolar().string()),
+                                    QString::fromStdString(sampleIncisor().string())}));
+    ASSERT_EQ(window_->scene().teeth.size(), 2u);
+    window_->toothPanel().selectTooth(1);
+    const Tooth& molar = window_->scene().teeth.front();
+    // Aim at the molar's barycentre.
+    window_->viewport().showStandardView(StandardView::Front);
+    const Camera& camera = window_->scene().camera;
+    const glm::dvec3 direction = glm::normalize(molar.barycentre() - camera.eye());
+    window_->selectToothAt({camera.eye(), direction});
+    EXPECT_EQ(window_->toothPanel().currentTooth(), 0);
+    window_->selectToothAt({camera.eye(), -direction});
+    EXPECT_EQ(window_->toothPanel().currentTooth(), 0);
+}
