@@ -44,6 +44,7 @@ add_library(opal-core SHARED
   src/render/ToneMap.cpp
   src/render/DisplayPass.cpp
   src/render/Renderer.cpp
+  src/render/LayerView.cpp
   src/render/PipelineFactory.cpp
   src/render/OffscreenContext.cpp
   src/render/GlDebugOutput.cpp

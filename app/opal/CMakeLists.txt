@@ -6,6 +6,8 @@ add_library(opal-gui STATIC
   SculptTool.cpp SculptTool.h
   MaterialPanel.cpp MaterialPanel.h
   ToothPanel.cpp ToothPanel.h
+  LightingPanel.cpp LightingPanel.h
+  ImageExport.cpp ImageExport.h
   SoftwareOpenGl.cpp SoftwareOpenGl.h)
 target_link_libraries(opal-gui PUBLIC opal::core Qt6::Widgets Qt6::OpenGLWidgets)
 target_include_directories(opal-gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

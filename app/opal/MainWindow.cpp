@@ -7,6 +7,7 @@
 
 #include "opal/layers/EnamelThickness.h"
 #include "opal/plugin/DentineBuilder.h"
+#include "opal/io/MeshFile.h"
 #include "opal/mesh/SurfacePick.h"
 #include "opal/scene/MaterialControls.h"
 
@@ -17,12 +18,16 @@
 #include <QFormLayout>
 #include <QScrollArea>
 #include <QSlider>
+#include <QActionGroup>
+#include <QCloseEvent>
+#include <QSettings>
 #include <QUndoStack>
 #include <QApplication>
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QDropEvent>
 #include <QFileDialog>
+#include <QDir>
 #include <QFileInfo>
 #include <QLabel>
 #include <QListWidget>
@@ -80,6 +85,10 @@ MainWindow::MainWindow(const PluginRegistry& plugins, QWidget* parent) : QMainWi
     buildMenus();
     buildPanels();
     resize(1400, 860);
+    // The panels where the technician left them.
+    const QSettings settings;
+    restoreGeometry(settings.value("window/geometry").toByteArray());
+    restoreState(settings.value("window/state").toByteArray());
     refreshTeeth();
 
     if (!loadEnvironmentFile(QString::fromStdString(bundledEnvironment().string())))
@@ -99,6 +108,8 @@ void MainWindow::buildMenus() {
                                                           "Surfaces (*.stl *.ply *.obj *.off)");
         if (!path.isEmpty()) openDentineSurface(path);
     });
+    recent_menu_ = file->addMenu("Open &recent");
+    refreshRecentMenu();
     file->addSeparator();
     file->addAction("Open &session…", this, [this] {
         const QString path = QFileDialog::getOpenFileName(this, "Open session", {}, "Opal sessions (*.opal)");
@@ -111,6 +122,10 @@ void MainWindow::buildMenus() {
     save->setShortcut(QKeySequence::Save);
     QAction* save_as = file->addAction("Save session &as…", this, &MainWindow::saveSessionWithDialog);
     save_as->setShortcut(QKeySequence::SaveAs);
+    file->addSeparator();
+    QAction* export_image = file->addAction("&Export image…", this, &MainWindow::exportImageWithDialog);
+    export_image->setShortcut(Qt::CTRL | Qt::Key_E);
+    file->addAction("Export tooth &mesh…", this, &MainWindow::exportMeshWithDialog);
     file->addSeparator();
     QAction* quit = file->addAction("&Quit", this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
@@ -141,6 +156,7 @@ void MainWindow::buildMenus() {
     toolbar->addSeparator();
     QAction* reload = view->addAction("&Reload shaders", viewport_, [this] { (void)viewport_->reloadShaders(); });
     reload->setShortcut(Qt::Key_F5);
+    buildLayerMenu(view);
     view->addSeparator();
     const struct {
         const char* label;
@@ -203,6 +219,7 @@ bool MainWindow::openFiles(const QStringList& files) {
     QStringList names;
     for (const auto& summary : *imported) names << QString::fromStdString(summary.file.filename().string());
     setWindowTitle(QString("%1 — Opal").arg(names.join(", ")));
+    for (const QString& file : files) rememberRecentFile(file);
     const auto& first = imported->front();
     statusBar()->showMessage(QString::fromStdString(first.format + ": " + first.cleanup.summary()), 15000);
     refreshTeeth();
@@ -232,7 +249,12 @@ bool MainWindow::loadEnvironmentFile(const QString& file) {
         showError(QString::fromStdString(environment.error()));
         return false;
     }
+    // The rotation and exposure chosen stay with a new map.
+    const Environment previous = scene_.environment;
     scene_.environment = std::move(environment).value();
+    scene_.environment.rotation_degrees = previous.rotation_degrees;
+    scene_.environment.exposure_stops = previous.exposure_stops;
+    if (lighting_panel_) lighting_panel_->showEnvironment(scene_.environment);
     autosave_->markChanged();
     viewport_->update();
     return true;
@@ -247,6 +269,7 @@ bool MainWindow::openSessionFile(const QString& file) {
     adoptSession(std::move(opened->scene));
     session_file_ = file;
     autosave_->markSaved();
+    rememberRecentFile(file);
     setWindowTitle(QString("%1 — Opal").arg(QFileInfo(file).fileName()));
     statusBar()->showMessage(opened->warning.empty() ? QString("Opened %1").arg(file) : QString::fromStdString(opened->warning), 15000);
     return true;
@@ -261,6 +284,7 @@ void MainWindow::adoptSession(Scene scene) {
     for (const Tooth& tooth : scene_.teeth) markFinal(tooth);
     editor_->resetHistory();
     material_panel_->showMaterial(scene_.material);
+    lighting_panel_->showEnvironment(scene_.environment);
     refreshTeeth();
     viewport_->update();
 }
@@ -276,6 +300,7 @@ bool MainWindow::saveSessionFile(const QString& file) {
     }
     session_file_ = file;
     autosave_->markSaved();
+    rememberRecentFile(file);
     setWindowTitle(QString("%1 — Opal").arg(QFileInfo(file).fileName()));
     statusBar()->showMessage(QString("Saved %1").arg(file), 10000);
     return true;
@@ -493,6 +518,157 @@ void MainWindow::buildPanels() {
     material_dock->setObjectName("material");
     material_dock->setWidget(scroll);
     addDockWidget(Qt::RightDockWidgetArea, material_dock);
+
+    lighting_panel_ = new LightingPanel(plugins_, this);
+    connect(lighting_panel_, &LightingPanel::environmentFileChosen, this, &MainWindow::loadEnvironmentFile);
+    connect(lighting_panel_, &LightingPanel::rotationChanged, this, [this](double degrees) {
+        scene_.environment.rotation_degrees = degrees;
+        autosave_->markChanged();
+        viewport_->update();
+    });
+    connect(lighting_panel_, &LightingPanel::exposureChanged, this, [this](double stops) {
+        scene_.environment.exposure_stops = stops;
+        autosave_->markChanged();
+        viewport_->update();
+    });
+    connect(lighting_panel_, &LightingPanel::displayChanged, this, &MainWindow::setDisplay);
+    connect(lighting_panel_, &LightingPanel::backgroundChanged, this, [this](const Background& background) {
+        FrameSettings settings = viewport_->frameSettings();
+        settings.background_top = background.top;
+        settings.background_bottom = background.bottom;
+        viewport_->setFrameSettings(settings);
+    });
+    auto* lighting_dock = new QDockWidget("Lighting and display", this);
+    lighting_dock->setObjectName("lighting");
+    lighting_dock->setWidget(lighting_panel_);
+    addDockWidget(Qt::RightDockWidgetArea, lighting_dock);
+}
+
+bool MainWindow::setDisplay(const QString& display, const QString& view) {
+    PipelineChoice choice = viewport_->pipelineChoice();
+    choice.display = display.toStdString();
+    choice.view = view.toStdString();
+    if (const Status status = viewport_->setPipelineChoice(choice); !status) {
+        showError(QString::fromStdString(status.error()));
+        return false;
+    }
+    // As in opal-render: the paper's tone mapping serves the Standard view; a filmic view maps
+    // tones itself.
+    FrameSettings settings = viewport_->frameSettings();
+    settings.tone_mapping = view == "Standard";
+    viewport_->setFrameSettings(settings);
+    return true;
+}
+
+void MainWindow::buildLayerMenu(QMenu* view) {
+    QMenu* layers = view->addMenu("&Layers");
+    auto* group = new QActionGroup(this);
+    const auto add = [this, layers, group](const QString& label, LayerView kind, const std::string& term, QKeySequence key) {
+        QAction* action = layers->addAction(label);
+        action->setCheckable(true);
+        action->setShortcut(key);
+        group->addAction(action);
+        connect(action, &QAction::triggered, this, [this, kind, term] {
+            LayerViewChoice choice = viewport_->layerView();
+            choice.view = kind;
+            choice.term = term;
+            setLayerView(choice);
+        });
+        return action;
+    };
+    add("&Realistic", LayerView::Realistic, {}, Qt::Key_R)->setChecked(true);
+    add("&Enamel thickness", LayerView::EnamelThickness, {}, Qt::Key_T);
+    add("&Plain shading", LayerView::PlainShading, {}, Qt::Key_P);
+    layers->addSeparator();
+    for (const TermName& term : shadingTermNames()) add(QString::fromStdString(term.label), LayerView::Term, term.name, {});
+    layers->addSeparator();
+    QAction* split = layers->addAction("&Split: realistic on the left");
+    split->setCheckable(true);
+    split->setShortcut(Qt::Key_V);
+    connect(split, &QAction::toggled, this, [this](bool on) {
+        LayerViewChoice choice = viewport_->layerView();
+        choice.split = on;
+        setLayerView(choice);
+    });
+}
+
+void MainWindow::setLayerView(const LayerViewChoice& choice) { viewport_->setLayerView(choice); }
+
+bool MainWindow::exportImageFile(const QString& file, const ImageExportSettings& settings) {
+    const std::filesystem::path path = file.toStdString();
+    if (settings.turntable_frames > 0) {
+        auto written = exportTurntable(*viewport_, scene_.camera, path, settings);
+        if (!written) {
+            showError(QString::fromStdString(written.error()));
+            return false;
+        }
+        statusBar()->showMessage(QString("Wrote %1 frames beside %2").arg(written->size()).arg(file), 15000);
+        return true;
+    }
+    if (const Status status = exportImage(*viewport_, path, settings); !status) {
+        showError(QString::fromStdString(status.error()));
+        return false;
+    }
+    statusBar()->showMessage(QString("Wrote %1").arg(file), 15000);
+    return true;
+}
+
+void MainWindow::exportImageWithDialog() {
+    QSettings settings;
+    const QString folder = settings.value("export/folder", QDir::homePath()).toString();
+    ImageExportDialog dialog(QDir(folder).filePath("opal.png"), this);
+    if (dialog.exec() != QDialog::Accepted) return;
+    if (exportImageFile(dialog.file(), dialog.settings()))
+        settings.setValue("export/folder", QFileInfo(dialog.file()).absolutePath());
+}
+
+bool MainWindow::exportToothMesh(int index, const QString& file) {
+    if (index < 0 || std::size_t(index) >= scene_.teeth.size()) {
+        showError("There is no tooth to export: open a scan first.");
+        return false;
+    }
+    if (const Status written = writeMesh(file.toStdString(), scene_.teeth[std::size_t(index)].enamel()); !written) {
+        showError(QString::fromStdString(written.error()));
+        return false;
+    }
+    statusBar()->showMessage(QString("Wrote %1").arg(file), 15000);
+    return true;
+}
+
+void MainWindow::exportMeshWithDialog() {
+    const int index = std::max(tooth_panel_->currentTooth(), 0);
+    if (scene_.teeth.empty()) return showError("There is no tooth to export: open a scan first.");
+    const QString name = QString::fromStdString(scene_.teeth[std::size_t(index)].name());
+    const QString path = QFileDialog::getSaveFileName(this, "Export tooth mesh", name + "_edited.stl",
+                                                      "STL (*.stl);;PLY (*.ply);;OBJ (*.obj)");
+    if (!path.isEmpty()) exportToothMesh(index, path);
+}
+
+QStringList MainWindow::recentFiles() const { return QSettings().value("recent/files").toStringList(); }
+
+void MainWindow::rememberRecentFile(const QString& file) {
+    const QString absolute = QFileInfo(file).absoluteFilePath();
+    QStringList files = recentFiles();
+    files.removeAll(absolute);
+    files.prepend(absolute);
+    while (files.size() > 10) files.removeLast();
+    QSettings().setValue("recent/files", files);
+    refreshRecentMenu();
+}
+
+void MainWindow::refreshRecentMenu() {
+    recent_menu_->clear();
+    const QStringList files = recentFiles();
+    for (const QString& file : files)
+        recent_menu_->addAction(QFileInfo(file).fileName(), this, [this, file] { openFiles({file}); })->setToolTip(file);
+    recent_menu_->setEnabled(!files.isEmpty());
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    QSettings settings;
+    settings.setValue("window/geometry", saveGeometry());
+    settings.setValue("window/state", saveState());
+    QMainWindow::closeEvent(event);
 }
 
 void MainWindow::buildSculptPanel(QWidget* panel) {

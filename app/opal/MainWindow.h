@@ -4,6 +4,8 @@
 // menu, by drag and drop, or from the command line; a scan that fails to open leaves the scene as
 // it was and says why. Every change to the scene goes through the SceneEditor's undo stack.
 
+#include "ImageExport.h"
+#include "LightingPanel.h"
 #include "MaterialPanel.h"
 #include "SceneEditor.h"
 #include "SculptTool.h"
@@ -64,6 +66,22 @@ public:
     void applyMaterialPreset(int index);
     // The tooth a click at the ray selects (or none).
     void selectToothAt(const Camera::Ray& ray);
+
+    // An image (or a turntable sequence) of the scene as the viewport shows it; a failure shows
+    // its error.
+    bool exportImageFile(const QString& file, const ImageExportSettings& settings);
+    // Tooth `index`'s enamel surface as it now is (edits included), as STL, PLY or OBJ.
+    bool exportToothMesh(int index, const QString& file);
+    // What the viewport shows (also from the View menu).
+    void setLayerView(const LayerViewChoice& choice);
+    // The display and view of the display transform, and whether the paper's tone mapping
+    // applies (for the Standard view; a filmic view maps tones itself).
+    bool setDisplay(const QString& display, const QString& view);
+    LightingPanel& lightingPanel() { return *lighting_panel_; }
+
+    // Recently opened scans and sessions, newest first (kept with QSettings).
+    QStringList recentFiles() const;
+
     QString statusText() const;
     QString lastError() const { return last_error_; }
     // Whether the robust dentine of the scan shown is still being built (the scaled one is shown).
@@ -76,6 +94,7 @@ signals:
     void dentineAdopted();
 
 protected:
+    void closeEvent(QCloseEvent* event) override;
     void dragEnterEvent(QDragEnterEvent* event) override;
     void dropEvent(QDropEvent* event) override;
 
@@ -99,6 +118,11 @@ private:
     void refreshTeeth();
     void showAbout();
     void showMouseHelp();
+    void buildLayerMenu(QMenu* view);
+    void rememberRecentFile(const QString& file);
+    void refreshRecentMenu();
+    void exportImageWithDialog();
+    void exportMeshWithDialog();
 
     const PluginRegistry& plugins_;
     Scene scene_;
@@ -107,6 +131,8 @@ private:
     ToothPanel* tooth_panel_ = nullptr;
     MaterialPanel* material_panel_ = nullptr;
     SculptTool* sculpt_tool_ = nullptr;
+    LightingPanel* lighting_panel_ = nullptr;
+    QMenu* recent_menu_ = nullptr;
     QAction* sculpt_action_ = nullptr;
     QLabel* triangles_label_ = nullptr;
     QLabel* frame_label_ = nullptr;

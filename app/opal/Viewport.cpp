@@ -32,13 +32,41 @@ public:
 
 protected:
     void paintEvent(QPaintEvent*) override {
-        if (!viewport_.tool()) return;
         QPainter painter(this);
         painter.setRenderHint(QPainter::Antialiasing);
-        viewport_.tool()->paintOverlay(painter);
+        paintLayerLabels(painter);
+        if (viewport_.tool()) viewport_.tool()->paintOverlay(painter);
     }
 
 private:
+    // The thickness map's legend, and in a split view the line between the halves.
+    void paintLayerLabels(QPainter& painter) {
+        const LayerViewChoice& choice = viewport_.layerView();
+        if (choice.view == LayerView::Realistic) return;
+        const int left = choice.split ? width() / 2 : 0;
+        painter.setPen(QColor(255, 255, 255, 200));
+        if (choice.split) painter.drawLine(left, 0, left, height());
+        if (choice.view != LayerView::EnamelThickness) return;
+        const QRect bar(width() - 34, 40, 14, std::max(height() - 80, 40));
+        QLinearGradient gradient(bar.bottomLeft(), bar.topLeft());
+        for (int i = 0; i <= 16; ++i) {
+            const glm::vec3 c = viridis(i / 16.0);
+            gradient.setColorAt(i / 16.0, QColor::fromRgbF(c.r, c.g, c.b));
+        }
+        painter.fillRect(bar, gradient);
+        painter.drawRect(bar);
+        const QFontMetrics metrics(painter.font());
+        for (int i = 0; i <= 4; ++i) {
+            const double mm = choice.thickness_range_mm * i / 4.0;
+            const QString label = QString("%1 mm").arg(mm, 0, 'f', mm < 10 ? 2 : 1);
+            const int y = bar.bottom() - int(std::lround(bar.height() * i / 4.0));
+            painter.drawText(bar.left() - 6 - metrics.horizontalAdvance(label), y + metrics.ascent() / 2, label);
+        }
+        painter.drawText(QRect(width() - 160, 8, 150, 24), Qt::AlignRight, "Enamel along the view");
+    }
+
+public:
+
     Viewport& viewport_;
 };
 }  // namespace
@@ -68,6 +96,7 @@ void Viewport::releaseGl() {
     makeCurrent();
     renderer_->release();
     renderer_.reset();
+    presenter_.release(*gl_);
     doneCurrent();
 }
 
@@ -86,22 +115,65 @@ void Viewport::initializeGL() {
     startGlDebugOutput(*context());
     gl_ = QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_4_5_Core>(context());
     if (!gl_) return fail("OpenGL 4.5 core functions are not available: " + openGlRendererString());
-    auto renderer = createRenderer(*gl_, plugins_);
-    if (!renderer) return fail(renderer.error());
+    if (const Status built = buildPipeline(); !built) return fail(built.error());
+}
+
+Status Viewport::buildPipeline() {
+    auto renderer = createRenderer(*gl_, plugins_, pipeline_choice_);
+    if (!renderer) return makeError(renderer.error());
+    LayerViewPresenter presenter;
+    if (const Status ready = presenter.initialise(*gl_, ShaderLibrary()); !ready) {
+        (*renderer)->release();
+        return ready;
+    }
+    if (renderer_) renderer_->release();
+    presenter_.release(*gl_);
     renderer_ = std::move(renderer).value();
+    presenter_ = presenter;
+    return Status::success();
+}
+
+void Viewport::setLayerView(const LayerViewChoice& choice) {
+    layer_view_ = choice;
+    update();
+    overlay_->update();
+}
+
+void Viewport::setFrameSettings(const FrameSettings& settings) {
+    frame_settings_ = settings;
+    update();
+}
+
+Status Viewport::setPipelineChoice(const PipelineChoice& choice) {
+    const PipelineChoice previous = pipeline_choice_;
+    pipeline_choice_ = choice;
+    if (!gl_) return Status::success();  // used when the GL is initialised
+    makeCurrent();
+    const Status built = buildPipeline();
+    doneCurrent();
+    if (!built) pipeline_choice_ = previous;  // the running pipeline stays
+    update();
+    return built;
+}
+
+Result<FloatImage> Viewport::renderImage(int width, int height, const FrameSettings& settings, bool scene_linear) {
+    if (!renderer_) return makeError("there is no OpenGL pipeline to render with");
+    makeCurrent();
+    scene_.camera.setClipRangeFor(scene_.bounds());
+    auto timing = renderer_->render(scene_, width, height, settings);
+    Result<FloatImage> image = timing ? renderer_->read(scene_linear ? radiance_output : display_output)
+                                      : Result<FloatImage>(makeError(timing.error()));
+    doneCurrent();
+    update();  // the next frame renders at the viewport's size again
+    return image;
 }
 
 Status Viewport::reloadShaders() {
     if (!gl_) return makeError("there is no OpenGL 4.5 pipeline to reload");
     makeCurrent();
-    auto renderer = createRenderer(*gl_, plugins_);
-    if (renderer) {
-        if (renderer_) renderer_->release();
-        renderer_ = std::move(renderer).value();
-        reported_error_ = false;
-    }
+    const Status status = buildPipeline();
+    if (status) reported_error_ = false;
     doneCurrent();
-    const Status status = renderer ? Status::success() : makeError(renderer.error());
     emit shadersReloaded(status ? QString() : QString::fromStdString(status.error()));
     update();
     return status;
@@ -119,13 +191,16 @@ void Viewport::paintGL() {
     QElapsedTimer timer;
     timer.start();
     scene_.camera.setClipRangeFor(scene_.bounds());
-    auto timing = renderer_->render(scene_, w, h, FrameSettings{});
+    auto timing = renderer_->render(scene_, w, h, frame_settings_);
     if (!timing) {
         if (!reported_error_) emit renderError(QString::fromStdString(timing.error()));
         reported_error_ = true;
         return;
     }
     renderer_->blitOutput(display_output, defaultFramebufferObject(), w, h);
+    if (layer_view_.view != LayerView::Realistic)
+        presenter_.draw(*gl_, *renderer_, layer_view_, glm::vec3(scene_.camera.eye()), scene_.environment.exposure_stops,
+                        defaultFramebufferObject(), w, h, layer_view_.split ? w / 2 : 0);
     overlay_->update();
     emit frameRendered(timing->gpu_ms, static_cast<double>(timer.nsecsElapsed()) * 1e-6);
 }

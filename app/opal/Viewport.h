@@ -7,6 +7,8 @@
 #include "ViewportTool.h"
 
 #include "opal/plugin/PluginRegistry.h"
+#include "opal/render/LayerView.h"
+#include "opal/render/PipelineFactory.h"
 #include "opal/render/Renderer.h"
 #include "opal/scene/Scene.h"
 
@@ -31,6 +33,21 @@ public:
     // Builds the pipeline again, its shaders read anew from the override directories. If that
     // fails (a GLSL error, say), the pipeline that was running stays, and the error is returned.
     Status reloadShaders();
+
+    // What the viewport shows: the realistic image, a layer view, or both side by side.
+    void setLayerView(const LayerViewChoice& choice);
+    const LayerViewChoice& layerView() const { return layer_view_; }
+    // The display and view of the display transform (a new pipeline), and the frame's settings
+    // (background, tone mapping).
+    Status setPipelineChoice(const PipelineChoice& choice);
+    const PipelineChoice& pipelineChoice() const { return pipeline_choice_; }
+    void setFrameSettings(const FrameSettings& settings);
+    const FrameSettings& frameSettings() const { return frame_settings_; }
+
+    // Renders the scene once more at any size, off screen, and reads it back: display code
+    // values, or the scene-linear radiance (for EXR). The camera keeps its aspect by widening
+    // or narrowing the view.
+    Result<FloatImage> renderImage(int width, int height, const FrameSettings& settings, bool scene_linear);
 
     // The tool the left button drives (nullptr: the camera only). Not owned.
     void setTool(ViewportTool* tool);
@@ -63,7 +80,13 @@ private:
     const PluginRegistry& plugins_;
     Scene& scene_;
     QOpenGLFunctions_4_5_Core* gl_ = nullptr;
+    Status buildPipeline();
+
     std::unique_ptr<Renderer> renderer_;
+    LayerViewPresenter presenter_;
+    LayerViewChoice layer_view_;
+    PipelineChoice pipeline_choice_;
+    FrameSettings frame_settings_;
     QPoint last_mouse_;
     QPoint press_position_;
     ViewportTool* tool_ = nullptr;

@@ -91,8 +91,13 @@ int main(int argc, char** argv) {
     // Autosaves go to a folder of the tests' own, not the user's.
     const auto autosaves = opal::test::scratchDir("autosave");
     qputenv("OPAL_AUTOSAVE_DIR", QByteArray::fromStdString(autosaves.string()));
+    // Settings (recent files, window layout) too, for this process and the opal it starts.
+    const auto settings = opal::test::scratchDir("settings");
+    qputenv("XDG_CONFIG_HOME", QByteArray::fromStdString(settings.string()));
     opal::setDefaultSurfaceFormat();
     QApplication app(argc, argv);
+    QApplication::setOrganizationName("Opal");
+    QApplication::setApplicationName("Opal");
     return RUN_ALL_TESTS();
 }
 

@@ -1,4 +1,5 @@
 #include "opal/optics/ToothOptics.h"
+#include "opal/render/LayerView.h"
 #include "opal/scene/MaterialControls.h"
 
 #include <gtest/gtest.h>
@@ -63,4 +64,27 @@ TEST(MaterialControls, PresetsStayInsideTheMeasuredIntervalsAndVaryWhatTheirCapt
     EXPECT_NE(dentine.dentine, defaults.dentine);
     EXPECT_LT(presets[4].t_min_scale, 1.0);
     EXPECT_GT(presets[4].t_max_scale, 1.0);
+}
+
+TEST(ThicknessColourScale, FollowsViridisAtItsEndsAndMiddleAndRisesInLightness) {
+    // matplotlib's viridis at 0, 0.5 and 1.
+    const glm::vec3 low = viridis(0.0), middle = viridis(0.5), high = viridis(1.0);
+    EXPECT_NEAR(low.r, 0.267, 0.02);
+    EXPECT_NEAR(low.g, 0.005, 0.02);
+    EXPECT_NEAR(low.b, 0.329, 0.02);
+    EXPECT_NEAR(middle.r, 0.128, 0.02);
+    EXPECT_NEAR(middle.g, 0.567, 0.02);
+    EXPECT_NEAR(middle.b, 0.551, 0.02);
+    EXPECT_NEAR(high.r, 0.993, 0.02);
+    EXPECT_NEAR(high.g, 0.906, 0.02);
+    EXPECT_NEAR(high.b, 0.144, 0.02);
+    float previous = -1.0f;
+    for (int i = 0; i <= 20; ++i) {
+        const glm::vec3 c = viridis(i / 20.0);
+        const float lightness = 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b;
+        EXPECT_GT(lightness, previous) << "a thicker enamel must read lighter, at " << i / 20.0;
+        previous = lightness;
+    }
+    EXPECT_EQ(viridis(-1.0), viridis(0.0));
+    EXPECT_EQ(viridis(2.0), viridis(1.0));
 }

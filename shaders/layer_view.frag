@@ -1,0 +1,43 @@
+// The layers seen one at a time, for checking a setup: the enamel's thickness along the view
+// (colour-mapped), plain shading of the enamel surface, or one term of the shading model. Reads
+// the textures of the frame just rendered; writes display code values.
+#include "include/colour.glsl"
+#include "include/colour_map.glsl"
+
+out vec4 display;
+
+layout(binding = 0) uniform sampler2D enamelFront;   // xyz position, w coverage
+layout(binding = 1) uniform sampler2D dentineFront;
+layout(binding = 2) uniform sampler2D thickness;     // r through the tooth, g through the dentine
+layout(binding = 3) uniform sampler2D enamelNormal;
+layout(binding = 4) uniform sampler2D term;          // scene-linear radiance of one term
+
+uniform int mode;          // 1 enamel thickness, 2 plain shading, 3 a term
+uniform float rangeMm;     // the thickness at the top of the colour scale
+uniform float exposureScale;
+uniform float toneMapWhite;
+uniform vec3 eye;
+uniform vec3 background;
+
+void main() {
+    ivec2 pixel = ivec2(gl_FragCoord.xy);
+    vec4 front = texelFetch(enamelFront, pixel, 0);
+    if (front.w < 0.5) {
+        display = vec4(background, 1.0);
+        return;
+    }
+    if (mode == 1) {
+        // Along the view: from the enamel's surface to the dentine's, or through the whole
+        // tooth where the ray meets no dentine (the all-enamel edges).
+        vec4 dentine = texelFetch(dentineFront, pixel, 0);
+        float enamel = dentine.w >= 0.5 ? distance(front.xyz, dentine.xyz) : texelFetch(thickness, pixel, 0).r;
+        display = vec4(opalViridis(enamel / rangeMm), 1.0);
+    } else if (mode == 2) {
+        vec3 n = normalize(texelFetch(enamelNormal, pixel, 0).xyz);
+        float lambert = abs(dot(n, normalize(eye - front.xyz)));
+        display = vec4(opalSrgbEncode(vec3(0.08 + 0.72 * lambert)), 1.0);
+    } else {
+        vec3 linear = texelFetch(term, pixel, 0).rgb * exposureScale;
+        display = vec4(opalSrgbEncode(opalToneMap(linear, toneMapWhite)), 1.0);
+    }
+}

@@ -1,0 +1,134 @@
+// The layer views against their CPU twins, pixel by pixel, from the very textures the frame has:
+// the enamel thickness map and a shading term alone, and the split that leaves the left half.
+
+#include "RenderFixture.h"
+
+#include "opal/render/LayerView.h"
+#include "opal/render/ToneMap.h"
+
+#include <QOpenGLFunctions_4_5_Core>
+
+#include <glm/geometric.hpp>
+
+#include <cmath>
+
+using namespace opal;
+using namespace opal::test;
+
+namespace {
+constexpr int width = 160, height = 120;
+
+float srgbEncode(float linear) {
+    const float c = std::clamp(linear, 0.0f, 1.0f);
+    return c < 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
+}
+}  // namespace
+
+class LayerViewTest : public RenderFixture {
+protected:
+    void SetUp() override {
+        RenderFixture::SetUp();
+        loadSample(sampleMolar());
+        auto& gl = context_->gl();
+        auto renderer = createRenderer(gl, plugins_);
+        ASSERT_TRUE(renderer) << renderer.error();
+        renderer_ = std::move(renderer).value();
+        ASSERT_TRUE(renderer_->render(scene_, width, height, FrameSettings{}));
+        ASSERT_TRUE(presenter_.initialise(gl, ShaderLibrary()));
+        gl.glCreateTextures(GL_TEXTURE_2D, 1, &target_);
+        gl.glTextureStorage2D(target_, 1, GL_RGBA32F, width, height);
+        gl.glCreateFramebuffers(1, &framebuffer_);
+        gl.glNamedFramebufferTexture(framebuffer_, GL_COLOR_ATTACHMENT0, target_, 0);
+    }
+    void TearDown() override {
+        auto& gl = context_->gl();
+        presenter_.release(gl);
+        gl.glDeleteFramebuffers(1, &framebuffer_);
+        gl.glDeleteTextures(1, &target_);
+        if (renderer_) renderer_->release();
+    }
+    // The view drawn over a cleared target; pixel (x, y) of the result, top row first.
+    std::vector<float> present(const LayerViewChoice& choice, int x_begin = 0) {
+        auto& gl = context_->gl();
+        const float clear[4] = {0.25f, 0.5f, 0.75f, 1.0f};
+        gl.glClearNamedFramebufferfv(framebuffer_, GL_COLOR, 0, clear);
+        presenter_.draw(gl, *renderer_, choice, glm::vec3(scene_.camera.eye()), scene_.environment.exposure_stops,
+                        framebuffer_, width, height, x_begin);
+        std::vector<float> bottom_up(std::size_t(width) * height * 4);
+        gl.glGetTextureImage(target_, 0, GL_RGBA, GL_FLOAT, GLsizei(bottom_up.size() * sizeof(float)), bottom_up.data());
+        std::vector<float> top_down(bottom_up.size());
+        for (int y = 0; y < height; ++y)
+            std::copy_n(&bottom_up[std::size_t(height - 1 - y) * width * 4], width * 4, &top_down[std::size_t(y) * width * 4]);
+        return top_down;
+    }
+    FloatImage read(const std::string& name) {
+        auto image = renderer_->read(name);
+        EXPECT_TRUE(image) << image.error();
+        return image ? std::move(image).value() : FloatImage{};
+    }
+
+    std::unique_ptr<Renderer> renderer_;
+    LayerViewPresenter presenter_;
+    unsigned target_ = 0, framebuffer_ = 0;
+};
+
+TEST_F(LayerViewTest, TheThicknessMapIsTheEnamelDepthAlongTheViewOnTheColourScale) {
+    const LayerViewChoice choice{LayerView::EnamelThickness, {}, 2.5, false};
+    const std::vector<float> shown = present(choice);
+    const FloatImage front = read("enamel.front.position"), dentine = read("dentine.front.position"),
+                     thickness = read("thickness");
+    std::size_t covered = 0, under_dentine = 0;
+    double worst = 0.0, thinnest = 1e9, thickest = 0.0;
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            if (front.at(x, y, 3) < 0.5f) continue;
+            ++covered;
+            const bool has_dentine = dentine.at(x, y, 3) >= 0.5f;
+            under_dentine += has_dentine;
+            const double enamel = has_dentine ? glm::length(glm::dvec3(front.at(x, y, 0), front.at(x, y, 1), front.at(x, y, 2)) -
+                                                            glm::dvec3(dentine.at(x, y, 0), dentine.at(x, y, 1), dentine.at(x, y, 2)))
+                                              : thickness.at(x, y, 0);
+            thinnest = std::min(thinnest, enamel);
+            thickest = std::max(thickest, enamel);
+            const glm::vec3 expected = viridis(enamel / choice.thickness_range_mm);
+            for (int c = 0; c < 3; ++c)
+                worst = std::max(worst, double(std::abs(shown[(std::size_t(y) * width + x) * 4 + c] - expected[c])));
+        }
+    ASSERT_GT(covered, 2000u);
+    EXPECT_GT(under_dentine, covered / 2) << "most of the crown has dentine under its enamel";
+    EXPECT_LT(worst, 2e-3) << "the map should be the CPU colour scale of the enamel depth";
+    EXPECT_LT(thinnest, 0.5);  // the scale spans real variation, thin cervical to thick cusps
+    EXPECT_GT(thickest, 1.5);
+}
+
+TEST_F(LayerViewTest, ATermAloneIsItsRadianceToneMappedAndEncoded) {
+    const std::vector<float> shown = present({LayerView::Term, "enamel_single", 3.0, false});
+    const FloatImage term = read("aov.enamel_single"), front = read("enamel.front.position");
+    const float exposure = float(std::exp2(scene_.environment.exposure_stops));
+    double worst = 0.0, brightest = 0.0;
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            if (front.at(x, y, 3) < 0.5f) continue;
+            const glm::vec3 mapped = toneMap(exposure * glm::vec3(term.at(x, y, 0), term.at(x, y, 1), term.at(x, y, 2)));
+            for (int c = 0; c < 3; ++c) {
+                const float expected = srgbEncode(mapped[c]);
+                brightest = std::max(brightest, double(expected));
+                worst = std::max(worst, double(std::abs(shown[(std::size_t(y) * width + x) * 4 + c] - expected)));
+            }
+        }
+    EXPECT_GT(brightest, 0.05) << "the enamel's single scattering should be visible alone";
+    EXPECT_LT(worst, 2e-3);
+}
+
+TEST_F(LayerViewTest, ASplitViewLeavesTheLeftHalfToTheRealisticImage) {
+    const std::vector<float> shown = present({LayerView::PlainShading, {}, 3.0, true}, width / 2);
+    std::size_t right_changed = 0;
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            const float* p = &shown[(std::size_t(y) * width + x) * 4];
+            const bool untouched = p[0] == 0.25f && p[1] == 0.5f && p[2] == 0.75f;
+            if (x < width / 2) ASSERT_TRUE(untouched) << "left pixel " << x << "," << y << " was drawn over";
+            else right_changed += !untouched;
+        }
+    EXPECT_EQ(right_changed, std::size_t(width / 2) * height) << "the right half is all layer view (teeth and background)";
+}
