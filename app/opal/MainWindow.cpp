@@ -54,6 +54,15 @@ MainWindow::MainWindow(const PluginRegistry& plugins, QWidget* parent) : QMainWi
     });
     connect(sculpt_tool_, &SculptTool::failed, this, &MainWindow::showError);
     connect(viewport_, &Viewport::clicked, this, &MainWindow::selectToothAt);
+    transform_tool_ = new TransformTool(scene_, *editor_, *viewport_, [this] {
+        return tooth_panel_ ? std::max(tooth_panel_->currentTooth(), scene_.teeth.empty() ? -1 : 0) : -1;
+    }, this);
+    connect(transform_tool_, &TransformTool::toothTransformed, this, [this](int tooth, bool rigid) {
+        // Moved or turned, the dentine keeps its distance to the enamel: it stays the tooth's own.
+        if (rigid) markFinal(scene_.teeth[std::size_t(tooth)]);
+        autosave_->markChanged();
+        viewport_->update();
+    });
 
     triangles_label_ = new QLabel(this);
     frame_label_ = new QLabel(this);
@@ -143,6 +152,11 @@ void MainWindow::buildMenus() {
     sculpt_action_->setShortcut(Qt::Key_S);
     sculpt_action_->setToolTip("The left button sculpts the tooth under it (S); right drag turns the camera");
     connect(sculpt_action_, &QAction::toggled, this, &MainWindow::setSculpting);
+    transform_action_ = edit->addAction("&Move, turn, scale");
+    transform_action_->setCheckable(true);
+    transform_action_->setShortcut(Qt::Key_G);
+    transform_action_->setToolTip("A gizmo on the selected tooth (G): arrows move it, rings turn it, the centre scales it");
+    connect(transform_action_, &QAction::toggled, this, &MainWindow::setTransforming);
 
     QMenu* view = menuBar()->addMenu("&View");
     QToolBar* toolbar = addToolBar("Views");
@@ -151,6 +165,7 @@ void MainWindow::buildMenus() {
     fit->setShortcut(Qt::Key_F);
     toolbar->addAction(fit);
     toolbar->addAction(sculpt_action_);
+    toolbar->addAction(transform_action_);
     toolbar->addAction(undo);
     toolbar->addAction(redo);
     toolbar->addSeparator();
@@ -446,8 +461,15 @@ void MainWindow::adoptDentine(int, const DentineWorker::Outcome& outcome) {
 }
 
 void MainWindow::setSculpting(bool on) {
-    if (sculpt_action_->isChecked() != on) sculpt_action_->setChecked(on);  // comes back here
-    else viewport_->setTool(on ? sculpt_tool_ : nullptr);
+    if (sculpt_action_->isChecked() != on) return sculpt_action_->setChecked(on);  // comes back here
+    if (on) transform_action_->setChecked(false);
+    if (on || viewport_->tool() == sculpt_tool_) viewport_->setTool(on ? sculpt_tool_ : nullptr);
+}
+
+void MainWindow::setTransforming(bool on) {
+    if (transform_action_->isChecked() != on) return transform_action_->setChecked(on);
+    if (on) sculpt_action_->setChecked(false);
+    if (on || viewport_->tool() == transform_tool_) viewport_->setTool(on ? transform_tool_ : nullptr);
 }
 
 void MainWindow::applyMaterialPreset(int index) {
@@ -496,6 +518,7 @@ void MainWindow::buildPanels() {
     tooth_panel_ = new ToothPanel(methods, this);
     connect(tooth_panel_, &ToothPanel::toothEdited, this, &MainWindow::editTooth);
     connect(tooth_panel_, &ToothPanel::flipRequested, this, &MainWindow::flipHeightAxis);
+    connect(tooth_panel_, &ToothPanel::selectionChanged, viewport_, [this] { viewport_->update(); });
     auto* teeth_dock = new QDockWidget("Teeth", this);
     teeth_dock->setObjectName("teeth");
     teeth_dock->setWidget(tooth_panel_);
@@ -514,6 +537,8 @@ void MainWindow::buildPanels() {
     auto* scroll = new QScrollArea(this);
     scroll->setWidget(material_panel_);
     scroll->setWidgetResizable(true);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    scroll->setMinimumWidth(material_panel_->sizeHint().width() + 24);
     auto* material_dock = new QDockWidget("Material", this);
     material_dock->setObjectName("material");
     material_dock->setWidget(scroll);

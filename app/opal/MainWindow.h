@@ -10,6 +10,7 @@
 #include "SceneEditor.h"
 #include "SculptTool.h"
 #include "ToothPanel.h"
+#include "TransformTool.h"
 #include "Viewport.h"
 
 #include "opal/app/Autosave.h"
@@ -62,6 +63,9 @@ public:
     SculptTool& sculptTool() { return *sculpt_tool_; }
     // Turns the sculpt brush on (the left button sculpts) or off (it turns the camera).
     void setSculpting(bool on);
+    // Turns the gizmo on the selected tooth on or off (one tool at a time).
+    void setTransforming(bool on);
+    TransformTool& transformTool() { return *transform_tool_; }
     // Applies preset `index` of materialPresets() as one undoable step.
     void applyMaterialPreset(int index);
     // The tooth a click at the ray selects (or none).
@@ -134,6 +138,8 @@ private:
     LightingPanel* lighting_panel_ = nullptr;
     QMenu* recent_menu_ = nullptr;
     QAction* sculpt_action_ = nullptr;
+    TransformTool* transform_tool_ = nullptr;
+    QAction* transform_action_ = nullptr;
     QLabel* triangles_label_ = nullptr;
     QLabel* frame_label_ = nullptr;
     QString last_error_;

@@ -22,10 +22,12 @@ QString text(std::string_view s) { return QString::fromUtf8(s.data(), qsizetype(
 ToothPanel::ToothPanel(std::vector<std::string> dentine_methods, QWidget* parent) : QWidget(parent) {
     auto* layout = new QVBoxLayout(this);
     list_ = new QListWidget(this);
-    layout->addWidget(list_, 1);
+    list_->setMaximumHeight(180);
+    layout->addWidget(list_);
     details_ = new QWidget(this);
     auto* form = new QFormLayout(details_);
     layout->addWidget(details_);
+    layout->addStretch(1);
 
     type_ = new QComboBox(details_);
     for (ToothType t : {ToothType::Incisor, ToothType::Canine, ToothType::Premolar, ToothType::Molar})
@@ -132,7 +134,7 @@ void ToothPanel::showDetails() {
     t_max_->setValue(tooth.enamelThickness().t_max_mm);
     dentine_->setCurrentIndex(dentine_->findText(QString::fromStdString(tooth.dentineMethod())));
     const glm::dvec3& a = tooth.heightAxis();
-    axis_->setText(QString("(%1, %2, %3), %4")
+    axis_->setText(QString("(%1, %2, %3)\n%4")
                        .arg(a.x, 0, 'f', 2)
                        .arg(a.y, 0, 'f', 2)
                        .arg(a.z, 0, 'f', 2)

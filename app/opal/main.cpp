@@ -10,6 +10,7 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QIcon>
+#include <QTimer>
 
 #include <cstdlib>
 #include <iostream>
@@ -31,7 +32,11 @@ int main(int argc, char** argv) {
             std::cout << "Usage: opal [SCAN...]\n"
                          "Opens the scans (STL, PLY, OBJ, OFF), or the bundled sample when none is given.\n"
                          "  --list-plugins  list the plugins found, loaded and failed, and exit\n"
+                         "  --layer NAME    start with a layer view: thickness, plain, or a term (enamel_single,\n"
+                         "                  dentine_multiple, ...; see View > Layers); --split puts it beside\n"
+                         "                  the realistic image\n"
                          "  --screenshot FILE  save the viewport after its first frame as FILE, and exit\n"
+                         "  --screenshot-window FILE  save the whole window once the dentine is built, and exit\n"
                          "  --software-gl   draw with a software OpenGL (Mesa llvmpipe; on Windows opengl32sw.dll),\n"
                          "                  for machines whose driver lacks OpenGL 4.5, such as Remote Desktop\n"
                          "  --version       print the version and exit\n"
@@ -61,6 +66,48 @@ int main(int argc, char** argv) {
     opal::gui::MainWindow window(plugins);
     QStringList files = app.arguments().mid(1);
     files.removeAll("--software-gl");
+    opal::LayerViewChoice layer_view;
+    if (const auto at = files.indexOf("--layer"); at >= 0) {
+        const QString name = at + 1 < files.size() ? files.at(at + 1) : QString();
+        if (name == "thickness") layer_view.view = opal::LayerView::EnamelThickness;
+        else if (name == "plain") layer_view.view = opal::LayerView::PlainShading;
+        else if (name != "realistic") {
+            bool known = false;
+            for (const auto& term : opal::shadingTermNames()) known = known || term.name == name.toStdString();
+            if (!known) {
+                std::cerr << "opal: --layer " << name.toStdString() << ": not a layer view (thickness, plain, realistic or a term)\n";
+                return 2;
+            }
+            layer_view.view = opal::LayerView::Term;
+            layer_view.term = name.toStdString();
+        }
+        files.remove(at, std::min<qsizetype>(2, files.size() - at));
+    }
+    if (files.removeAll("--split") > 0) layer_view.split = true;
+    window.setLayerView(layer_view);
+    QString window_screenshot;
+    if (const auto at = files.indexOf("--screenshot-window"); at >= 0) {
+        if (at + 1 >= files.size()) {
+            std::cerr << "opal: --screenshot-window needs a file name\n";
+            return 2;
+        }
+        window_screenshot = files.at(at + 1);
+        files.remove(at, 2);
+        window.setErrorDialogsEnabled(false);
+        // Once the dentine is the tooth's own, a frame later: what a user sees after a moment.
+        const auto save = [&] {
+            QTimer::singleShot(500, &app, [&] {
+                const bool saved = window.grab().save(window_screenshot);
+                if (saved) std::cout << window_screenshot.toStdString() << "\n";
+                else std::cerr << "opal: " << window_screenshot.toStdString() << ": cannot write the screenshot\n";
+                app.exit(saved && window.lastError().isEmpty() ? 0 : 1);
+            });
+        };
+        QObject::connect(&window, &opal::gui::MainWindow::dentineAdopted, &app, save);
+        QTimer::singleShot(0, &app, [&, save] {
+            if (!window.dentinePending()) save();
+        });
+    }
     QString screenshot;
     if (const auto at = files.indexOf("--screenshot"); at >= 0) {
         if (at + 1 >= files.size()) {
@@ -85,7 +132,7 @@ int main(int argc, char** argv) {
     }
     // Work a crashed Opal left is offered back first; then the sample is not opened over it.
     window.show();
-    if (screenshot.isEmpty() && !window.recoverableAutosaves().empty()) window.offerRecovery();
+    if (screenshot.isEmpty() && window_screenshot.isEmpty() && !window.recoverableAutosaves().empty()) window.offerRecovery();
     if (files.isEmpty() && window.scene().teeth.empty()) files << QString::fromStdString(opal::bundledSampleScan().string());
     if (files.isEmpty()) return app.exec();
     if (!window.openFiles(files) && !screenshot.isEmpty()) {

@@ -252,3 +252,64 @@ TEST_F(EditingTest, AClickOnAToothSelectsItAndOffTheTeethLeavesTheSelection) {
     window_->selectToothAt({camera.eye(), -direction});
     EXPECT_EQ(window_->toothPanel().currentTooth(), 0);
 }
+
+TEST_F(EditingTest, TheGizmoMovesTurnsAndScalesTheSelectedToothAndEachDragIsUndone) {
+    openMolar();
+    window_->setTransforming(true);
+    gui::Viewport& viewport = window_->viewport();
+    gui::TransformTool& gizmo = window_->transformTool();
+    const Tooth original = window_->scene().teeth.front();
+    const auto dragHandle = [&](gui::TransformTool::Handle handle, QPointF by) {
+        const auto at = gizmo.handlePoint(handle);
+        ASSERT_TRUE(at);
+        ASSERT_EQ(gizmo.handleAt(*at), handle);
+        sendMouse(viewport, QEvent::MouseButtonPress, *at, Qt::LeftButton, Qt::LeftButton);
+        for (int i = 1; i <= 4; ++i) sendMouse(viewport, QEvent::MouseMove, *at + by * (i / 4.0), Qt::NoButton, Qt::LeftButton);
+        sendMouse(viewport, QEvent::MouseButtonRelease, *at + by, Qt::LeftButton, Qt::NoButton);
+    };
+
+    // Along X: every vertex of enamel and dentine moves by the same vector, along X only.
+    const auto centre = gizmo.handlePoint(gui::TransformTool::Handle::Scale);
+    const auto tip = gizmo.handlePoint(gui::TransformTool::Handle::MoveX);
+    ASSERT_TRUE(centre && tip);
+    dragHandle(gui::TransformTool::Handle::MoveX, (*tip - *centre) * 0.5);
+    const Tooth moved = window_->scene().teeth.front();
+    const auto shift = moved.enamel().point(ToothMesh::VertexHandle(0)) - original.enamel().point(ToothMesh::VertexHandle(0));
+    EXPECT_GT(std::abs(shift[0]), 0.5);
+    EXPECT_NEAR(shift[1], 0.0f, 1e-4);
+    EXPECT_NEAR(shift[2], 0.0f, 1e-4);
+    for (const auto v : original.enamel().vertices()) {
+        ASSERT_LT((moved.enamel().point(v) - original.enamel().point(v) - shift).length(), 1e-3);
+        ASSERT_LT((moved.dentineShared()->point(v) - original.dentineShared()->point(v) - shift).length(), 1e-3);
+    }
+    EXPECT_FALSE(window_->dentinePending()) << "a moved tooth keeps its dentine";
+    EXPECT_EQ(window_->editor().undoStack().undoText(), "Move tooth");
+
+    // About Z: distances to the centre are kept, the tooth's height axis turns with it.
+    dragHandle(gui::TransformTool::Handle::TurnZ, QPointF(0.0, 40.0));
+    const Tooth turned = window_->scene().teeth.front();
+    const glm::dvec3 pivot = moved.bounds().centre();
+    double largest_change = 0.0;
+    for (const auto v : original.enamel().vertices()) {
+        const double before = glm::length(toGlm(moved.enamel().point(v)) - pivot), after = glm::length(toGlm(turned.enamel().point(v)) - pivot);
+        ASSERT_NEAR(before, after, 1e-3);
+        largest_change = std::max(largest_change, double((turned.enamel().point(v) - moved.enamel().point(v)).length()));
+    }
+    EXPECT_GT(largest_change, 0.5);
+    EXPECT_GT(glm::length(turned.heightAxis() - moved.heightAxis()), 0.05);
+    EXPECT_NEAR(turned.heightAxis().z, moved.heightAxis().z, 1e-9) << "a turn about Z keeps the axis's Z";
+    EXPECT_EQ(window_->editor().undoStack().undoText(), "Turn tooth");
+
+    // The centre square scales: the enamel's thickness no longer fits, so the dentine is rebuilt.
+    dragHandle(gui::TransformTool::Handle::Scale, QPointF(60.0, 0.0));
+    const Tooth& scaled = window_->scene().teeth.front();
+    EXPECT_NEAR(scaled.bounds().diagonal() / turned.bounds().diagonal(), std::exp(0.2), 0.01);
+    EXPECT_TRUE(window_->dentinePending());
+    waitForRobustDentine();
+    EXPECT_EQ(window_->editor().undoStack().count(), 3);
+
+    for (int i = 0; i < 3; ++i) window_->editor().undoStack().undo();
+    EXPECT_EQ(window_->scene().teeth.front().enamelShared(), original.enamelShared());
+    EXPECT_EQ(window_->scene().teeth.front().dentineShared(), original.dentineShared());
+    EXPECT_EQ(window_->scene().teeth.front().heightAxis(), original.heightAxis());
+}
