@@ -50,6 +50,7 @@ add_library(opal-core SHARED
   src/render/GlDebugOutput.cpp
   src/app/SceneLoading.cpp
   src/app/DentineWorker.cpp
+  src/app/ImportWorker.cpp
   src/app/Session.cpp
   src/app/Autosave.cpp
   # Headers with Q_DECLARE_INTERFACE, listed so that moc sees them.
@@ -59,6 +60,7 @@ add_library(opal-core SHARED
   include/opal/plugin/EnvironmentLoader.h
   include/opal/plugin/DisplayTransform.h
   include/opal/app/DentineWorker.h
+  include/opal/app/ImportWorker.h
   include/opal/render/ShaderWatcher.h
   include/opal/app/Autosave.h
 )

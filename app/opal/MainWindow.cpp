@@ -16,6 +16,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
+#include <QProgressDialog>
 #include <QScrollArea>
 #include <QSlider>
 #include <QActionGroup>
@@ -36,6 +37,7 @@
 #include <QMessageBox>
 #include <QMimeData>
 #include <QStatusBar>
+#include <QTimer>
 #include <QToolBar>
 
 namespace opal::gui {
@@ -88,6 +90,26 @@ MainWindow::MainWindow(const PluginRegistry& plugins, QWidget* parent) : QMainWi
     autosave_ = new Autosave([this]() -> const Scene& { return scene_; }, this);
     connect(autosave_, &Autosave::failed, this, [this](const QString& message) {
         statusBar()->showMessage("Autosave failed: " + message, 30000);
+    });
+    import_worker_ = new ImportWorker(plugins_, this);
+    connect(import_worker_, &ImportWorker::progress, this, [this](int request, int done, int) {
+        if (request == import_request_ && import_progress_ && import_progress_->maximum() > 0) import_progress_->setValue(done);
+    });
+    connect(import_worker_, &ImportWorker::finished, this, [this](int request, const ImportWorker::Outcome& outcome) {
+        if (request != import_request_) return;
+        import_request_ = 0;
+        if (import_progress_) {
+            import_progress_->disconnect(this);
+            import_progress_->close();
+            import_progress_ = nullptr;
+        }
+        if (!outcome.error.empty()) {
+            showError(QString::fromStdString(outcome.error));
+            emit importFinished(false);
+            return;
+        }
+        adoptImported(outcome.teeth, outcome.summaries, import_files_);
+        emit importFinished(true);
     });
     dentine_worker_ = new DentineWorker(plugins_, this);
     connect(dentine_worker_, &DentineWorker::built, this, &MainWindow::adoptDentine);
@@ -203,10 +225,11 @@ void MainWindow::openWithDialog() {
         for (const auto& extension : importer->extensions()) patterns << QString("*.%1").arg(QString::fromStdString(extension));
     const QStringList files =
         QFileDialog::getOpenFileNames(this, "Open scans", {}, QString("Scans (%1);;All files (*)").arg(patterns.join(' ')));
-    if (!files.isEmpty()) openFiles(files);
+    if (!files.isEmpty()) openFilesInBackground(files);
 }
 
 bool MainWindow::openFiles(const QStringList& files) {
+    if (import_request_) cancelImport();  // the newest wins
     if (files.size() == 1 && files.front().endsWith(".opal", Qt::CaseInsensitive)) return openSessionFile(files.front());
     std::vector<std::filesystem::path> paths;
     for (const QString& file : files) paths.emplace_back(file.toStdString());
@@ -216,12 +239,17 @@ bool MainWindow::openFiles(const QStringList& files) {
         showError(QString::fromStdString(imported.error()));
         return false;
     }
-    // The scan shows at once with the paper's scaled dentine (a millisecond); the robust one is
+    // The scan shows at once with the paper's scaled dentine (a millisecond); each tooth's own is
     // built on a worker thread and swapped in, tooth and dentine together, when it is ready.
     if (const Status dentine = buildDentine(plugins_, teeth, "scaling"); !dentine) {
         showError(QString::fromStdString(dentine.error()));
         return false;
     }
+    adoptImported(std::move(teeth), *imported, files);
+    return true;
+}
+
+void MainWindow::adoptImported(std::vector<Tooth> teeth, const std::vector<ImportSummary>& summaries, const QStringList& files) {
     scene_.teeth = std::move(teeth);
     for (const Tooth& tooth : scene_.teeth)
         if (tooth.dentineMethod() == "scaling") markFinal(tooth);
@@ -232,14 +260,52 @@ bool MainWindow::openFiles(const QStringList& files) {
     applyStandardView(scene_, StandardView::Front, static_cast<double>(viewport_->width()) / std::max(viewport_->height(), 1),
                       scene_.camera);
     QStringList names;
-    for (const auto& summary : *imported) names << QString::fromStdString(summary.file.filename().string());
+    for (const auto& summary : summaries) names << QString::fromStdString(summary.file.filename().string());
     setWindowTitle(QString("%1 — Opal").arg(names.join(", ")));
     for (const QString& file : files) rememberRecentFile(file);
-    const auto& first = imported->front();
-    statusBar()->showMessage(QString::fromStdString(first.format + ": " + first.cleanup.summary()), 15000);
+    if (!summaries.empty()) {
+        const auto& first = summaries.front();
+        statusBar()->showMessage(QString::fromStdString(first.format + ": " + first.cleanup.summary()), 15000);
+    }
     refreshTeeth();
     viewport_->update();
-    return true;
+}
+
+void MainWindow::openFilesInBackground(const QStringList& files) {
+    if (files.size() == 1 && files.front().endsWith(".opal", Qt::CaseInsensitive)) {
+        emit importFinished(openSessionFile(files.front()));
+        return;
+    }
+    if (import_request_) cancelImport();
+    std::vector<std::filesystem::path> paths;
+    for (const QString& file : files) paths.emplace_back(file.toStdString());
+    import_files_ = files;
+    import_request_ = import_worker_->request(std::move(paths));
+    if (!error_dialogs_) return;  // scripted: no dialog
+    import_progress_ = new QProgressDialog(files.size() == 1 ? QString("Opening %1…").arg(QFileInfo(files.front()).fileName())
+                                                             : QString("Opening %1 scans…").arg(files.size()),
+                                           "Cancel", 0, files.size() == 1 ? 0 : int(files.size()), this);
+    import_progress_->setWindowModality(Qt::WindowModal);
+    import_progress_->setAttribute(Qt::WA_DeleteOnClose);
+    import_progress_->setAutoClose(false);
+    import_progress_->setAutoReset(false);
+    import_progress_->hide();
+    connect(import_progress_, &QProgressDialog::canceled, this, &MainWindow::cancelImport);
+    // Shown only if the import takes a while: a small scan opens without a flash of a dialog.
+    QTimer::singleShot(300, import_progress_, [dialog = import_progress_] { dialog->show(); });
+}
+
+void MainWindow::cancelImport() {
+    if (!import_request_) return;
+    import_worker_->cancel(import_request_);
+    import_request_ = 0;
+    if (import_progress_) {
+        import_progress_->disconnect(this);
+        import_progress_->close();
+        import_progress_ = nullptr;
+    }
+    statusBar()->showMessage("Opening cancelled; the scene is as it was", 10000);
+    emit importFinished(false);
 }
 
 bool MainWindow::openDentineSurface(const QString& file) {
@@ -685,7 +751,7 @@ void MainWindow::refreshRecentMenu() {
     recent_menu_->clear();
     const QStringList files = recentFiles();
     for (const QString& file : files)
-        recent_menu_->addAction(QFileInfo(file).fileName(), this, [this, file] { openFiles({file}); })->setToolTip(file);
+        recent_menu_->addAction(QFileInfo(file).fileName(), this, [this, file] { openFilesInBackground({file}); })->setToolTip(file);
     recent_menu_->setEnabled(!files.isEmpty());
 }
 
@@ -741,7 +807,7 @@ void MainWindow::dropEvent(QDropEvent* event) {
     QStringList files;
     for (const QUrl& url : event->mimeData()->urls())
         if (url.isLocalFile()) files << url.toLocalFile();
-    if (!files.isEmpty()) openFiles(files);
+    if (!files.isEmpty()) openFilesInBackground(files);
     event->acceptProposedAction();
 }
 

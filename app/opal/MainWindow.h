@@ -15,6 +15,7 @@
 
 #include "opal/app/Autosave.h"
 #include "opal/app/DentineWorker.h"
+#include "opal/app/ImportWorker.h"
 #include "opal/plugin/PluginRegistry.h"
 #include "opal/render/ShaderWatcher.h"
 #include "opal/scene/Scene.h"
@@ -23,6 +24,7 @@
 #include <QStringList>
 
 class QLabel;
+class QProgressDialog;
 class QListWidget;
 
 namespace opal::gui {
@@ -35,6 +37,12 @@ public:
     // Replaces the teeth with those of the files. Returns false (and shows the error) if any
     // file fails; the scene is then unchanged.
     bool openFiles(const QStringList& files);
+    // The same on a worker thread, with a progress dialog that can cancel it: the window stays
+    // responsive while a large scan is read. importFinished tells how it ended.
+    void openFilesInBackground(const QStringList& files);
+    bool importing() const { return import_request_ != 0; }
+    // Drops the import under way; the scene stays as it was.
+    void cancelImport();
     bool loadEnvironmentFile(const QString& file);
     // Gives the (single) tooth a dentine read from a file, for instance segmented from a CT scan.
     bool openDentineSurface(const QString& file);
@@ -96,6 +104,8 @@ public:
 signals:
     // The robust dentine has replaced the scaled one.
     void dentineAdopted();
+    // A background import has ended: opened, failed (the error is shown) or cancelled.
+    void importFinished(bool opened);
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -103,6 +113,8 @@ protected:
     void dropEvent(QDropEvent* event) override;
 
 private:
+    // Makes imported teeth the scene (shared by both ways of opening).
+    void adoptImported(std::vector<Tooth> teeth, const std::vector<ImportSummary>& summaries, const QStringList& files);
     void buildMenus();
     void buildPanels();
     void buildSculptPanel(QWidget* panel);
@@ -145,6 +157,10 @@ private:
     QString last_error_;
     bool error_dialogs_ = true;
     DentineWorker* dentine_worker_ = nullptr;
+    ImportWorker* import_worker_ = nullptr;
+    int import_request_ = 0;  // the one under way, 0 when none
+    QStringList import_files_;
+    QProgressDialog* import_progress_ = nullptr;
     ShaderWatcher* shader_watcher_ = nullptr;
     Autosave* autosave_ = nullptr;
     QString session_file_;

@@ -135,7 +135,13 @@ int main(int argc, char** argv) {
     if (screenshot.isEmpty() && window_screenshot.isEmpty() && !window.recoverableAutosaves().empty()) window.offerRecovery();
     if (files.isEmpty() && window.scene().teeth.empty()) files << QString::fromStdString(opal::bundledSampleScan().string());
     if (files.isEmpty()) return app.exec();
-    if (!window.openFiles(files) && !screenshot.isEmpty()) {
+    // The window is up at once and reads the scans on a worker; the screenshot modes, which
+    // save the first frames, open them first.
+    if (screenshot.isEmpty() && window_screenshot.isEmpty()) {
+        window.openFilesInBackground(files);
+        return app.exec();
+    }
+    if (!window.openFiles(files)) {
         std::cerr << "opal: " << window.lastError().toStdString() << "\n";
         return 1;
     }

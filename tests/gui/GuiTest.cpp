@@ -112,7 +112,9 @@ TEST_F(GuiTest, ShowsAScanAtOnceAndSwapsInTheRobustDentineWhenItIsBuilt) {
     EXPECT_TRUE(window_->dentinePending());
     waitForFrame();
 
-    ASSERT_TRUE(adopted.wait(60000)) << "the robust dentine never arrived";
+    // It may have come while the frame was drawn (the builder remembers a molar it built in a
+    // test before): wait() would only see a later one.
+    ASSERT_TRUE(adopted.count() > 0 || adopted.wait(60000)) << "the robust dentine never arrived";
     const Tooth& tooth = window_->scene().teeth.front();
     EXPECT_FALSE(window_->dentinePending());
     EXPECT_EQ(tooth.enamelShared(), enamel) << "the enamel must stay the one that was opened";

@@ -11,6 +11,9 @@
 #include <QDoubleSpinBox>
 #include <QFileInfo>
 #include <QMenu>
+#include <QUndoStack>
+
+#include <fstream>
 
 #include <glm/geometric.hpp>
 
@@ -170,4 +173,39 @@ TEST_F(OutputTest, OpenedFilesAreRememberedForTheNextStart) {
     ASSERT_GE(recent->actions().size(), 2);
     EXPECT_EQ(recent->actions()[0]->text(), "incisor_upper_central_lowpoly.obj");
     EXPECT_EQ(recent->actions()[1]->toolTip(), molar);
+}
+
+TEST_F(OutputTest, AScanOpensOnAWorkerWhileTheWindowStaysResponsive) {
+    const auto molar = window_->scene().teeth.front().enamelShared();
+    QSignalSpy finished(window_.get(), &gui::MainWindow::importFinished);
+    window_->openFilesInBackground({QString::fromStdString(sampleIncisor().string())});
+    EXPECT_TRUE(window_->importing());
+    EXPECT_EQ(window_->scene().teeth.front().enamelShared(), molar) << "nothing changes until the import is done";
+    ASSERT_TRUE(finished.wait(30000));
+    EXPECT_TRUE(finished.front().front().toBool());
+    EXPECT_FALSE(window_->importing());
+    ASSERT_EQ(window_->scene().teeth.size(), 1u);
+    EXPECT_EQ(window_->scene().teeth.front().name(), "incisor_upper_central_lowpoly");
+    EXPECT_TRUE(window_->scene().teeth.front().dentineMatchesEnamel()) << "it comes with its stand-in dentine";
+    EXPECT_EQ(window_->editor().undoStack().count(), 0);
+}
+
+TEST_F(OutputTest, ACancelledOrFailedImportLeavesTheSceneAsItWas) {
+    const auto molar = window_->scene().teeth.front().enamelShared();
+    QSignalSpy finished(window_.get(), &gui::MainWindow::importFinished);
+    window_->openFilesInBackground({QString::fromStdString(sampleIncisor().string())});
+    window_->cancelImport();
+    ASSERT_EQ(finished.count(), 1);
+    EXPECT_FALSE(finished.front().front().toBool());
+    QTest::qWait(1500);  // the worker finishes the file it was reading; its teeth are dropped
+    EXPECT_EQ(finished.count(), 1);
+    EXPECT_EQ(window_->scene().teeth.front().enamelShared(), molar);
+
+    const auto garbage = scratchDir("gui-import") / "not a scan.stl";
+    std::ofstream(garbage) << "this is not an STL file";
+    window_->openFilesInBackground({QString::fromStdString(garbage.string())});
+    ASSERT_TRUE(finished.wait(30000));
+    EXPECT_FALSE(finished.back().front().toBool());
+    EXPECT_TRUE(window_->lastError().startsWith(QString::fromStdString(garbage.string()))) << window_->lastError().toStdString();
+    EXPECT_EQ(window_->scene().teeth.front().enamelShared(), molar);
 }
