@@ -40,3 +40,9 @@ if(TARGET opal-dentine-checks)
   add_dependencies(opal-dentine-report opal-importer-openmesh opal-dentine-robust opal-dentine-scaling)
   opal_set_warnings(opal-dentine-report)
 endif()
+
+# The latency of a sculpt dab in the real window (docs/performance.md).
+add_executable(opal-bench-sculpt sculpt_latency.cpp)
+target_link_libraries(opal-bench-sculpt PRIVATE opal-gui Qt6::Test)
+add_dependencies(opal-bench-sculpt opal-importer-openmesh opal-dentine-robust opal-dentine-scaling opal-pass-layers opal-pass-tooth-shading)
+opal_set_warnings(opal-bench-sculpt)

@@ -85,6 +85,7 @@ void SculptTool::dab(const glm::dvec3& centre) {
         return;
     }
     tooth = std::move(edited.front());
+    edit_ms_.push_back(static_cast<double>(since_dab_.nsecsElapsed()) * 1e-6);
     last_dab_ = centre;
     awaiting_frame_ = true;
     emit dabApplied(*tooth_);

@@ -43,7 +43,12 @@ public:
     void frameShown();
     // From each dab's mouse event to the frame that showed it, in ms.
     const std::vector<double>& dabLatenciesMs() const { return latencies_ms_; }
-    void clearLatencies() { latencies_ms_.clear(); }
+    // The edit alone: the brush, the new normals and the stand-in dentine, in ms.
+    const std::vector<double>& dabEditMs() const { return edit_ms_; }
+    void clearLatencies() {
+        latencies_ms_.clear();
+        edit_ms_.clear();
+    }
 
 signals:
     void dabApplied(int tooth);
@@ -65,6 +70,7 @@ private:
     bool awaiting_frame_ = false;
     QElapsedTimer since_dab_;
     std::vector<double> latencies_ms_;
+    std::vector<double> edit_ms_;
 };
 
 }  // namespace opal::gui
