@@ -10,6 +10,7 @@ add_library(opal-core SHARED
   src/mesh/BoundaryLoops.cpp
   src/mesh/Brush.cpp
   src/mesh/SurfacePick.cpp
+  src/mesh/LabelRegions.cpp
   src/scene/ToothKind.cpp
   src/scene/Material.cpp
   src/scene/MaterialParameters.cpp
@@ -20,6 +21,7 @@ add_library(opal-core SHARED
   src/layers/DentineScaling.cpp
   src/layers/DentineMap.cpp
   src/optics/Fresnel.cpp
+  src/optics/PlainSurface.cpp
   src/optics/PhaseFunction.cpp
   src/optics/SlabScattering.cpp
   src/optics/Dipole.cpp

@@ -12,6 +12,7 @@
 // Tone mapping (e) is the display pass's first step, so that "radiance" stays scene-linear.
 #include "include/environment.glsl"
 #include "include/optics.glsl"
+#include "include/plain_surface.glsl"
 
 in vec2 uv;
 layout(location = 0) out vec4 radiance;
@@ -49,6 +50,12 @@ uniform vec3 tapWeight[12];
 uniform float kernelRadius;
 uniform float profileRadius;
 uniform float transportMaxPath;
+// The surfaces' roles by tooth index: 1 tooth, 2 gingiva, 3 cast base (scene/ToothKind.h), and
+// the plain materials of gingiva [0] and cast bases [1].
+layout(binding = 7) uniform usampler1D surfaceRoles;
+uniform vec3 plainAlbedo[2];
+uniform float plainEta[2];
+uniform float plainGloss[2];
 
 const uint SALIVA_REFLECTION = 1u, ENAMEL_REFLECTION = 2u, ENAMEL_SINGLE = 4u, ENAMEL_MULTIPLE = 8u,
            DENTINE_MULTIPLE = 16u, BACKLIT = 32u, DENTINE_SINGLE = 64u;
@@ -95,6 +102,17 @@ void main() {
 
     vec4 normalAndTooth = texelFetch(enamelFrontNormal, pixel, 0);
     vec3 n = normalize(normalAndTooth.xyz);
+    int toothIndex = int(normalAndTooth.w + 0.5);
+    uint role = toothIndex < textureSize(surfaceRoles, 0) ? texelFetch(surfaceRoles, toothIndex, 0).r : 1u;
+    if (role == 2u || role == 3u) {
+        // Gingiva or a cast base: a plain material, no layers (its terms stay dark).
+        int k = int(role) - 2;
+        vec3 v = normalize(eye - front.xyz);
+        vec3 mirrored = opalEnvironment(reflect(-v, n), 1.0);
+        radiance = vec4(opalPlainSurfaceRadiance(plainAlbedo[k], plainEta[k], plainGloss[k], clamp(dot(n, v), 1e-3, 1.0),
+                                                 opalIrradiance(n), mirrored), 1.0);
+        return;
+    }
     vec4 mapped = texelFetch(enamelMap, pixel, 0);
     vec2 viewThickness = texelFetch(thicknessMap, pixel, 0).xy;
     // The enamel layer under this point: eq. 5's thickness, but no thicker than the tooth is

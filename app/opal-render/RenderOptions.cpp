@@ -48,6 +48,9 @@ void addOptions(QCommandLineParser& parser) {
     parser.addOption({"display", "Display for PNG, JPEG and TIFF output: sRGB, Display P3, Rec.709 (OpenColorIO; $OCIO's displays when it is set). Default: sRGB.", "NAME"});
     parser.addOption({"display-view", "The display's view: Standard (Opal's tone mapping, then the display encoding) or Filmic (the ACES SDR video output transform instead). Default: Standard.", "NAME"});
     parser.addOption({"alpha", "Write an alpha channel: the coverage of the teeth (transparent background)."});
+    parser.addOption({"split-labels", "Split merged scans whose faces carry label colours (segmented intraoral scans) into "
+                                      "one surface per label: the largest is the gingiva (a plain material, no dentine), "
+                                      "the others teeth."});
     parser.addOption({"frames", "Render N timed frames after one untimed warm-up frame, default 1.", "N"});
     parser.addOption({"stats", "Write timings as JSON: GL renderer, triangles, per-pass and per-frame min/median/max ms.", "FILE.json"});
     parser.addOption({"aov", "Write one term of the shading model alone (scene-linear): saliva_reflection, enamel_reflection, enamel_single, enamel_multiple, dentine_single, dentine_multiple, backlit.", "NAME"});
@@ -143,6 +146,7 @@ Result<ParseOutcome> parseRenderOptions(const QStringList& arguments) {
         o.fov_degrees = *v;
     }
     o.alpha = parser.isSet("alpha");
+    o.split_labels = parser.isSet("split-labels");
     if (parser.isSet("frames")) {
         bool ok = false;
         o.frames = parser.value("frames").toInt(&ok);

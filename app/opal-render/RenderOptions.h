@@ -29,6 +29,7 @@ struct RenderOptions {
     ExplicitCamera camera;
     std::optional<double> fov_degrees;
     bool alpha = false;
+    bool split_labels = false;
     int frames = 1;
     std::optional<std::filesystem::path> stats;
     std::string aov;              // write this term alone: "dentine_multiple", ...

@@ -109,6 +109,15 @@ int main(int argc, char** argv) {
         options.scans.empty() ? std::vector<std::filesystem::path>{bundledSampleScan()} : options.scans;
     auto imported = importScans(plugins, scans, scene.teeth);
     if (!imported) return fail(imported.error());
+    if (options.split_labels) {
+        std::vector<Tooth> split;
+        for (const Tooth& surface : scene.teeth) {
+            auto parts = splitByLabels(surface);
+            if (!parts) return fail(parts.error());
+            for (Tooth& part : *parts) split.push_back(std::move(part));
+        }
+        scene.teeth = std::move(split);
+    }
     const double import_ms = msSince(import_start);
     for (Tooth& tooth : scene.teeth) {
         material.applyThickness(tooth);

@@ -213,6 +213,8 @@ void MainWindow::buildMenus() {
     // estimate picked the wrong end, the technician turns it over.
     QMenu* tooth = menuBar()->addMenu("&Tooth");
     tooth->addAction("&Flip height axis", this, [this] { flipHeightAxis(std::max(tooth_panel_->currentTooth(), 0)); });
+    tooth->addAction("&Split by label colours", this, [this] { splitByLabelColours(std::max(tooth_panel_->currentTooth(), 0)); })
+        ->setToolTip("A segmented scan (one face colour per tooth): one surface per tooth, and the gingiva");
 
     QMenu* help = menuBar()->addMenu("&Help");
     help->addAction("&Mouse and keys", this, &MainWindow::showMouseHelp);
@@ -432,6 +434,7 @@ void MainWindow::refreshTeeth() {
 }
 
 bool MainWindow::hasFinalDentine(const Tooth& tooth) const {
+    if (!tooth.isTooth()) return !tooth.hasDentine();  // gingiva and bases have none
     const auto dentine = tooth.dentineShared();
     if (!dentine) return false;
     for (const auto& final_dentine : final_dentines_)
@@ -493,6 +496,37 @@ bool MainWindow::flipHeightAxis(int index) {
     if (editor_->undoStack().count() == before) return false;
     statusBar()->showMessage(QString("%1: occlusal end turned over").arg(QString::fromStdString(scene_.teeth[std::size_t(index)].name())),
                              10000);
+    return true;
+}
+
+bool MainWindow::splitByLabelColours(int index) {
+    if (index < 0 || std::size_t(index) >= scene_.teeth.size()) {
+        showError("There is no surface to split: open a scan first.");
+        return false;
+    }
+    auto parts = splitByLabels(scene_.teeth[std::size_t(index)]);
+    if (!parts) {
+        showError(QString::fromStdString(parts.error()));
+        return false;
+    }
+    if (const Status dentine = buildDentine(plugins_, *parts, "scaling"); !dentine) {
+        showError(QString::fromStdString(dentine.error()));
+        return false;
+    }
+    std::vector<Tooth> teeth;
+    for (std::size_t i = 0; i < scene_.teeth.size(); ++i) {
+        if (i != std::size_t(index)) {
+            teeth.push_back(scene_.teeth[i]);
+            continue;
+        }
+        for (Tooth& part : *parts) {
+            if (part.dentineMethod() == "scaling") markFinal(part);
+            teeth.push_back(std::move(part));
+        }
+    }
+    const std::size_t count = parts->size();
+    editor_->setTeeth(std::move(teeth), "Split by label colours");
+    statusBar()->showMessage(QString("Split into %1 surfaces: the gingiva and the teeth").arg(count), 10000);
     return true;
 }
 

@@ -49,6 +49,9 @@ public:
     // Turns tooth `index` over: its height axis points the other way, and its dentine (which
     // follows eq. 5 along the axis) is built again.
     bool flipHeightAxis(int index);
+    // Splits surface `index`, a merged scan with label colours on its faces, into its gingiva and
+    // one surface per tooth (opal/app/SceneLoading.h: splitByLabels), as one undoable step.
+    bool splitByLabelColours(int index);
 
     // Sessions (.opal, opal/app/Session.h): opening one replaces the scene, dentines included;
     // a failure shows its error and leaves the scene as it was.

@@ -29,6 +29,12 @@ ToothPanel::ToothPanel(std::vector<std::string> dentine_methods, QWidget* parent
     layout->addWidget(details_);
     layout->addStretch(1);
 
+    role_ = new QComboBox(details_);
+    role_->addItem("Tooth", int(SurfaceRole::Tooth));
+    role_->addItem("Gingiva", int(SurfaceRole::Gingiva));
+    role_->addItem("Cast base", int(SurfaceRole::CastBase));
+    role_->setToolTip("In a merged scan: a tooth gets enamel and dentine; gingiva and a stone model's base get plain "
+                      "materials of their own and no dentine");
     type_ = new QComboBox(details_);
     for (ToothType t : {ToothType::Incisor, ToothType::Canine, ToothType::Premolar, ToothType::Molar})
         type_->addItem(text(toString(t)), int(t));
@@ -60,6 +66,7 @@ ToothPanel::ToothPanel(std::vector<std::string> dentine_methods, QWidget* parent
     axis_row->addWidget(axis_, 1);
     axis_row->addWidget(flip_);
     axis_row->addWidget(auto_axis_);
+    form->addRow("Surface", role_);
     form->addRow("Type", type_);
     form->addRow("Jaw", jaw_);
     form->addRow("t_min", t_min_);
@@ -70,6 +77,10 @@ ToothPanel::ToothPanel(std::vector<std::string> dentine_methods, QWidget* parent
     connect(list_, &QListWidget::currentRowChanged, this, [this](int row) {
         showDetails();
         emit selectionChanged(row);
+    });
+    connect(role_, &QComboBox::currentIndexChanged, this, [this] {
+        const auto role = static_cast<SurfaceRole>(role_->currentData().toInt());
+        edit("Surface role", [role](Tooth& t) { t.setRole(role); });
     });
     connect(type_, &QComboBox::currentIndexChanged, this, [this] {
         const auto type = static_cast<ToothType>(type_->currentData().toInt());
@@ -115,7 +126,7 @@ void ToothPanel::showTeeth(const std::vector<Tooth>& teeth) {
     for (const Tooth& tooth : teeth_)
         list_->addItem(QString("%1\n%2, %3 jaw, %4 triangles")
                            .arg(QString::fromStdString(tooth.name()))
-                           .arg(text(toString(tooth.type())))
+                           .arg(tooth.isTooth() ? text(toString(tooth.type())) : text(toString(tooth.role())))
                            .arg(text(toString(tooth.jaw())))
                            .arg(locale.toString(static_cast<qulonglong>(tooth.triangleCount()))));
     if (!teeth_.empty()) list_->setCurrentRow(std::min<int>(row, int(teeth_.size()) - 1));
@@ -127,7 +138,11 @@ void ToothPanel::showDetails() {
     details_->setEnabled(index >= 0);
     if (index < 0) return;
     const Tooth& tooth = teeth_[std::size_t(index)];
-    const QSignalBlocker b1(type_), b2(jaw_), b3(t_min_), b4(t_max_), b5(dentine_);
+    const QSignalBlocker b0(role_), b1(type_), b2(jaw_), b3(t_min_), b4(t_max_), b5(dentine_);
+    role_->setCurrentIndex(role_->findData(int(tooth.role())));
+    for (QWidget* layered : {static_cast<QWidget*>(type_), static_cast<QWidget*>(t_min_), static_cast<QWidget*>(t_max_),
+                             static_cast<QWidget*>(dentine_)})
+        layered->setEnabled(tooth.isTooth());
     type_->setCurrentIndex(type_->findData(int(tooth.type())));
     jaw_->setCurrentIndex(jaw_->findData(int(tooth.jaw())));
     t_min_->setValue(tooth.enamelThickness().t_min_mm);

@@ -41,6 +41,7 @@ private:
     std::vector<Tooth> teeth_;
     QListWidget* list_ = nullptr;
     QWidget* details_ = nullptr;
+    QComboBox* role_ = nullptr;
     QComboBox* type_ = nullptr;
     QComboBox* jaw_ = nullptr;
     QDoubleSpinBox* t_min_ = nullptr;

@@ -1,6 +1,7 @@
 #include "ToothShadingPass.h"
 
 #include "opal/optics/EnamelTransport.h"
+#include "opal/optics/PlainSurface.h"
 #include "opal/optics/ScatteringKernel.h"
 
 #include <QOpenGLFunctions_4_5_Core>
@@ -96,7 +97,41 @@ void ToothShadingPass::doExecute(FrameContext& frame) {
     gl.glUniform2fv(uniform("tapOffset"), 12, &offsets[0].x);
     gl.glUniform3fv(uniform("tapWeight"), 12, &weights[0].x);
     gl.glUniform1f(uniform("kernelRadius"), static_cast<float>(kernel.radius_mm));
+
+    updateRoles(gl, frame.scene());
+    gl.glBindTextureUnit(7, roles_texture_);
+    std::array<glm::vec3, 2> albedo;
+    std::array<float, 2> eta, gloss;
+    for (int k = 0; k < 2; ++k) {
+        const optics::PlainSurface plain = optics::plainSurfaceOf(k == 0 ? SurfaceRole::Gingiva : SurfaceRole::CastBase);
+        albedo[k] = glm::vec3(plain.albedo);
+        eta[k] = static_cast<float>(plain.eta);
+        gloss[k] = static_cast<float>(plain.gloss);
+    }
+    gl.glUniform3fv(uniform("plainAlbedo"), 2, &albedo[0].x);
+    gl.glUniform1fv(uniform("plainEta"), 2, eta.data());
+    gl.glUniform1fv(uniform("plainGloss"), 2, gloss.data());
     frame.drawFullscreenTriangle();
+}
+
+void ToothShadingPass::updateRoles(QOpenGLFunctions_4_5_Core& gl, const Scene& scene) {
+    std::vector<std::uint8_t> roles;
+    for (const Tooth& tooth : scene.teeth) roles.push_back(static_cast<std::uint8_t>(tooth.role()));
+    if (roles.empty()) roles.push_back(static_cast<std::uint8_t>(SurfaceRole::Tooth));
+    if (roles_texture_ && roles == roles_) return;
+    if (roles_texture_ && roles.size() != roles_.size()) {
+        gl.glDeleteTextures(1, &roles_texture_);
+        roles_texture_ = 0;
+    }
+    if (!roles_texture_) {
+        gl.glCreateTextures(GL_TEXTURE_1D, 1, &roles_texture_);
+        gl.glTextureStorage1D(roles_texture_, 1, GL_R8UI, static_cast<GLsizei>(roles.size()));
+        // An integer texture with the default linear filter is incomplete and reads as 0.
+        gl.glTextureParameteri(roles_texture_, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        gl.glTextureParameteri(roles_texture_, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    }
+    gl.glTextureSubImage1D(roles_texture_, 0, 0, static_cast<GLsizei>(roles.size()), GL_RED_INTEGER, GL_UNSIGNED_BYTE, roles.data());
+    roles_ = std::move(roles);
 }
 
 void ToothShadingPass::updateProfile(QOpenGLFunctions_4_5_Core& gl, const Material& material, double radius_mm) {
@@ -125,6 +160,9 @@ void ToothShadingPass::updateTransportTable(QOpenGLFunctions_4_5_Core& gl, const
 }
 
 void ToothShadingPass::releaseResources(QOpenGLFunctions_4_5_Core& gl) {
+    if (roles_texture_) gl.glDeleteTextures(1, &roles_texture_);
+    roles_texture_ = 0;
+    roles_.clear();
     if (transport_texture_) gl.glDeleteTextures(1, &transport_texture_);
     transport_texture_ = 0;
     if (profile_texture_) gl.glDeleteTextures(1, &profile_texture_);

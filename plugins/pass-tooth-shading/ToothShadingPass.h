@@ -5,6 +5,9 @@
 
 #include <QObject>
 
+#include <cstdint>
+#include <vector>
+
 namespace opal::passes {
 
 // Pass 2 of the paper (section 3): reads the layer textures of pass 1 and the prefiltered
@@ -23,6 +26,7 @@ private:
     // The paper's precomputed diffuse reflectance texture: Rd(r) of the dentine, remade only
     // when the coefficients change.
     void updateProfile(QOpenGLFunctions_4_5_Core& gl, const Material& material, double radius_mm);
+    void updateRoles(QOpenGLFunctions_4_5_Core& gl, const Scene& scene);
 
     // enamelTransport() of optics/EnamelTransport.h by path length, remade with the material.
     void updateTransportTable(QOpenGLFunctions_4_5_Core& gl, const Material& material);
@@ -31,6 +35,8 @@ private:
     LayerOptics transport_enamel_;
     EnamelScattering transport_model_ = EnamelScattering::KubelkaMunk;
     unsigned profile_texture_ = 0;
+    unsigned roles_texture_ = 0;  // each surface's role (SurfaceRole) by tooth index
+    std::vector<std::uint8_t> roles_;
     LayerOptics profile_dentine_;
     double profile_enamel_eta_ = 0.0;
     double profile_radius_mm_ = 0.0;

@@ -6,6 +6,7 @@
 #include "opal/optics/Fresnel.h"
 #include "opal/optics/KubelkaMunk.h"
 #include "opal/optics/PhaseFunction.h"
+#include "opal/optics/PlainSurface.h"
 #include "opal/optics/SlabScattering.h"
 #include "opal/render/OffscreenContext.h"
 #include "opal/render/ShaderLibrary.h"
@@ -126,4 +127,10 @@ TEST_F(ShaderOpticsTest, KubelkaMunk) {
     };
     compare(5, [&](double x, double y) { return perChannel([&](int c) { return layer(x, y, c).reflectance; }); });
     compare(6, [&](double x, double y) { return perChannel([&](int c) { return layer(x, y, c).transmittance; }); });
+}
+
+TEST_F(ShaderOpticsTest, PlainSurfacesOfGingivaAndCastBases) {
+    compare(10, [](double x, double y) {
+        return plainSurfaceRadiance({{0.52, 0.17, 0.17}, 1.3 + 0.3 * y, y}, x, {0.8, 0.6, 0.4}, {2.0, 1.5, 1.0});
+    });
 }

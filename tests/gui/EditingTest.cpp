@@ -8,6 +8,7 @@
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QListWidget>
 #include <QMouseEvent>
 #include <QSlider>
 #include <QUndoStack>
@@ -312,4 +313,56 @@ TEST_F(EditingTest, TheGizmoMovesTurnsAndScalesTheSelectedToothAndEachDragIsUndo
     EXPECT_EQ(window_->scene().teeth.front().enamelShared(), original.enamelShared());
     EXPECT_EQ(window_->scene().teeth.front().dentineShared(), original.dentineShared());
     EXPECT_EQ(window_->scene().teeth.front().heightAxis(), original.heightAxis());
+}
+
+TEST_F(EditingTest, ASurfaceMarkedGingivaIsRenderedPlainAndPinkWithoutDentine) {
+    ASSERT_TRUE(window_->openFiles({QString::fromStdString(sampleIncisor().string())}));
+    waitForRobustDentine();
+    const QImage tooth = frame();
+    const QColor enamel = tooth.pixelColor(tooth.width() / 2, tooth.height() / 2);
+    QComboBox* role = nullptr;
+    for (QComboBox* box : window_->toothPanel().findChildren<QComboBox*>())
+        if (box->findText("Gingiva") >= 0) role = box;
+    ASSERT_NE(role, nullptr);
+    role->setCurrentIndex(role->findText("Gingiva"));
+    const Tooth& gingiva = window_->scene().teeth.front();
+    EXPECT_EQ(gingiva.role(), SurfaceRole::Gingiva);
+    EXPECT_FALSE(gingiva.hasDentine());
+    EXPECT_FALSE(window_->dentinePending()) << "gingiva has no dentine to build";
+    const QColor pink = frame().pixelColor(tooth.width() / 2, tooth.height() / 2);
+    EXPECT_LT(std::abs(enamel.red() - enamel.green()), 25) << "enamel is near grey-white";
+    EXPECT_GT(pink.red(), pink.green() + 40) << pink.name().toStdString();
+    window_->editor().undoStack().undo();
+    EXPECT_TRUE(window_->scene().teeth.front().isTooth());
+    EXPECT_TRUE(window_->scene().teeth.front().hasDentine());
+    EXPECT_TRUE(frame() == tooth);
+}
+
+TEST_F(EditingTest, ASegmentedIntraoralScanSplitsIntoGingivaAndTeethEachWithItsOwnDentine) {
+    OPAL_SKIP_WITHOUT_SHARED_SCANS();
+    const auto arch = sharedScansDir() / "arch_lower_intraoral_iosseg_027_L_16k.ply";
+    ASSERT_TRUE(window_->openFiles({QString::fromStdString(arch.string())})) << window_->lastError().toStdString();
+    waitForRobustDentine();
+    ASSERT_EQ(window_->scene().teeth.size(), 1u);
+    const std::size_t triangles = window_->scene().triangleCount();
+    ASSERT_TRUE(window_->splitByLabelColours(0)) << window_->lastError().toStdString();
+    const auto& parts = window_->scene().teeth;
+    ASSERT_GE(parts.size(), 12u);
+    EXPECT_EQ(window_->scene().triangleCount(), triangles) << "no face is lost";
+    EXPECT_EQ(parts.front().role(), SurfaceRole::Gingiva);
+    int teeth = 0;
+    for (const Tooth& part : parts) teeth += part.isTooth();
+    EXPECT_GE(teeth, 12);
+    EXPECT_LE(teeth, 16);
+    waitForRobustDentine();
+    ASSERT_FALSE(window_->dentinePending());
+    for (const Tooth& part : window_->scene().teeth) {
+        EXPECT_EQ(part.hasDentine(), part.isTooth()) << part.name();
+        if (part.isTooth()) {
+            EXPECT_TRUE(part.dentineMatchesEnamel()) << part.name();
+        }
+    }
+    EXPECT_EQ(window_->toothList().count(), int(parts.size()));
+    window_->editor().undoStack().undo();
+    EXPECT_EQ(window_->scene().teeth.size(), 1u);
 }

@@ -1,4 +1,5 @@
 #include "opal/optics/ToothOptics.h"
+#include "opal/optics/PlainSurface.h"
 #include "opal/render/LayerView.h"
 #include "opal/scene/MaterialControls.h"
 
@@ -87,4 +88,22 @@ TEST(ThicknessColourScale, FollowsViridisAtItsEndsAndMiddleAndRisesInLightness) 
     }
     EXPECT_EQ(viridis(-1.0), viridis(0.0));
     EXPECT_EQ(viridis(2.0), viridis(1.0));
+}
+
+TEST(PlainSurface, ReflectsTheMirrorByFresnelAndTheRestDiffusely) {
+    using namespace opal::optics;
+    const PlainSurface wet{{0.5, 0.2, 0.2}, 1.33, 1.0};
+    // At normal incidence F0 = ((1.33 - 1) / 2.33)^2 = 0.0201: the mirror's share.
+    const glm::dvec3 mirror_only = plainSurfaceRadiance(wet, 1.0, glm::dvec3(0.0), glm::dvec3(1.0));
+    EXPECT_NEAR(mirror_only.r, 0.0201, 1e-4);
+    const glm::dvec3 diffuse_only = plainSurfaceRadiance(wet, 1.0, glm::dvec3(1.0), glm::dvec3(0.0));
+    EXPECT_NEAR(diffuse_only.r, 0.5 * (1.0 - 0.0201), 1e-4);
+    EXPECT_NEAR(diffuse_only.g, 0.2 * (1.0 - 0.0201), 1e-4);
+    // At grazing view the mirror takes over.
+    EXPECT_GT(plainSurfaceRadiance(wet, 0.02, glm::dvec3(0.0), glm::dvec3(1.0)).r, 0.8);
+    // Gingiva is red, dental stone is light and matte.
+    const PlainSurface gingiva = plainSurfaceOf(SurfaceRole::Gingiva), stone = plainSurfaceOf(SurfaceRole::CastBase);
+    EXPECT_GT(gingiva.albedo.r, 2.0 * gingiva.albedo.g);
+    EXPECT_GT(stone.albedo.g, gingiva.albedo.g);
+    EXPECT_LT(stone.gloss, gingiva.gloss);
 }

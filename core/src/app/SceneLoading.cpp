@@ -1,5 +1,7 @@
 #include "opal/app/SceneLoading.h"
 
+#include "opal/mesh/LabelRegions.h"
+
 #include "opal/io/MeshFile.h"
 #include "opal/plugin/DentineBuilder.h"
 #include "opal/plugin/EnvironmentLoader.h"
@@ -68,6 +70,10 @@ Status buildDentine(const PluginRegistry& plugins, std::vector<Tooth>& teeth, co
                          (available.empty() ? std::string(" (no dentine-builder plugin is loaded)") : " (available: " + available + ")"));
     std::vector<std::shared_ptr<const ToothMesh>> built;
     for (const Tooth& tooth : teeth) {
+        if (!tooth.isTooth()) {  // gingiva, a cast base: no layers
+            built.push_back(nullptr);
+            continue;
+        }
         auto dentine = builder->build(tooth, tooth.enamelThickness());
         if (!dentine) return makeError(tooth.name() + ": " + dentine.error());
         built.push_back(std::make_shared<const ToothMesh>(std::move(dentine).value()));
@@ -75,10 +81,35 @@ Status buildDentine(const PluginRegistry& plugins, std::vector<Tooth>& teeth, co
     // A builder that keeps the enamel's vertex count keeps its vertices in order (the scaling);
     // one that remeshes gives a surface of its own.
     for (std::size_t i = 0; i < teeth.size(); ++i)
-        teeth[i].setDentine(built[i], built[i]->n_vertices() == teeth[i].enamel().n_vertices()
+        teeth[i].setDentine(built[i], built[i] && built[i]->n_vertices() == teeth[i].enamel().n_vertices()
                                           ? Tooth::DentineCorrespondence::VertexForVertex
                                           : Tooth::DentineCorrespondence::Separate);
     return Status::success();
+}
+
+Result<std::vector<Tooth>> splitByLabels(const Tooth& surface) {
+    const std::size_t colours = distinctFaceColours(surface.enamel(), 64);
+    if (colours < 2) return makeError(surface.name() + ": its faces carry no labels (one colour)");
+    if (colours > 64) return makeError(surface.name() + ": more than 64 face colours, a colour scan rather than labels");
+    std::vector<LabelRegion> regions = splitByFaceColour(surface.enamel());
+    std::vector<std::size_t> tooth_faces;
+    for (std::size_t i = 1; i < regions.size(); ++i) tooth_faces.push_back(regions[i].mesh.n_faces());
+    std::sort(tooth_faces.begin(), tooth_faces.end());
+    const std::size_t median = tooth_faces.empty() ? 0 : tooth_faces[tooth_faces.size() / 2];
+    std::vector<Tooth> parts;
+    int tooth_number = 0, other_number = 0;
+    for (std::size_t i = 0; i < regions.size(); ++i) {
+        const bool gingiva = i == 0 || regions[i].mesh.n_faces() * 20 < median;
+        const std::string name = surface.name() + (gingiva ? (i == 0 ? " gingiva" : " gingiva #" + std::to_string(++other_number))
+                                                           : " tooth " + std::to_string(++tooth_number));
+        Tooth part(name, std::make_shared<const ToothMesh>(std::move(regions[i].mesh)), surface.type(), surface.jaw());
+        part.setColourFlags(surface.hasVertexColours(), true);
+        part.setDentineMethod(surface.dentineMethod());
+        part.setEnamelThickness(surface.enamelThickness());
+        if (gingiva) part.setRole(SurfaceRole::Gingiva);
+        parts.push_back(std::move(part));
+    }
+    return parts;
 }
 
 Status buildEachToothsDentine(const PluginRegistry& plugins, std::vector<Tooth>& teeth) {

@@ -95,6 +95,7 @@ Status saveSession(const std::filesystem::path& file, const Scene& scene) {
         entry["height_axis"] = vec3(tooth.heightAxis());
         entry["height_axis_overridden"] = tooth.heightAxisOverridden();
         entry["dentine_method"] = QString::fromStdString(tooth.dentineMethod());
+        entry["role"] = QString::fromUtf8(toString(tooth.role()).data());
         if (tooth.hasDentine()) {
             auto dentine = writeMeshOf(*tooth.dentineShared(), "dentine", file);
             if (!dentine) return makeError(dentine.error());
@@ -211,6 +212,12 @@ Result<OpenedSession> openSession(const std::filesystem::path& file, const Plugi
             // Sessions before "height_axis_overridden" stored the axis only when it was overridden.
             if (entry.value("height_axis_overridden").toBool(true)) tooth.overrideHeightAxis(*axis);
             else tooth = tooth.withEnamel(*enamel, *axis);
+        }
+        if (entry.contains("role")) {
+            const auto role = surfaceRoleFromString(entry.value("role").toString().toStdString());
+            if (!role) return fail(what + ": the role \"" + entry.value("role").toString().toStdString() +
+                                   "\" is not tooth, gingiva or cast-base");
+            tooth.setRole(*role);
         }
         if (entry.contains("dentine_method")) {
             const std::string method = entry.value("dentine_method").toString().toStdString();

@@ -30,6 +30,21 @@ std::optional<Jaw> jawFromString(std::string_view text) {
     return std::nullopt;
 }
 
+std::string_view toString(SurfaceRole role) {
+    switch (role) {
+        case SurfaceRole::Tooth: return "tooth";
+        case SurfaceRole::Gingiva: return "gingiva";
+        case SurfaceRole::CastBase: return "cast-base";
+    }
+    return "tooth";
+}
+
+std::optional<SurfaceRole> surfaceRoleFromString(std::string_view text) {
+    for (auto role : {SurfaceRole::Tooth, SurfaceRole::Gingiva, SurfaceRole::CastBase})
+        if (text == toString(role)) return role;
+    return std::nullopt;
+}
+
 namespace {
 std::string lower(std::string_view text) {
     std::string out(text);

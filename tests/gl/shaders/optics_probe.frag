@@ -1,6 +1,7 @@
 // Evaluates one function of include/optics.glsl per pixel, for comparison with its CPU twin.
 // x = (column + 0.5) / width and y = (row + 0.5) / height are the function's inputs.
 #include "include/optics.glsl"
+#include "include/plain_surface.glsl"
 
 out vec4 result;
 uniform int probe;
@@ -24,5 +25,6 @@ void main() {
     else if (probe == 7) value = vec3(opalRefractedCosine(x, 1.0 + 0.7 * y, 1.63));
     else if (probe == 8) value = vec3(opalHenyeyGreensteinForwardFraction(0.98 * x));
     else if (probe == 9) value = vec3(opalRoughTransmittance(x, 1.33, 1.63, 1.0 + y));
+    else if (probe == 10) value = opalPlainSurfaceRadiance(vec3(0.52, 0.17, 0.17), 1.3 + 0.3 * y, y, x, vec3(0.8, 0.6, 0.4), vec3(2.0, 1.5, 1.0));
     result = vec4(value, 1.0);
 }

@@ -31,6 +31,13 @@ Result<std::vector<ImportSummary>> importScans(const PluginRegistry& plugins,
 // Builds every tooth's dentine with the dentine-builder plugin of the given method (the paper's
 // "scaling", or the default "robust"). On failure no tooth is changed.
 Status buildDentine(const PluginRegistry& plugins, std::vector<Tooth>& teeth, const std::string& method = "robust");
+// A merged scan whose faces carry label colours (opal/mesh/LabelRegions.h), as one surface per
+// label: the largest region is taken for the gingiva, the others for teeth; slivers (under a
+// twentieth of the median tooth region's faces) become gingiva too, so that no part of the scan
+// is lost and no sliver gets a dentine. Error when the surface has fewer than two label colours,
+// or so many that they are a colour scan rather than labels (over 64).
+Result<std::vector<Tooth>> splitByLabels(const Tooth& surface);
+
 // The same, each tooth by its own method (Tooth::dentineMethod()).
 Status buildEachToothsDentine(const PluginRegistry& plugins, std::vector<Tooth>& teeth);
 

@@ -67,6 +67,11 @@ public:
     Tooth withEnamel(std::shared_ptr<const ToothMesh> enamel) const;
     Tooth withEnamel(std::shared_ptr<const ToothMesh> enamel, const glm::dvec3& height_axis) const;
 
+    // A tooth, or gingiva or a cast base in a merged scan (no layers, no dentine).
+    SurfaceRole role() const { return role_; }
+    void setRole(SurfaceRole role) { role_ = role; }
+    bool isTooth() const { return role_ == SurfaceRole::Tooth; }
+
     // How this tooth's dentine is made: a dentine-builder plugin's method ("robust", "scaling").
     const std::string& dentineMethod() const { return dentine_method_; }
     void setDentineMethod(std::string method) { dentine_method_ = std::move(method); }
@@ -90,6 +95,7 @@ private:
     bool has_vertex_colours_ = false;
     bool has_face_colours_ = false;
     std::string dentine_method_ = "robust";
+    SurfaceRole role_ = SurfaceRole::Tooth;
 };
 
 // The automatic height axis: for a crown shell open at the cervical margin, the normal of the

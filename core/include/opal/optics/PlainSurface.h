@@ -1,0 +1,31 @@
+#pragma once
+// Gingiva and the cast base of a stone model, seen beside the teeth: not layered, and not the
+// subject of the paper, so a plain material: a diffusely scattering body under a dielectric
+// surface, wet (a mirror coat of saliva, as on the teeth) for gingiva and matte for dental
+// stone. shaders/include/plain_surface.glsl is the GPU twin.
+//
+//   L = gloss F(cos_v) L_mirror + (1 - F(cos_v)) albedo E / pi
+//
+// with F the unpolarised Fresnel reflectance of the surface (eta) and E / pi the environment's
+// irradiance over pi; `gloss` scales the mirror part (1: smooth and wet, small: a rough stone).
+
+#include "opal/scene/ToothKind.h"
+
+#include <glm/vec3.hpp>
+
+namespace opal::optics {
+
+struct PlainSurface {
+    glm::dvec3 albedo{0.5};  // linear Rec.709
+    double eta = 1.4;
+    double gloss = 1.0;
+};
+
+// Healthy gingiva: coral pink, wet; dental stone (type IV): ivory, matte. Chosen by eye against
+// clinical photographs, not measured.
+PlainSurface plainSurfaceOf(SurfaceRole role);
+
+glm::dvec3 plainSurfaceRadiance(const PlainSurface& surface, double cos_view, const glm::dvec3& irradiance_over_pi,
+                                const glm::dvec3& mirrored);
+
+}  // namespace opal::optics

@@ -1,0 +1,86 @@
+#include "opal/app/SceneLoading.h"
+#include "opal/mesh/LabelRegions.h"
+#include "opal/mesh/MeshGeometry.h"
+
+#include <gtest/gtest.h>
+
+using namespace opal;
+
+namespace {
+const OpenMesh::Vec4uc pink(200, 90, 90, 255), tooth_a(230, 230, 200, 255), tooth_b(100, 150, 250, 255);
+
+// A 12 x 4 strip of unit squares: columns 0-3 "tooth a", 4-7 gingiva, 8-11 "tooth b", and a
+// one-square island of "tooth a" colour inside the gingiva's row 3.
+ToothMesh labelledStrip() {
+    ToothMesh mesh;
+    std::vector<ToothMesh::VertexHandle> grid;
+    for (int y = 0; y <= 4; ++y)
+        for (int x = 0; x <= 12; ++x) grid.push_back(mesh.add_vertex({float(x), float(y), 0.f}));
+    for (int y = 0; y < 4; ++y)
+        for (int x = 0; x < 12; ++x) {
+            const auto a = grid[y * 13 + x], b = grid[y * 13 + x + 1], c = grid[(y + 1) * 13 + x + 1], d = grid[(y + 1) * 13 + x];
+            const OpenMesh::Vec4uc colour = (x == 5 && y == 3) ? tooth_a : x < 4 ? tooth_a : x < 8 ? pink : tooth_b;
+            for (const auto face : {mesh.add_face(a, b, c), mesh.add_face(a, c, d)}) mesh.set_color(face, colour);
+        }
+    recomputeNormals(mesh);
+    return mesh;
+}
+}  // namespace
+
+TEST(LabelRegions, EachConnectedLabelIsARegionOfItsOwnLargestFirst) {
+    const ToothMesh strip = labelledStrip();
+    EXPECT_EQ(distinctFaceColours(strip, 64), 3u);
+    const std::vector<LabelRegion> regions = splitByFaceColour(strip);
+    ASSERT_EQ(regions.size(), 4u);  // tooth a, gingiva, tooth b, and the island of tooth a's colour
+    std::size_t faces = 0;
+    for (const LabelRegion& region : regions) {
+        faces += region.mesh.n_faces();
+        for (const auto f : region.mesh.faces()) EXPECT_EQ(region.mesh.color(f), region.colour);
+    }
+    EXPECT_EQ(faces, strip.n_faces()) << "every face lands in exactly one region";
+    EXPECT_NEAR(regions[0].area_mm2, 16.0, 1e-9);  // a tooth: 4 x 4
+    EXPECT_NEAR(regions[2].area_mm2, 15.0, 1e-9);  // the gingiva less the island
+    EXPECT_EQ(regions[2].colour, pink);
+    EXPECT_NEAR(regions[3].area_mm2, 1.0, 1e-9);
+    EXPECT_EQ(regions[3].colour, tooth_a);
+    // The border column x = 4 belongs to both sides: its five vertices are in each.
+    EXPECT_EQ(regions[0].mesh.n_vertices(), 25u);
+    EXPECT_EQ(regions[2].mesh.n_vertices(), 25u);
+}
+
+TEST(LabelRegions, ASegmentedScanBecomesItsGingivaAndItsTeeth) {
+    // 16 columns: tooth a (0-3), gingiva (4-11), tooth b (12-15), and in the gingiva one
+    // triangle of tooth a's colour: a sliver, under a twentieth of a tooth's 32 faces.
+    ToothMesh mesh;
+    std::vector<ToothMesh::VertexHandle> grid;
+    for (int y = 0; y <= 4; ++y)
+        for (int x = 0; x <= 16; ++x) grid.push_back(mesh.add_vertex({float(x), float(y), 0.f}));
+    for (int y = 0; y < 4; ++y)
+        for (int x = 0; x < 16; ++x) {
+            const auto a = grid[y * 17 + x], b = grid[y * 17 + x + 1], c = grid[(y + 1) * 17 + x + 1], d = grid[(y + 1) * 17 + x];
+            const OpenMesh::Vec4uc colour = x < 4 ? tooth_a : x < 12 ? pink : tooth_b;
+            mesh.set_color(mesh.add_face(a, b, c), (x == 7 && y == 2) ? tooth_a : colour);
+            mesh.set_color(mesh.add_face(a, c, d), colour);
+        }
+    recomputeNormals(mesh);
+    const Tooth scan("arch", std::make_shared<const ToothMesh>(mesh), ToothType::Molar, Jaw::Lower);
+    auto parts = splitByLabels(scan);
+    ASSERT_TRUE(parts) << parts.error();
+    ASSERT_EQ(parts->size(), 4u);
+    EXPECT_EQ(parts->front().role(), SurfaceRole::Gingiva);
+    EXPECT_EQ(parts->front().name(), "arch gingiva");
+    EXPECT_EQ(parts->front().triangleCount(), 63u);
+    EXPECT_EQ((*parts)[1].name(), "arch tooth 1");
+    EXPECT_TRUE((*parts)[1].isTooth());
+    EXPECT_TRUE((*parts)[2].isTooth());
+    EXPECT_EQ((*parts)[3].name(), "arch gingiva #1");
+    EXPECT_EQ((*parts)[3].role(), SurfaceRole::Gingiva) << "a sliver gets no dentine";
+    EXPECT_EQ((*parts)[3].triangleCount(), 1u);
+
+    ToothMesh one_colour = labelledStrip();
+    for (const auto f : one_colour.faces()) one_colour.set_color(f, pink);
+    const Tooth uniform("crown", std::make_shared<const ToothMesh>(one_colour), ToothType::Molar, Jaw::Lower);
+    const auto refused = splitByLabels(uniform);
+    ASSERT_FALSE(refused);
+    EXPECT_EQ(refused.error(), "crown: its faces carry no labels (one colour)");
+}
