@@ -847,12 +847,17 @@ void MainWindow::dropEvent(QDropEvent* event) {
 
 void MainWindow::showMouseHelp() {
     QMessageBox::information(this, "Mouse and keys",
-                             "Left drag: orbit around the teeth\n"
-                             "Right drag: orbit\n"
-                             "Middle drag, or Shift + left drag: pan\n"
-                             "Wheel: zoom\n"
+                             "Right drag: turn the teeth (whatever tool is on)\n"
+                             "Left drag: turn them too, or use the tool that is on\n"
+                             "Middle drag, or Shift + drag: pan\n"
+                             "Wheel: zoom towards the centre of the view\n"
+                             "Click a tooth: select it\n"
                              "Double click or F: fit the teeth into view\n"
                              "1–6: front, occlusal, buccal, lingual, mesial, distal views\n"
+                             "S: sculpt (left drag on a tooth); G: the gizmo on the selected tooth\n"
+                             "Ctrl+Z, Ctrl+Shift+Z: undo, redo\n"
+                             "R, T, P: realistic, enamel thickness, plain shading; V: split view\n"
+                             "Ctrl+E: export an image; Ctrl+S: save the session\n"
                              "Drop scan files on the window to open them.");
 }
 

@@ -269,7 +269,7 @@ void Viewport::mouseMoveEvent(QMouseEvent* event) {
         return;
     }
     const bool pan = (event->buttons() & Qt::MiddleButton) ||
-                     ((event->buttons() & Qt::LeftButton) && (event->modifiers() & Qt::ShiftModifier));
+                     ((event->buttons() & (Qt::LeftButton | Qt::RightButton)) && (event->modifiers() & Qt::ShiftModifier));
     if (pan) {
         scene_.camera.pan(static_cast<double>(delta.x()) / std::max(height(), 1),
                           static_cast<double>(delta.y()) / std::max(height(), 1));

@@ -4,6 +4,7 @@
 #include "SoftwareOpenGl.h"
 
 #include "opal/app/SceneLoading.h"
+#include "opal/mesh/LabelRegions.h"
 #include "opal/render/OffscreenContext.h"
 #include "opal/util/Paths.h"
 
@@ -13,6 +14,7 @@
 #include <QTimer>
 
 #include <cstdlib>
+#include <optional>
 #include <iostream>
 
 int main(int argc, char** argv) {
@@ -35,6 +37,8 @@ int main(int argc, char** argv) {
                          "  --layer NAME    start with a layer view: thickness, plain, or a term (enamel_single,\n"
                          "                  dentine_multiple, ...; see View > Layers); --split puts it beside\n"
                          "                  the realistic image\n"
+                         "  --view NAME     start from a standard view: front, occlusal, buccal, lingual, mesial, distal\n"
+                         "  --split-labels  split segmented scans (label colours on the faces) into gingiva and teeth\n"
                          "  --screenshot FILE  save the viewport after its first frame as FILE, and exit\n"
                          "  --screenshot-window FILE  save the whole window once the dentine is built, and exit\n"
                          "  --software-gl   draw with a software OpenGL (Mesa llvmpipe; on Windows opengl32sw.dll),\n"
@@ -84,6 +88,25 @@ int main(int argc, char** argv) {
         files.remove(at, std::min<qsizetype>(2, files.size() - at));
     }
     if (files.removeAll("--split") > 0) layer_view.split = true;
+    const bool split_labels = files.removeAll("--split-labels") > 0;
+    std::optional<opal::StandardView> start_view;
+    if (const auto at = files.indexOf("--view"); at >= 0) {
+        start_view = at + 1 < files.size() ? opal::standardViewFromString(files.at(at + 1).toStdString()) : std::nullopt;
+        if (!start_view) {
+            std::cerr << "opal: --view needs front, occlusal, buccal, lingual, mesial or distal\n";
+            return 2;
+        }
+        files.remove(at, 2);
+        QObject::connect(&window, &opal::gui::MainWindow::importFinished, &app, [&window, start_view](bool opened) {
+            if (opened) window.viewport().showStandardView(*start_view);
+        });
+    }
+    // Every surface that carries labels, split (Tooth > Split by label colours), last first so
+    // that the indices of those before stay.
+    const auto splitLabelled = [&window] {
+        for (int i = int(window.scene().teeth.size()) - 1; i >= 0; --i)
+            if (opal::distinctFaceColours(window.scene().teeth[std::size_t(i)].enamel(), 64) >= 2) window.splitByLabelColours(i);
+    };
     window.setLayerView(layer_view);
     QString window_screenshot;
     if (const auto at = files.indexOf("--screenshot-window"); at >= 0) {
@@ -138,10 +161,17 @@ int main(int argc, char** argv) {
     // The window is up at once and reads the scans on a worker; the screenshot modes, which
     // save the first frames, open them first.
     if (screenshot.isEmpty() && window_screenshot.isEmpty()) {
+        if (split_labels)
+            QObject::connect(&window, &opal::gui::MainWindow::importFinished, &app, [splitLabelled](bool opened) {
+                if (opened) splitLabelled();
+            });
         window.openFilesInBackground(files);
         return app.exec();
     }
-    if (!window.openFiles(files)) {
+    const bool opened = window.openFiles(files);
+    if (opened && split_labels) splitLabelled();
+    if (opened && start_view) window.viewport().showStandardView(*start_view);
+    if (!opened) {
         std::cerr << "opal: " << window.lastError().toStdString() << "\n";
         return 1;
     }

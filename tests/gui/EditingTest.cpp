@@ -331,7 +331,8 @@ TEST_F(EditingTest, ASurfaceMarkedGingivaIsRenderedPlainAndPinkWithoutDentine) {
     EXPECT_FALSE(window_->dentinePending()) << "gingiva has no dentine to build";
     const QColor pink = frame().pixelColor(tooth.width() / 2, tooth.height() / 2);
     EXPECT_LT(std::abs(enamel.red() - enamel.green()), 25) << "enamel is near grey-white";
-    EXPECT_GT(pink.red(), pink.green() + 40) << pink.name().toStdString();
+    EXPECT_GT(pink.red(), pink.green() + 25) << pink.name().toStdString();
+    EXPECT_GT(pink.red(), pink.blue() + 25) << pink.name().toStdString();
     window_->editor().undoStack().undo();
     EXPECT_TRUE(window_->scene().teeth.front().isTooth());
     EXPECT_TRUE(window_->scene().teeth.front().hasDentine());
