@@ -4,15 +4,18 @@
 #include "../gl/RenderFixture.h"
 #include "FileBytes.h"
 
+#include "opal/app/Autosave.h"
 #include "opal/app/Session.h"
 #include "opal/mesh/Brush.h"
 #include "opal/mesh/MeshGeometry.h"
 
+#include <QCoreApplication>
 #include <QFile>
 
 #include <csignal>
 #include <fstream>
 #include <random>
+#include <thread>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -199,4 +202,47 @@ TEST_F(SessionTest, ASaveKilledAtAnyMomentLeavesTheSessionWhole) {
         const ToothMesh& expected = (p_t == a.material.p_t ? a : b).teeth.front().enamel();
         expectSameMesh(opened->scene.teeth.front().enamel(), expected, "enamel after a kill");
     }
+}
+
+TEST_F(SessionTest, AutosaveWritesASnapshotOnAWorkerAndAChangeMeanwhileIsSavedNextTime) {
+    loadSample(sampleMolar());
+    const auto folder = scratchDir("autosave-background");
+    qputenv("OPAL_AUTOSAVE_DIR", QByteArray::fromStdString(folder.string()));
+    qputenv("OPAL_AUTOSAVE_INTERVAL_MS", "3600000");  // only the saves asked for here
+    {
+        Autosave autosave([this]() -> const Scene& { return scene_; });
+        autosave.markChanged();
+        autosave.saveInBackground();
+        ASSERT_TRUE(autosave.saving());
+        // The scene changes while the worker writes its snapshot.
+        const Material before = scene_.material;
+        scene_.material.p_t = 0.9;
+        autosave.markChanged();
+        for (int waited = 0; autosave.saving() && waited < 30000; waited += 5) {
+            QCoreApplication::processEvents();
+            std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        }
+        ASSERT_FALSE(autosave.saving());
+        auto saved = openSession(autosave.file(), plugins_);
+        ASSERT_TRUE(saved) << saved.error();
+        EXPECT_EQ(saved->scene.material, before) << "the snapshot is the scene as it was when the save began";
+        EXPECT_TRUE(autosave.changed()) << "the change made meanwhile is still to be saved";
+        autosave.saveInBackground();
+        for (int waited = 0; autosave.saving() && waited < 30000; waited += 5) {
+            QCoreApplication::processEvents();
+            std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        }
+        auto again = openSession(autosave.file(), plugins_);
+        ASSERT_TRUE(again) << again.error();
+        EXPECT_EQ(again->scene.material.p_t, 0.9);
+        EXPECT_FALSE(autosave.changed());
+        // Destroyed mid-save: it waits, then removes its files.
+        scene_.material.p_t = 0.8;
+        autosave.markChanged();
+        autosave.saveInBackground();
+    }
+    EXPECT_TRUE(Autosave::orphans(folder).empty());
+    EXPECT_FALSE(std::filesystem::exists(folder / ("opal-" + std::to_string(::getpid()) + ".opal")));
+    qunsetenv("OPAL_AUTOSAVE_DIR");
+    qunsetenv("OPAL_AUTOSAVE_INTERVAL_MS");
 }

@@ -3,6 +3,7 @@
 #include "opal/app/Session.h"
 
 #include <QStandardPaths>
+#include <QtConcurrent/QtConcurrentRun>
 
 #include <algorithm>
 #include <csignal>
@@ -69,13 +70,33 @@ Autosave::Autosave(std::function<const Scene&()> scene, QObject* parent)
     bool ok = false;
     const int interval = qEnvironmentVariableIntValue("OPAL_AUTOSAVE_INTERVAL_MS", &ok);
     timer_.setInterval(ok && interval > 0 ? interval : 60000);
-    connect(&timer_, &QTimer::timeout, this, [this] {
-        if (const Status saved = saveNow(); !saved) emit failed(QString::fromStdString(saved.error()));
-    });
+    connect(&timer_, &QTimer::timeout, this, &Autosave::saveInBackground);
     timer_.start();
+    watcher_ = new QFutureWatcher<Status>(this);
+    connect(watcher_, &QFutureWatcher<Status>::finished, this, [this] {
+        saving_ = false;
+        const Status saved = watcher_->result();
+        if (!saved) {
+            changed_ = true;  // try again at the next tick
+            emit failed(QString::fromStdString(saved.error()));
+        } else {
+            emit autosaved(QString::fromStdString(file_.string()));
+        }
+    });
+}
+
+void Autosave::saveInBackground() {
+    if (!changed_ || saving_) return;
+    Scene snapshot = scene_();
+    if (snapshot.teeth.empty()) return;
+    // A change made while this runs marks the scene changed again, for the next tick.
+    changed_ = false;
+    saving_ = true;
+    watcher_->setFuture(QtConcurrent::run([file = file_, snapshot = std::move(snapshot)] { return saveSession(file, snapshot); }));
 }
 
 Autosave::~Autosave() {
+    if (saving_) watcher_->waitForFinished();
     discard(file_);
     std::error_code error;
     std::filesystem::remove(lock_, error);
