@@ -82,5 +82,18 @@ TEST(LabelRegions, ASegmentedScanBecomesItsGingivaAndItsTeeth) {
     const Tooth uniform("crown", std::make_shared<const ToothMesh>(one_colour), ToothType::Molar, Jaw::Lower);
     const auto refused = splitByLabels(uniform);
     ASSERT_FALSE(refused);
-    EXPECT_EQ(refused.error(), "crown: its faces carry no labels (one colour)");
+    EXPECT_EQ(refused.error(), "crown: its faces and vertices carry no labels (one colour)");
+
+    // Labels on the vertices: each face takes its corners' majority.
+    ToothMesh by_vertex = mesh;
+    for (const auto v : by_vertex.vertices()) by_vertex.set_color(v, by_vertex.point(v)[0] < 4.5f ? tooth_a : pink);
+    for (const auto f : by_vertex.faces()) by_vertex.set_color(f, OpenMesh::Vec4uc(255, 255, 255, 255));
+    Tooth vertex_labelled("arch", std::make_shared<const ToothMesh>(by_vertex), ToothType::Molar, Jaw::Lower);
+    vertex_labelled.setColourFlags(true, false);
+    auto halves = splitByLabels(vertex_labelled);
+    ASSERT_TRUE(halves) << halves.error();
+    ASSERT_EQ(halves->size(), 2u);
+    EXPECT_EQ(halves->front().triangleCount() + halves->back().triangleCount(), mesh.n_faces());
+    // Column 4 (x 4..5) has two corners at x = 5 (pink) in one triangle and one in the other.
+    EXPECT_EQ((*halves)[1].triangleCount(), 4u * 4u * 2u + 4u);
 }

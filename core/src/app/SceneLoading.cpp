@@ -8,6 +8,7 @@
 #include "opal/util/Paths.h"
 
 #include <cctype>
+#include <optional>
 
 namespace opal {
 
@@ -88,10 +89,16 @@ Status buildDentine(const PluginRegistry& plugins, std::vector<Tooth>& teeth, co
 }
 
 Result<std::vector<Tooth>> splitByLabels(const Tooth& surface) {
-    const std::size_t colours = distinctFaceColours(surface.enamel(), 64);
-    if (colours < 2) return makeError(surface.name() + ": its faces carry no labels (one colour)");
-    if (colours > 64) return makeError(surface.name() + ": more than 64 face colours, a colour scan rather than labels");
-    std::vector<LabelRegion> regions = splitByFaceColour(surface.enamel());
+    // Labels on the faces, or else on the vertices.
+    std::size_t colours = distinctFaceColours(surface.enamel(), 64);
+    std::optional<ToothMesh> from_vertices;
+    if (colours < 2 && surface.hasVertexColours() && distinctVertexColours(surface.enamel(), 64) >= 2) {
+        from_vertices = withFaceLabelsFromVertices(surface.enamel());
+        colours = distinctFaceColours(*from_vertices, 64);
+    }
+    if (colours < 2) return makeError(surface.name() + ": its faces and vertices carry no labels (one colour)");
+    if (colours > 64) return makeError(surface.name() + ": more than 64 colours, a colour scan rather than labels");
+    std::vector<LabelRegion> regions = splitByFaceColour(from_vertices ? *from_vertices : surface.enamel());
     std::vector<std::size_t> tooth_faces;
     for (std::size_t i = 1; i < regions.size(); ++i) tooth_faces.push_back(regions[i].mesh.n_faces());
     std::sort(tooth_faces.begin(), tooth_faces.end());

@@ -23,6 +23,31 @@ std::size_t distinctFaceColours(const ToothMesh& mesh, std::size_t limit) {
     return colours.size();
 }
 
+std::size_t distinctVertexColours(const ToothMesh& mesh, std::size_t limit) {
+    std::set<std::uint32_t> colours;
+    for (const auto v : mesh.vertices()) {
+        const auto c = mesh.color(v);
+        colours.insert(std::uint32_t(c[0]) << 24 | std::uint32_t(c[1]) << 16 | std::uint32_t(c[2]) << 8 | c[3]);
+        if (colours.size() > limit) break;
+    }
+    return colours.size();
+}
+
+ToothMesh withFaceLabelsFromVertices(const ToothMesh& mesh) {
+    ToothMesh labelled = mesh;
+    for (const auto f : labelled.faces()) {
+        OpenMesh::Vec4uc corner[3];
+        int k = 0;
+        for (const auto v : labelled.fv_range(f)) {
+            if (k == 3) break;
+            corner[k++] = labelled.color(v);
+        }
+        if (k != 3) continue;
+        labelled.set_color(f, corner[1] == corner[2] ? corner[1] : corner[0]);
+    }
+    return labelled;
+}
+
 std::vector<LabelRegion> splitByFaceColour(const ToothMesh& mesh) {
     // Flood fill over edges between faces of the same colour.
     std::vector<int> region_of(mesh.n_faces(), -1);

@@ -20,6 +20,12 @@ struct LabelRegion {
 // How many face colours there are, at most `limit` + 1 (a true-colour scan has thousands).
 std::size_t distinctFaceColours(const ToothMesh& mesh, std::size_t limit);
 
+std::size_t distinctVertexColours(const ToothMesh& mesh, std::size_t limit);
+
+// Scans that label their vertices instead: each face takes the colour most of its corners have
+// (the first corner's when all three differ).
+ToothMesh withFaceLabelsFromVertices(const ToothMesh& mesh);
+
 // The regions, largest area first. A mesh of one colour gives one region.
 std::vector<LabelRegion> splitByFaceColour(const ToothMesh& mesh);
 
