@@ -15,6 +15,8 @@
 
 #include <glm/geometric.hpp>
 
+#include <map>
+
 using namespace opal;
 using namespace opal::test;
 
@@ -355,6 +357,19 @@ TEST_F(EditingTest, ASegmentedIntraoralScanSplitsIntoGingivaAndTeethEachWithItsO
     for (const Tooth& part : parts) teeth += part.isTooth();
     EXPECT_GE(teeth, 12);
     EXPECT_LE(teeth, 16);
+    // Typed by their place along the arch: the molars at its ends are the largest crowns, the
+    // incisors in its middle the smallest.
+    std::map<ToothType, std::pair<double, int>> area;
+    for (const Tooth& part : parts)
+        if (part.isTooth()) {
+            area[part.type()].first += surfaceArea(part.enamel());
+            ++area[part.type()].second;
+        }
+    ASSERT_GT(area[ToothType::Molar].second, 0);
+    ASSERT_GT(area[ToothType::Incisor].second, 0);
+    const double molar = area[ToothType::Molar].first / area[ToothType::Molar].second;
+    const double incisor = area[ToothType::Incisor].first / area[ToothType::Incisor].second;
+    EXPECT_GT(molar, 1.5 * incisor) << "molars " << molar << " mm², incisors " << incisor << " mm²";
     waitForRobustDentine();
     ASSERT_FALSE(window_->dentinePending());
     for (const Tooth& part : window_->scene().teeth) {

@@ -1,8 +1,12 @@
 #include "opal/app/SceneLoading.h"
+#include "opal/layers/EnamelThickness.h"
 #include "opal/mesh/LabelRegions.h"
 #include "opal/mesh/MeshGeometry.h"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
 
 using namespace opal;
 
@@ -96,4 +100,41 @@ TEST(LabelRegions, ASegmentedScanBecomesItsGingivaAndItsTeeth) {
     EXPECT_EQ(halves->front().triangleCount() + halves->back().triangleCount(), mesh.n_faces());
     // Column 4 (x 4..5) has two corners at x = 5 (pink) in one triangle and one in the other.
     EXPECT_EQ((*halves)[1].triangleCount(), 4u * 4u * 2u + 4u);
+}
+
+TEST(LabelRegions, TheTeethOfASplitArchAreTypedByTheirPlaceAlongIt) {
+    // Fourteen small labelled squares on a U in the z = 0 plane (the arch's opening towards +y),
+    // and a large gingiva square apart from them.
+    ToothMesh mesh;
+    const auto square = [&mesh](double x, double y, double half, OpenMesh::Vec4uc colour) {
+        const auto a = mesh.add_vertex({float(x - half), float(y - half), 0.f}), b = mesh.add_vertex({float(x + half), float(y - half), 0.f}),
+                   c = mesh.add_vertex({float(x + half), float(y + half), 0.f}), d = mesh.add_vertex({float(x - half), float(y + half), 0.f});
+        mesh.set_color(mesh.add_face(a, b, c), colour);
+        mesh.set_color(mesh.add_face(a, c, d), colour);
+    };
+    std::vector<double> xs;
+    for (int i = 0; i < 14; ++i) {
+        const double angle = M_PI * (0.05 + 0.9 * i / 13.0);  // from the right end round to the left
+        const double x = 25.0 * std::cos(angle), y = 20.0 - 30.0 * std::sin(angle);
+        square(x, y, 1.0, OpenMesh::Vec4uc(std::uint8_t(10 + 10 * i), 200, 100, 255));
+        xs.push_back(x);
+    }
+    square(0.0, 60.0, 20.0, pink);
+    recomputeNormals(mesh);
+    auto parts = splitByLabels(Tooth("arch", std::make_shared<const ToothMesh>(mesh), ToothType::Molar, Jaw::Lower));
+    ASSERT_TRUE(parts) << parts.error();
+    ASSERT_EQ(parts->size(), 15u);
+    std::map<ToothType, int> count;
+    for (const Tooth& part : *parts) {
+        if (!part.isTooth()) continue;
+        ++count[part.type()];
+        const double x = part.bounds().centre().x;
+        const ToothType expected = std::abs(x) < 6.0 ? ToothType::Incisor : std::abs(x) > 22.0 ? ToothType::Molar : part.type();
+        EXPECT_EQ(part.type(), expected) << part.name() << " at x = " << x;
+        EXPECT_EQ(part.enamelThickness().t_max_mm, layers::defaultEnamelThickness(part.type()).t_max_mm);
+    }
+    EXPECT_EQ(count[ToothType::Incisor], 4);
+    EXPECT_EQ(count[ToothType::Canine], 2);
+    EXPECT_EQ(count[ToothType::Premolar], 4);
+    EXPECT_EQ(count[ToothType::Molar], 4);
 }

@@ -1,5 +1,6 @@
 #include "opal/app/SceneLoading.h"
 
+#include "opal/layers/EnamelThickness.h"
 #include "opal/mesh/LabelRegions.h"
 
 #include "opal/io/MeshFile.h"
@@ -7,7 +8,13 @@
 #include "opal/plugin/EnvironmentLoader.h"
 #include "opal/util/Paths.h"
 
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
+
+#include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <optional>
 
 namespace opal {
@@ -88,6 +95,57 @@ Status buildDentine(const PluginRegistry& plugins, std::vector<Tooth>& teeth, co
     return Status::success();
 }
 
+namespace {
+// The teeth of a whole arch, typed by their place in it: ordered by angle around the arch's
+// centre in its plane, the gap between the last molars opposite the incisors; from the middle
+// outwards on each side two incisors, a canine, two premolars, then molars. Fewer than six teeth
+// are not an arch: they keep the scan's type.
+void typeTeethAlongTheArch(std::vector<Tooth*> teeth) {
+    if (teeth.size() < 6) return;
+    glm::dvec3 centre(0.0);
+    for (const Tooth* tooth : teeth) centre += tooth->bounds().centre();
+    centre /= double(teeth.size());
+    // The arch's plane: its normal is the direction in which the teeth's centres vary least.
+    glm::dmat3 covariance(0.0);
+    for (const Tooth* tooth : teeth) {
+        const glm::dvec3 d = tooth->bounds().centre() - centre;
+        covariance += glm::outerProduct(d, d);
+    }
+    glm::dvec3 u = glm::normalize(glm::dvec3(0.77, 0.31, 0.55));
+    for (int i = 0; i < 64; ++i) u = glm::normalize(covariance * u + 1e-12 * u);  // the widest direction
+    glm::dvec3 w = glm::cross(u, glm::dvec3(0.13, 0.97, 0.21));
+    w = glm::normalize(w - glm::dot(w, u) * u);
+    for (int i = 0; i < 64; ++i) {  // the next widest, kept orthogonal to u
+        w = covariance * w;
+        w = glm::normalize(w - glm::dot(w, u) * u + 1e-12 * u);
+    }
+    std::vector<std::pair<double, Tooth*>> by_angle;
+    for (Tooth* tooth : teeth) {
+        const glm::dvec3 d = tooth->bounds().centre() - centre;
+        by_angle.emplace_back(std::atan2(glm::dot(d, w), glm::dot(d, u)), tooth);
+    }
+    std::sort(by_angle.begin(), by_angle.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    // The widest gap between neighbours in angle is the arch's open end.
+    std::size_t start = 0;
+    double widest = -1.0;
+    for (std::size_t i = 0; i < by_angle.size(); ++i) {
+        const double next = i + 1 < by_angle.size() ? by_angle[i + 1].first : by_angle.front().first + 2.0 * M_PI;
+        if (next - by_angle[i].first > widest) widest = next - by_angle[i].first, start = (i + 1) % by_angle.size();
+    }
+    const std::size_t n = by_angle.size();
+    for (std::size_t k = 0; k < n; ++k) {
+        Tooth* tooth = by_angle[(start + k) % n].second;
+        // Places counted from the middle of the arch outwards, on either side.
+        const double from_middle = std::abs(double(k) - 0.5 * double(n - 1));
+        const int place = int(std::floor(from_middle + (n % 2 == 0 ? 0.5 : 0.0) + 1e-9)) - (n % 2 == 0 ? 1 : 0);
+        const ToothType type = place <= 1 ? ToothType::Incisor : place == 2 ? ToothType::Canine
+                             : place <= 4 ? ToothType::Premolar : ToothType::Molar;
+        tooth->setType(type);
+        tooth->setEnamelThickness(layers::defaultEnamelThickness(type));
+    }
+}
+}  // namespace
+
 Result<std::vector<Tooth>> splitByLabels(const Tooth& surface) {
     // Labels on the faces, or else on the vertices.
     std::size_t colours = distinctFaceColours(surface.enamel(), 64);
@@ -116,6 +174,10 @@ Result<std::vector<Tooth>> splitByLabels(const Tooth& surface) {
         if (gingiva) part.setRole(SurfaceRole::Gingiva);
         parts.push_back(std::move(part));
     }
+    std::vector<Tooth*> teeth;
+    for (Tooth& part : parts)
+        if (part.isTooth()) teeth.push_back(&part);
+    typeTeethAlongTheArch(teeth);
     return parts;
 }
 
