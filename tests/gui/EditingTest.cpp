@@ -29,15 +29,6 @@ std::size_t controlIndex(const std::string& name, int channel) {
     return 0;
 }
 
-double meanAbsoluteDifference(const QImage& a, const QImage& b) {
-    double sum = 0.0;
-    for (int y = 0; y < a.height(); ++y)
-        for (int x = 0; x < a.width(); ++x) {
-            const QColor p = a.pixelColor(x, y), q = b.pixelColor(x, y);
-            sum += std::abs(p.red() - q.red()) + std::abs(p.green() - q.green()) + std::abs(p.blue() - q.blue());
-        }
-    return sum / (3.0 * a.width() * a.height());
-}
 
 // The mean of one channel (0 red, 1 green, 2 blue) over the pixels that differ from the
 // background (the top-left corner) in either image.

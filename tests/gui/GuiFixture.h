@@ -24,6 +24,17 @@ inline double foregroundFraction(const QImage& image) {
     return static_cast<double>(differing) / (image.width() * image.height());
 }
 
+// The mean difference of two images of one size, in 8-bit levels per channel.
+inline double meanAbsoluteDifference(const QImage& a, const QImage& b) {
+    double sum = 0.0;
+    for (int y = 0; y < a.height(); ++y)
+        for (int x = 0; x < a.width(); ++x) {
+            const QColor p = a.pixelColor(x, y), q = b.pixelColor(x, y);
+            sum += std::abs(p.red() - q.red()) + std::abs(p.green() - q.green()) + std::abs(p.blue() - q.blue());
+        }
+    return sum / (3.0 * a.width() * a.height());
+}
+
 class GuiTest : public ::testing::Test {
 protected:
     void SetUp() override {

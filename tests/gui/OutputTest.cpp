@@ -20,18 +20,6 @@
 using namespace opal;
 using namespace opal::test;
 
-namespace {
-double meanAbsoluteDifference(const QImage& a, const QImage& b) {
-    double sum = 0.0;
-    for (int y = 0; y < a.height(); ++y)
-        for (int x = 0; x < a.width(); ++x) {
-            const QColor p = a.pixelColor(x, y), q = b.pixelColor(x, y);
-            sum += std::abs(p.red() - q.red()) + std::abs(p.green() - q.green()) + std::abs(p.blue() - q.blue());
-        }
-    return sum / (3.0 * a.width() * a.height());
-}
-}  // namespace
-
 class OutputTest : public GuiTest {
 protected:
     void SetUp() override {

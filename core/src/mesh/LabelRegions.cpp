@@ -13,24 +13,24 @@ namespace {
 bool sameColour(const OpenMesh::Vec4uc& a, const OpenMesh::Vec4uc& b) { return a == b; }
 }  // namespace
 
-std::size_t distinctFaceColours(const ToothMesh& mesh, std::size_t limit) {
+namespace {
+// Counts the colours of the elements (faces or vertices), stopping past `limit`.
+template <class Range>
+std::size_t distinctColours(const ToothMesh& mesh, const Range& elements, std::size_t limit) {
     std::set<std::uint32_t> colours;
-    for (const auto f : mesh.faces()) {
-        const auto c = mesh.color(f);
+    for (const auto element : elements) {
+        const auto c = mesh.color(element);
         colours.insert(std::uint32_t(c[0]) << 24 | std::uint32_t(c[1]) << 16 | std::uint32_t(c[2]) << 8 | c[3]);
         if (colours.size() > limit) break;
     }
     return colours.size();
 }
+}  // namespace
+
+std::size_t distinctFaceColours(const ToothMesh& mesh, std::size_t limit) { return distinctColours(mesh, mesh.faces(), limit); }
 
 std::size_t distinctVertexColours(const ToothMesh& mesh, std::size_t limit) {
-    std::set<std::uint32_t> colours;
-    for (const auto v : mesh.vertices()) {
-        const auto c = mesh.color(v);
-        colours.insert(std::uint32_t(c[0]) << 24 | std::uint32_t(c[1]) << 16 | std::uint32_t(c[2]) << 8 | c[3]);
-        if (colours.size() > limit) break;
-    }
-    return colours.size();
+    return distinctColours(mesh, mesh.vertices(), limit);
 }
 
 ToothMesh withFaceLabelsFromVertices(const ToothMesh& mesh) {
