@@ -14,9 +14,10 @@ function(opal_add_test name)
   opal_set_warnings(${name})
   if(ARG_GL)
     # Listed when they run, under the X server that the test command provides.
-    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb" LABELS gl)
+    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb" LABELS gl)
   else()
-    gtest_discover_tests(${name})
+    # Listing a test binary on a loaded two-core machine can take longer than the default 5 s.
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
   endif()
 endfunction()
 

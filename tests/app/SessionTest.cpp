@@ -246,3 +246,32 @@ TEST_F(SessionTest, AutosaveWritesASnapshotOnAWorkerAndAChangeMeanwhileIsSavedNe
     qunsetenv("OPAL_AUTOSAVE_DIR");
     qunsetenv("OPAL_AUTOSAVE_INTERVAL_MS");
 }
+
+TEST_F(SessionTest, SurfaceRolesDentineMethodsAndAnEstimatedAxisOfAnEditedCrownComeBack) {
+    loadSample(sampleIncisor());
+    loadSample(sampleMolar());
+    ASSERT_EQ(scene_.teeth.size(), 2u);
+    Tooth& gingiva = scene_.teeth[0];
+    gingiva.setRole(SurfaceRole::Gingiva);
+    gingiva.setDentine(nullptr, Tooth::DentineCorrespondence::Separate);
+    Tooth& molar = scene_.teeth[1];
+    molar.setDentineMethod("scaling");
+    // An edit keeps the estimated axis, which the edited surface would not estimate again.
+    const glm::dvec3 axis = glm::normalize(molar.heightAxis() + glm::dvec3(0.2, 0.0, 0.0));
+    molar = molar.withEnamel(molar.enamelShared(), axis);
+    std::vector<Tooth> rebuilt = {molar};
+    ASSERT_TRUE(buildDentine(plugins_, rebuilt, "scaling"));
+    molar = rebuilt.front();
+    const auto file = scratchDir("session-roles") / "roles.opal";
+    ASSERT_TRUE(saveSession(file, scene_));
+    auto opened = openSession(file, plugins_);
+    ASSERT_TRUE(opened) << opened.error();
+    const auto& back = opened->scene.teeth;
+    ASSERT_EQ(back.size(), 2u);
+    EXPECT_EQ(back[0].role(), SurfaceRole::Gingiva);
+    EXPECT_FALSE(back[0].hasDentine());
+    EXPECT_EQ(back[1].role(), SurfaceRole::Tooth);
+    EXPECT_EQ(back[1].dentineMethod(), "scaling");
+    EXPECT_FALSE(back[1].heightAxisOverridden());
+    EXPECT_NEAR(glm::length(back[1].heightAxis() - axis), 0.0, 1e-12);
+}
