@@ -82,8 +82,8 @@ public:
     // The tooth a click at the ray selects (or none).
     void selectToothAt(const Camera::Ray& ray);
 
-    // An image (or a turntable sequence) of the scene as the viewport shows it; a failure shows
-    // its error.
+    // An image (or a turntable sequence) of the realistic render, with the viewport's display,
+    // view and background (not its layer view); a failure shows its error.
     bool exportImageFile(const QString& file, const ImageExportSettings& settings);
     // Tooth `index`'s enamel surface as it now is (edits included), as STL, PLY or OBJ.
     bool exportToothMesh(int index, const QString& file);
