@@ -576,20 +576,22 @@ void MainWindow::applyMaterialPreset(int index) {
     const auto& presets = materialPresets();
     if (index < 0 || std::size_t(index) >= presets.size()) return;
     const MaterialPreset& preset = presets[std::size_t(index)];
-    QUndoStack& stack = editor_->undoStack();
-    stack.beginMacro(QString::fromStdString(preset.name));
-    editor_->setMaterial(preset.material, QString::fromStdString(preset.name));
     // The thickness scales apply to each tooth type's own range, so a preset applied twice
     // gives the same teeth.
     std::vector<Tooth> teeth = scene_.teeth;
     bool thickness_changed = false;
     for (Tooth& tooth : teeth) {
+        if (!tooth.isTooth()) continue;
         const EnamelThickness base = layers::defaultEnamelThickness(tooth.type());
         const EnamelThickness wanted{base.t_min_mm * preset.t_min_scale, base.t_max_mm * preset.t_max_scale};
         if (wanted.t_min_mm == tooth.enamelThickness().t_min_mm && wanted.t_max_mm == tooth.enamelThickness().t_max_mm) continue;
         tooth.setEnamelThickness(wanted);
         thickness_changed = true;
     }
+    if (!thickness_changed && preset.material == scene_.material) return;  // nothing to undo
+    QUndoStack& stack = editor_->undoStack();
+    stack.beginMacro(QString::fromStdString(preset.name));
+    editor_->setMaterial(preset.material, QString::fromStdString(preset.name));
     if (thickness_changed) {
         if (const Status dentine = buildDentine(plugins_, teeth, "scaling"); !dentine) showError(QString::fromStdString(dentine.error()));
         else {

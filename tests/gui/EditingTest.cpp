@@ -121,6 +121,8 @@ TEST_F(EditingTest, APresetSetsMaterialAndThicknessAsOneStep) {
     for (std::size_t i = 0; i < presets.size(); ++i)
         if (presets[i].t_max_scale != 1.0 && presets[i].material != Material::paperDefaults()) both = int(i);
     ASSERT_GE(both, 0);
+    window_->applyMaterialPreset(0);  // the paper's defaults, which the scene has: nothing to undo
+    EXPECT_EQ(window_->editor().undoStack().count(), 0);
     window_->applyMaterialPreset(both);
     EXPECT_EQ(window_->scene().material, presets[std::size_t(both)].material);
     EXPECT_NEAR(window_->scene().teeth.front().enamelThickness().t_max_mm, thickness.t_max_mm * presets[std::size_t(both)].t_max_scale, 1e-12);
