@@ -109,6 +109,8 @@ MaterialPanel::MaterialPanel(QWidget* parent) : QWidget(parent) {
         rows_.push_back({slider, number});
         connect(slider, &QSlider::valueChanged, this, [this, i](int position) { edit(i, fromSlider(materialControls()[i], position)); });
         connect(number, &QDoubleSpinBox::valueChanged, this, [this, i](double value) { edit(i, value); });
+        connect(slider, &QSlider::sliderReleased, this, [this] { ++gesture_; });
+        connect(number, &QDoubleSpinBox::editingFinished, this, [this] { ++gesture_; });
     }
     layout->addStretch(1);
     showMaterial(Material::paperDefaults());
@@ -119,7 +121,8 @@ void MaterialPanel::edit(std::size_t index, double value) {
     Material m = shown_;
     control.set(m, value);
     const QString what = QString::fromStdString(control.group + " " + control.label).simplified();
-    emit materialEdited(m, what, static_cast<int>(index));
+    // One drag of one slider is one undo step; the next drag, or another slider, is another.
+    emit materialEdited(m, what, static_cast<int>(index + materialControls().size() * std::size_t(gesture_ % 100000)));
 }
 
 void MaterialPanel::showMaterial(const Material& material) {

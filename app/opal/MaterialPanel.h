@@ -43,6 +43,8 @@ private:
     void edit(std::size_t control, double value);
 
     Material shown_;
+    // Bumped when a slider is let go or a number is entered: the next change is a new undo step.
+    int gesture_ = 0;
     std::vector<Row> rows_;
     QComboBox* presets_ = nullptr;
     QComboBox* enamel_model_ = nullptr;

@@ -106,6 +106,12 @@ TEST_F(EditingTest, MovingAMaterialSliderChangesTheRenderAndUndoBringsItBack) {
     slider.setValue(slider.maximum() - 20);
     QUndoStack& stack = window_->editor().undoStack();
     EXPECT_EQ(stack.count(), 1);
+    // Let go, a second drag of the same slider is a step of its own.
+    emit slider.sliderReleased();
+    slider.setValue(slider.maximum());
+    EXPECT_EQ(stack.count(), 2);
+    stack.undo();
+    EXPECT_EQ(slider.value(), slider.maximum() - 20);
     stack.undo();
     EXPECT_DOUBLE_EQ(window_->scene().material.enamel.sigma_s.g, start);
     EXPECT_EQ(window_->scene().material, Material::paperDefaults());
