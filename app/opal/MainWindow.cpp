@@ -2,43 +2,41 @@
 
 #include "opal/app/SceneLoading.h"
 #include "opal/app/Session.h"
-#include "opal/plugin/ScanImporter.h"
-#include "opal/render/ShaderLibrary.h"
-
+#include "opal/io/MeshFile.h"
 #include "opal/layers/EnamelThickness.h"
 #include "opal/plugin/DentineBuilder.h"
-#include "opal/io/MeshFile.h"
-#include "opal/mesh/SurfacePick.h"
+#include "opal/plugin/ScanImporter.h"
+#include "opal/render/ShaderLibrary.h"
 #include "opal/scene/MaterialControls.h"
 
 #include <QAction>
-#include <QCheckBox>
-#include <QComboBox>
-#include <QDoubleSpinBox>
-#include <QFormLayout>
-#include <QProgressDialog>
-#include <QScrollArea>
-#include <QSlider>
 #include <QActionGroup>
-#include <QCloseEvent>
-#include <QSettings>
-#include <QUndoStack>
 #include <QApplication>
+#include <QCheckBox>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDir>
 #include <QDockWidget>
+#include <QDoubleSpinBox>
 #include <QDragEnterEvent>
 #include <QDropEvent>
 #include <QFileDialog>
-#include <QDir>
 #include <QFileInfo>
+#include <QFormLayout>
 #include <QLabel>
 #include <QListWidget>
 #include <QLocale>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QProgressDialog>
+#include <QScrollArea>
+#include <QSettings>
+#include <QSlider>
 #include <QStatusBar>
 #include <QTimer>
 #include <QToolBar>
+#include <QUndoStack>
 
 namespace opal::gui {
 
@@ -98,11 +96,7 @@ MainWindow::MainWindow(const PluginRegistry& plugins, QWidget* parent) : QMainWi
     connect(import_worker_, &ImportWorker::finished, this, [this](int request, const ImportWorker::Outcome& outcome) {
         if (request != import_request_) return;
         import_request_ = 0;
-        if (import_progress_) {
-            import_progress_->disconnect(this);
-            import_progress_->close();
-            import_progress_ = nullptr;
-        }
+        closeImportProgress();
         if (!outcome.error.empty()) {
             showError(QString::fromStdString(outcome.error));
             emit importFinished(false);
@@ -253,14 +247,12 @@ bool MainWindow::openFiles(const QStringList& files) {
 
 void MainWindow::adoptImported(std::vector<Tooth> teeth, const std::vector<ImportSummary>& summaries, const QStringList& files) {
     scene_.teeth = std::move(teeth);
-    for (const Tooth& tooth : scene_.teeth)
-        if (tooth.dentineMethod() == "scaling") markFinal(tooth);
+    markFinalWhereScalingIsOwn(scene_.teeth);
     editor_->resetHistory();
     session_file_.clear();
     autosave_->markChanged();
     requestDentines();
-    applyStandardView(scene_, StandardView::Front, static_cast<double>(viewport_->width()) / std::max(viewport_->height(), 1),
-                      scene_.camera);
+    viewport_->showStandardView(StandardView::Front);
     QStringList names;
     for (const auto& summary : summaries) names << QString::fromStdString(summary.file.filename().string());
     setWindowTitle(QString("%1 — Opal").arg(names.join(", ")));
@@ -297,15 +289,18 @@ void MainWindow::openFilesInBackground(const QStringList& files) {
     QTimer::singleShot(300, import_progress_, [dialog = import_progress_] { dialog->show(); });
 }
 
+void MainWindow::closeImportProgress() {
+    if (!import_progress_) return;
+    import_progress_->disconnect(this);  // closing it must not read as Cancel
+    import_progress_->close();
+    import_progress_ = nullptr;
+}
+
 void MainWindow::cancelImport() {
     if (!import_request_) return;
     import_worker_->cancel(import_request_);
     import_request_ = 0;
-    if (import_progress_) {
-        import_progress_->disconnect(this);
-        import_progress_->close();
-        import_progress_ = nullptr;
-    }
+    closeImportProgress();
     statusBar()->showMessage("Opening cancelled; the scene is as it was", 10000);
     emit importFinished(false);
 }
@@ -460,15 +455,24 @@ void MainWindow::requestDentines() {
     if (dentine_pending_) dentine_worker_->request(std::move(teeth));
 }
 
+void MainWindow::markFinalWhereScalingIsOwn(const std::vector<Tooth>& teeth) {
+    for (const Tooth& tooth : teeth)
+        if (tooth.dentineMethod() == "scaling") markFinal(tooth);
+}
+
+bool MainWindow::buildStandInDentines(std::vector<Tooth>& teeth) {
+    if (const Status dentine = buildDentine(plugins_, teeth, "scaling"); !dentine) {
+        showError(QString::fromStdString(dentine.error()));
+        return false;
+    }
+    markFinalWhereScalingIsOwn(teeth);
+    return true;
+}
+
 void MainWindow::editTooth(int index, Tooth edited, const QString& text) {
     if (index < 0 || std::size_t(index) >= scene_.teeth.size()) return;
-    // A stand-in dentine at once (the paper's scaling, a millisecond), its own from the worker.
     std::vector<Tooth> one = {std::move(edited)};
-    if (const Status dentine = buildDentine(plugins_, one, "scaling"); !dentine) {
-        showError(QString::fromStdString(dentine.error()));
-        return;
-    }
-    if (one.front().dentineMethod() == "scaling") markFinal(one.front());
+    if (!buildStandInDentines(one)) return;
     std::vector<Tooth> teeth = scene_.teeth;
     teeth[std::size_t(index)] = std::move(one.front());
     editor_->setTeeth(std::move(teeth), text);
@@ -509,20 +513,12 @@ bool MainWindow::splitByLabelColours(int index) {
         showError(QString::fromStdString(parts.error()));
         return false;
     }
-    if (const Status dentine = buildDentine(plugins_, *parts, "scaling"); !dentine) {
-        showError(QString::fromStdString(dentine.error()));
-        return false;
-    }
+    if (!buildStandInDentines(*parts)) return false;
     std::vector<Tooth> teeth;
     for (std::size_t i = 0; i < scene_.teeth.size(); ++i) {
-        if (i != std::size_t(index)) {
-            teeth.push_back(scene_.teeth[i]);
-            continue;
-        }
-        for (Tooth& part : *parts) {
-            if (part.dentineMethod() == "scaling") markFinal(part);
-            teeth.push_back(std::move(part));
-        }
+        if (i != std::size_t(index)) teeth.push_back(scene_.teeth[i]);
+        else
+            for (Tooth& part : *parts) teeth.push_back(std::move(part));
     }
     const std::size_t count = parts->size();
     editor_->setTeeth(std::move(teeth), "Split by label colours");
@@ -592,26 +588,12 @@ void MainWindow::applyMaterialPreset(int index) {
     QUndoStack& stack = editor_->undoStack();
     stack.beginMacro(QString::fromStdString(preset.name));
     editor_->setMaterial(preset.material, QString::fromStdString(preset.name));
-    if (thickness_changed) {
-        if (const Status dentine = buildDentine(plugins_, teeth, "scaling"); !dentine) showError(QString::fromStdString(dentine.error()));
-        else {
-            for (const Tooth& tooth : teeth)
-                if (tooth.dentineMethod() == "scaling") markFinal(tooth);
-            editor_->setTeeth(std::move(teeth), "Enamel thickness");
-        }
-    }
+    if (thickness_changed && buildStandInDentines(teeth)) editor_->setTeeth(std::move(teeth), "Enamel thickness");
     stack.endMacro();
 }
 
 void MainWindow::selectToothAt(const Camera::Ray& ray) {
-    std::optional<double> nearest;
-    int index = -1;
-    for (std::size_t i = 0; i < scene_.teeth.size(); ++i)
-        if (const auto hit = firstHit(scene_.teeth[i].enamel(), ray.origin, ray.direction); hit && (!nearest || hit->distance < *nearest)) {
-            nearest = hit->distance;
-            index = int(i);
-        }
-    if (index >= 0) tooth_panel_->selectTooth(index);
+    if (const auto picked = pickTooth(scene_, ray)) tooth_panel_->selectTooth(int(picked->tooth));
 }
 
 void MainWindow::buildPanels() {

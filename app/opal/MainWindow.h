@@ -126,6 +126,12 @@ private:
     void requestDentines();
     bool hasFinalDentine(const Tooth& tooth) const;
     void markFinal(const Tooth& tooth);
+    // The scaled dentine (the paper's, a millisecond) where a tooth's own is built on the worker;
+    // for a tooth whose own method is the scaling, it is final. False (and the error shown) on
+    // failure.
+    bool buildStandInDentines(std::vector<Tooth>& teeth);
+    void markFinalWhereScalingIsOwn(const std::vector<Tooth>& teeth);
+    void closeImportProgress();
     void sceneChanged(SceneChange change);
     // A tooth edited in the panel: its stand-in dentine now, its own from the worker.
     void editTooth(int index, Tooth edited, const QString& text);

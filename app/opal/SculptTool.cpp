@@ -1,7 +1,6 @@
 #include "SculptTool.h"
 
 #include "opal/app/SceneLoading.h"
-#include "opal/mesh/SurfacePick.h"
 
 #include <QPainter>
 
@@ -26,24 +25,20 @@ QString strokeName(BrushKind kind) {
 SculptTool::SculptTool(Scene& scene, SceneEditor& editor, const PluginRegistry& plugins, QObject* parent)
     : QObject(parent), scene_(scene), editor_(editor), plugins_(plugins) {}
 
+double SculptTool::ringPixels(double distance_mm) const { return settings_.radius_mm * focal_pixels_ / distance_mm; }
+
 bool SculptTool::press(const Camera::Ray& ray, QPointF position) {
     pointer_ = position;
-    std::optional<SurfaceHit> nearest;
-    for (std::size_t i = 0; i < scene_.teeth.size(); ++i) {
-        const auto hit = firstHit(scene_.teeth[i].enamel(), ray.origin, ray.direction);
-        if (hit && (!nearest || hit->distance < nearest->distance)) {
-            nearest = hit;
-            tooth_ = static_cast<int>(i);
-        }
-    }
-    if (!nearest) {
+    const auto picked = pickTooth(scene_, ray);
+    if (!picked) {
         tooth_.reset();
         return false;
     }
-    ring_pixels_ = settings_.radius_mm * focal_pixels_ / nearest->distance;
+    tooth_ = static_cast<int>(picked->tooth);
+    ring_pixels_ = ringPixels(picked->hit.distance);
     before_ = scene_.teeth;
     last_dab_.reset();
-    dab(nearest->point);
+    dab(picked->hit.point);
     return true;
 }
 
@@ -52,27 +47,22 @@ void SculptTool::drag(const Camera::Ray& ray, QPointF position) {
     if (!tooth_) return;
     const auto hit = firstHit(scene_.teeth[std::size_t(*tooth_)].enamel(), ray.origin, ray.direction);
     if (!hit) return;  // off the tooth: the stroke goes on when the pointer comes back
-    ring_pixels_ = settings_.radius_mm * focal_pixels_ / hit->distance;
+    ring_pixels_ = ringPixels(hit->distance);
     if (last_dab_ && glm::length(hit->point - *last_dab_) < 0.2 * settings_.radius_mm) return;
     dab(hit->point);
 }
 
 void SculptTool::hover(const Camera::Ray& ray, QPointF position) {
     pointer_ = position;
-    std::optional<double> nearest;
-    for (const Tooth& tooth : scene_.teeth)
-        if (const auto hit = firstHit(tooth.enamel(), ray.origin, ray.direction); hit && (!nearest || hit->distance < *nearest))
-            nearest = hit->distance;
-    ring_pixels_ = nearest ? settings_.radius_mm * focal_pixels_ / *nearest : 0.0;
+    const auto picked = pickTooth(scene_, ray);
+    ring_pixels_ = picked ? ringPixels(picked->hit.distance) : 0.0;
 }
 
 void SculptTool::release() {
     if (!tooth_) return;
-    const int tooth = *tooth_;
     tooth_.reset();
     editor_.recordTeethEdit(std::move(before_), strokeName(settings_.kind));
     before_.clear();
-    emit strokeFinished(tooth);
 }
 
 void SculptTool::dab(const glm::dvec3& centre) {

@@ -52,11 +52,12 @@ public:
 
 signals:
     void dabApplied(int tooth);
-    void strokeFinished(int tooth);
     void failed(const QString& message);
 
 private:
     void dab(const glm::dvec3& centre);
+    // The brush's radius on screen at `distance_mm` from the eye.
+    double ringPixels(double distance_mm) const;
 
     Scene& scene_;
     SceneEditor& editor_;

@@ -181,12 +181,10 @@ void TransformTool::release() {
     if (active_ == Handle::None) return;
     const Handle handle = active_;
     active_ = Handle::None;
-    const bool rigid = handle != Handle::Scale;
-    const QString text = handle == Handle::Scale ? "Scale tooth" : rigid && int(handle) >= int(Handle::TurnX) ? "Turn tooth" : "Move tooth";
+    const QString text = handle == Handle::Scale ? "Scale tooth" : int(handle) >= int(Handle::TurnX) ? "Turn tooth" : "Move tooth";
     if (scene_.teeth.size() == before_.size() && scene_.teeth[std::size_t(tooth_)].enamelShared() != before_[std::size_t(tooth_)].enamelShared())
         editor_.recordTeethEdit(std::move(before_), text);
     before_.clear();
-    emit dragFinished(tooth_, rigid);
 }
 
 void TransformTool::hover(const Camera::Ray&, QPointF position) { hovered_ = handleAt(position); }

@@ -43,7 +43,6 @@ public:
 signals:
     // The tooth moved under the gizmo (during a drag); `rigid` is false for a scale.
     void toothTransformed(int tooth, bool rigid);
-    void dragFinished(int tooth, bool rigid);
 
 private:
     struct Frame {

@@ -62,4 +62,13 @@ void applyStandardView(const Scene& scene, StandardView view, double aspect, Cam
     camera.fit(box, aspect);
 }
 
+std::optional<ToothHit> pickTooth(const Scene& scene, const Camera::Ray& ray) {
+    std::optional<ToothHit> nearest;
+    for (std::size_t i = 0; i < scene.teeth.size(); ++i)
+        if (const auto hit = firstHit(scene.teeth[i].enamel(), ray.origin, ray.direction);
+            hit && (!nearest || hit->distance < nearest->hit.distance))
+            nearest = ToothHit{i, *hit};
+    return nearest;
+}
+
 }  // namespace opal

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "opal/mesh/SurfacePick.h"
 #include "opal/scene/Camera.h"
 #include "opal/scene/EffectSettings.h"
 #include "opal/scene/Environment.h"
@@ -28,5 +29,12 @@ struct Scene {
 enum class StandardView { Front = 1, Occlusal, Buccal, Lingual, Mesial, Distal };
 std::optional<StandardView> standardViewFromString(std::string_view text);
 void applyStandardView(const Scene& scene, StandardView view, double aspect, Camera& camera);
+
+// The surface a ray meets first, over every tooth of the scene: what a click or a brush is on.
+struct ToothHit {
+    std::size_t tooth = 0;
+    SurfaceHit hit;
+};
+std::optional<ToothHit> pickTooth(const Scene& scene, const Camera::Ray& ray);
 
 }  // namespace opal
