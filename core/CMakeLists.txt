@@ -11,6 +11,7 @@ add_library(opal-core SHARED
   src/mesh/Brush.cpp
   src/mesh/SurfacePick.cpp
   src/mesh/LabelRegions.cpp
+  src/mesh/VertexClustering.cpp
   src/scene/ToothKind.cpp
   src/scene/Material.cpp
   src/scene/MaterialParameters.cpp

@@ -52,6 +52,9 @@ void addOptions(QCommandLineParser& parser) {
                                       "one surface per label: the largest is the gingiva (a plain material, no dentine), "
                                       "the others teeth."});
     parser.addOption({"frames", "Render N timed frames after one untimed warm-up frame, default 1.", "N"});
+    parser.addOption({"hidden-layer-budget", "Surfaces of more than N triangles have the layers behind the nearest enamel (the "
+                                             "farthest enamel, the dentine) drawn from a clustered copy of about N triangles; "
+                                             "0 draws them from the meshes themselves. Default: 65536.", "N"});
     parser.addOption({"stats", "Write timings as JSON: GL renderer, triangles, per-pass and per-frame min/median/max ms.", "FILE.json"});
     parser.addOption({"aov", "Write one term of the shading model alone (scene-linear): saliva_reflection, enamel_reflection, enamel_single, enamel_multiple, dentine_single, dentine_multiple, backlit.", "NAME"});
     parser.addOption({"terms", "The terms that make up the image, ','-separated (default: all of them, the names of --aov).", "LIST"});
@@ -151,6 +154,11 @@ Result<ParseOutcome> parseRenderOptions(const QStringList& arguments) {
         bool ok = false;
         o.frames = parser.value("frames").toInt(&ok);
         if (!ok || o.frames < 1) return makeError("--frames needs a positive whole number");
+    }
+    if (parser.isSet("hidden-layer-budget")) {
+        bool ok = false;
+        o.hidden_layer_budget = parser.value("hidden-layer-budget").toInt(&ok);
+        if (!ok || o.hidden_layer_budget < 0) return makeError("--hidden-layer-budget needs a whole number, 0 or more");
     }
     if (parser.isSet("stats")) o.stats = parser.value("stats").toStdString();
     // In the order of the ShadingTerm bits.

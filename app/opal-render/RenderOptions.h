@@ -1,6 +1,7 @@
 #pragma once
 // The command line of opal-render, parsed into values with every error spelled out.
 
+#include "opal/render/GpuScene.h"
 #include "opal/scene/Scene.h"
 #include "opal/util/Result.h"
 
@@ -31,6 +32,7 @@ struct RenderOptions {
     bool alpha = false;
     bool split_labels = false;
     int frames = 1;
+    int hidden_layer_budget = kHiddenLayerTriangleBudget;
     std::optional<std::filesystem::path> stats;
     std::string aov;              // write this term alone: "dentine_multiple", ...
     unsigned shading_terms = 0x7f;  // AllShadingTerms

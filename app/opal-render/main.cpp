@@ -172,6 +172,7 @@ int main(int argc, char** argv) {
     FrameSettings settings;
     settings.transparent_background = options.alpha;
     settings.shading_terms = options.shading_terms;
+    settings.hidden_layer_triangle_budget = options.hidden_layer_budget;
     // The Filmic view tone-maps by itself (ACES); the paper's tone mapping serves the Standard one.
     settings.tone_mapping = options.display_view == "Standard";
     RunStats stats;
@@ -189,6 +190,8 @@ int main(int argc, char** argv) {
     gl.glFinish();
     stats.setup_ms.emplace_back("first_frame", msSince(first_start));
     stats.setup_ms.emplace_back("environment_prefilter", (*renderer)->environmentPrefilterMs());
+    stats.setup_ms.emplace_back("scene_upload", (*renderer)->sceneUploadMs());
+    stats.setup_ms.emplace_back("hidden_layer_clustering", (*renderer)->hiddenLayerClusteringMs());
     for (int frame = 0; frame < options.frames; ++frame) {
         const auto frame_start = std::chrono::steady_clock::now();
         auto timing = (*renderer)->render(scene, options.width, options.height, settings);

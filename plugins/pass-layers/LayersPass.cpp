@@ -25,9 +25,9 @@ PassDeclaration LayersPass::doDeclare() const {
 Status LayersPass::doInitialise(GpuContext& gpu) {
     const std::pair<unsigned*, std::pair<const char*, const char*>> programs[] = {
         {&enamel_front_program_, {"layers_enamel.vert", "layers_enamel_front.frag"}},
-        {&enamel_back_program_, {"layers_enamel.vert", "layers_normal.frag"}},
-        {&dentine_front_program_, {"layers_dentine.vert", "layers_depth.frag"}},
-        {&dentine_back_program_, {"layers_dentine.vert", "layers_normal.frag"}},
+        {&enamel_back_program_, {"layers_surface.vert", "layers_normal.frag"}},
+        {&dentine_front_program_, {"layers_surface.vert", "layers_depth.frag"}},
+        {&dentine_back_program_, {"layers_surface.vert", "layers_normal.frag"}},
         {&resolve_program_, {"fullscreen.vert", "layers_resolve.frag"}},
     };
     for (const auto& [program, sources] : programs) {
@@ -59,6 +59,8 @@ void LayersPass::doExecute(FrameContext& frame) {
     // triangles are what this pass's time grows with. The winding is counter-clockwise.
     // Draws into the bound targets the nearest surface (depth cleared to 1, LESS) or the farthest
     // (cleared to 0, GREATER).
+    // The nearest enamel is the scan itself; the layers behind it may be drawn from clustered
+    // copies (GpuScene: past kHiddenLayerTriangleBudget triangles).
     auto drawSurfaces = [&](unsigned program, int colour_targets, bool dentine, bool farthest) {
         clearTargets(gl, colour_targets, farthest ? 0.f : 1.f);
         gl.glDepthFunc(farthest ? GL_GREATER : GL_LESS);
@@ -68,10 +70,12 @@ void LayersPass::doExecute(FrameContext& frame) {
         gl.glEnable(GL_CULL_FACE);
         gl.glCullFace(farthest ? GL_FRONT : GL_BACK);
         for (const GpuMesh& mesh : frame.gpuScene().meshes()) {
-            const int count = dentine ? mesh.dentine_index_count : mesh.index_count;
+            const int count = dentine ? mesh.dentine_index_count : farthest ? mesh.far_enamel_index_count : mesh.index_count;
             if (count == 0) continue;
             gl.glUniform1f(tooth_index, static_cast<float>(mesh.tooth_index));
-            gl.glBindVertexArray(dentine ? mesh.dentine_vertex_array : mesh.vertex_array);
+            gl.glBindVertexArray(dentine    ? mesh.dentine_vertex_array
+                                 : farthest ? mesh.far_enamel_vertex_array
+                                            : mesh.vertex_array);
             gl.glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, nullptr);
         }
         gl.glDisable(GL_CULL_FACE);

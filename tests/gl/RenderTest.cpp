@@ -6,6 +6,7 @@
 #include "opal/app/SceneLoading.h"
 #include "opal/io/Image.h"
 #include "opal/plugin/DisplayTransform.h"
+#include "opal/render/GpuScene.h"
 #include "opal/render/OffscreenContext.h"
 #include "opal/render/PipelineFactory.h"
 
@@ -144,4 +145,47 @@ TEST_F(RenderTest, EverySharedScanRendersFramedAndNotBlank) {
             EXPECT_LT(max_y, 119);
         }
     }
+}
+
+// The layers behind the nearest enamel come from clustered copies past the triangle budget
+// (GpuScene.h). With the budget at a quarter of the bundled molar's triangles (the ratio of the
+// default budget to a 250k-triangle scan), the copies are about that size and the image is the
+// one drawn from the meshes themselves, to within the error the golden images allow.
+TEST_F(RenderTest, HiddenLayersPastTheBudgetAreDrawnFromClusteredCopiesWithTheSameImage) {
+    loadSample(sampleMolar());
+    const int budget = 4000;
+    GpuScene clustered, full;
+    clustered.update(context_->gl(), scene_, budget);
+    full.update(context_->gl(), scene_, 0);
+    ASSERT_EQ(clustered.meshes().size(), 1u);
+    const GpuMesh& coarse = clustered.meshes()[0];
+    const GpuMesh& exact = full.meshes()[0];
+    EXPECT_GT(exact.index_count / 3, 14000);
+    EXPECT_EQ(coarse.index_count, exact.index_count);  // the nearest enamel is the scan itself
+    EXPECT_NE(coarse.far_enamel_vertex_array, coarse.vertex_array);
+    EXPECT_GT(coarse.far_enamel_index_count / 3, budget / 3);
+    EXPECT_LT(coarse.far_enamel_index_count / 3, budget * 2);
+    EXPECT_GT(coarse.dentine_index_count / 3, budget / 3);
+    EXPECT_LT(coarse.dentine_index_count / 3, budget * 2);
+    EXPECT_EQ(coarse.dentine_source_triangles, exact.dentine_index_count / 3);
+    EXPECT_EQ(exact.far_enamel_vertex_array, exact.vertex_array);
+    EXPECT_EQ(exact.far_enamel_index_count, exact.index_count);
+    clustered.release();
+    full.release();
+
+    FrameSettings settings;
+    settings.hidden_layer_triangle_budget = budget;
+    const FloatImage drawn_clustered = render(display_output, 320, 240, settings);
+    settings.hidden_layer_triangle_budget = 0;
+    const FloatImage drawn_full = render(display_output, 320, 240, settings);
+    ASSERT_EQ(drawn_clustered.pixels.size(), drawn_full.pixels.size());
+    std::size_t off = 0;
+    double sum = 0.0;
+    for (std::size_t i = 0; i < drawn_full.pixels.size(); ++i) {
+        const double error = std::abs(drawn_clustered.pixels[i] - drawn_full.pixels[i]);
+        sum += error;
+        off += error > 8.0 / 255.0;
+    }
+    EXPECT_LT(double(off) / double(drawn_full.pixels.size()), 0.002) << off << " values off by more than 8/255";
+    EXPECT_LT(sum / double(drawn_full.pixels.size()), 0.25 / 255.0);
 }

@@ -3,6 +3,7 @@
 #include "opal/layers/DentineMap.h"
 #include "opal/layers/EnamelThickness.h"
 #include "opal/mesh/BoundaryLoops.h"
+#include "opal/mesh/VertexClustering.h"
 
 #include <QOpenGLFunctions_4_5_Core>
 
@@ -66,12 +67,56 @@ int appendCaps(const ToothMesh& mesh, std::vector<V>& vertices, std::vector<std:
     return static_cast<int>(loops.size());
 }
 
+// A closed surface's triangles, clustered down to about the hidden layers' budget where it has
+// more (with the clustered surface's own normals), or as they are. The cell size from the
+// budget is an estimate, so one finer try follows if the first lands far above it.
+bool overBudget(std::size_t triangles, int budget) { return budget > 0 && triangles > static_cast<std::size_t>(budget); }
+
+IndexedTriangles hiddenLayerSurface(IndexedTriangles surface, int budget) {
+    if (!overBudget(surface.triangleCount(), budget)) return surface;
+    const auto wanted = static_cast<std::size_t>(budget);
+    const double cell_mm = clusterCellSizeForBudget(surface, wanted);
+    IndexedTriangles coarse = clusterVertices(surface, cell_mm);
+    if (coarse.triangleCount() > 2 * wanted)
+        coarse = clusterVertices(surface, cell_mm * std::sqrt(double(coarse.triangleCount()) / double(wanted)));
+    return coarse;
+}
+
+template <class V>
+IndexedTriangles positionsOf(const std::vector<V>& vertices, std::vector<std::uint32_t> indices) {
+    IndexedTriangles surface;
+    surface.positions.reserve(vertices.size());
+    for (const V& v : vertices) surface.positions.emplace_back(v.position[0], v.position[1], v.position[2]);
+    surface.indices = std::move(indices);
+    return surface;
+}
+
 void attribute(QOpenGLFunctions_4_5_Core& gl, unsigned vertex_array, unsigned location, int size, unsigned type,
                bool normalised, std::size_t offset) {
     gl.glEnableVertexArrayAttrib(vertex_array, location);
     gl.glVertexArrayAttribFormat(vertex_array, location, size, type, normalised ? GL_TRUE : GL_FALSE,
                                  static_cast<unsigned>(offset));
     gl.glVertexArrayAttribBinding(vertex_array, location, 0);
+}
+
+// Uploads a position-and-normal surface as a vertex array of its own.
+void uploadSurface(QOpenGLFunctions_4_5_Core& gl, const IndexedTriangles& surface, const std::vector<glm::vec3>& normals,
+                   unsigned& vertex_array, unsigned& vertex_buffer, unsigned& index_buffer, int& index_count) {
+    std::vector<SurfaceVertex> vertices(surface.positions.size());
+    for (std::size_t v = 0; v < vertices.size(); ++v)
+        vertices[v] = {{surface.positions[v].x, surface.positions[v].y, surface.positions[v].z},
+                       {normals[v].x, normals[v].y, normals[v].z}};
+    index_count = static_cast<int>(surface.indices.size());
+    gl.glCreateVertexArrays(1, &vertex_array);
+    gl.glCreateBuffers(1, &vertex_buffer);
+    gl.glCreateBuffers(1, &index_buffer);
+    gl.glNamedBufferStorage(vertex_buffer, static_cast<GLsizeiptr>(vertices.size() * sizeof(SurfaceVertex)), vertices.data(), 0);
+    gl.glNamedBufferStorage(index_buffer, static_cast<GLsizeiptr>(surface.indices.size() * sizeof(std::uint32_t)),
+                            surface.indices.data(), 0);
+    gl.glVertexArrayVertexBuffer(vertex_array, 0, vertex_buffer, 0, sizeof(SurfaceVertex));
+    gl.glVertexArrayElementBuffer(vertex_array, index_buffer);
+    attribute(gl, vertex_array, 0, 3, GL_FLOAT, false, offsetof(SurfaceVertex, position));
+    attribute(gl, vertex_array, 1, 3, GL_FLOAT, false, offsetof(SurfaceVertex, normal));
 }
 }  // namespace
 
@@ -86,13 +131,18 @@ void GpuScene::release() {
         gl_->glDeleteVertexArrays(1, &mesh.dentine_vertex_array);
         gl_->glDeleteBuffers(1, &mesh.dentine_vertex_buffer);
         gl_->glDeleteBuffers(1, &mesh.dentine_index_buffer);
+        if (mesh.far_enamel_vertex_buffer) {
+            gl_->glDeleteVertexArrays(1, &mesh.far_enamel_vertex_array);
+            gl_->glDeleteBuffers(1, &mesh.far_enamel_vertex_buffer);
+            gl_->glDeleteBuffers(1, &mesh.far_enamel_index_buffer);
+        }
     }
     meshes_.clear();
 }
 
-void GpuScene::update(QOpenGLFunctions_4_5_Core& gl, const Scene& scene) {
+void GpuScene::update(QOpenGLFunctions_4_5_Core& gl, const Scene& scene, int hidden_layer_triangle_budget) {
     gl_ = &gl;
-    bool unchanged = meshes_.size() == scene.teeth.size();
+    bool unchanged = meshes_.size() == scene.teeth.size() && hidden_layer_triangle_budget == hidden_layer_triangle_budget_;
     for (std::size_t i = 0; unchanged && i < meshes_.size(); ++i) {
         const Tooth& tooth = scene.teeth[i];
         unchanged = meshes_[i].source == tooth.enamelShared() && meshes_[i].dentine_source == tooth.dentineShared() &&
@@ -102,6 +152,16 @@ void GpuScene::update(QOpenGLFunctions_4_5_Core& gl, const Scene& scene) {
     if (unchanged) return;
     release();
     gl_ = &gl;
+    hidden_layer_triangle_budget_ = hidden_layer_triangle_budget;
+    const int budget = hidden_layer_triangle_budget;
+    const auto upload_start = std::chrono::steady_clock::now();
+    clustering_ms_ = 0.0;
+    auto clusteredCopy = [&](IndexedTriangles surface) {
+        const auto start = std::chrono::steady_clock::now();
+        IndexedTriangles result = hiddenLayerSurface(std::move(surface), budget);
+        clustering_ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        return result;
+    };
     for (std::size_t t = 0; t < scene.teeth.size(); ++t) {
         const Tooth& tooth = scene.teeth[t];
         const ToothMesh& mesh = tooth.enamel();
@@ -148,6 +208,15 @@ void GpuScene::update(QOpenGLFunctions_4_5_Core& gl, const Scene& scene) {
         attribute(gl, gpu.vertex_array, 2, 4, GL_UNSIGNED_BYTE, true, offsetof(Vertex, colour));
         attribute(gl, gpu.vertex_array, 3, 3, GL_FLOAT, false, offsetof(Vertex, dentine_position));
         attribute(gl, gpu.vertex_array, 4, 1, GL_FLOAT, false, offsetof(Vertex, thickness_mm));
+        gpu.far_enamel_source_triangles = gpu.index_count / 3;
+        if (overBudget(indices.size() / 3, budget)) {
+            const IndexedTriangles far_enamel = clusteredCopy(positionsOf(vertices, indices));
+            uploadSurface(gl, far_enamel, vertexNormals(far_enamel), gpu.far_enamel_vertex_array,
+                          gpu.far_enamel_vertex_buffer, gpu.far_enamel_index_buffer, gpu.far_enamel_index_count);
+        } else {
+            gpu.far_enamel_vertex_array = gpu.vertex_array;
+            gpu.far_enamel_index_count = gpu.index_count;
+        }
 
         if (dentine && dentine->n_faces() > 0) {
             std::vector<SurfaceVertex> surface(dentine->n_vertices());
@@ -158,22 +227,22 @@ void GpuScene::update(QOpenGLFunctions_4_5_Core& gl, const Scene& scene) {
             }
             std::vector<std::uint32_t> dentine_indices = triangleIndices(*dentine);
             appendCaps(*dentine, surface, dentine_indices);
-            gpu.dentine_index_count = static_cast<int>(dentine_indices.size());
-            gl.glCreateVertexArrays(1, &gpu.dentine_vertex_array);
-            gl.glCreateBuffers(1, &gpu.dentine_vertex_buffer);
-            gl.glCreateBuffers(1, &gpu.dentine_index_buffer);
-            gl.glNamedBufferStorage(gpu.dentine_vertex_buffer, static_cast<GLsizeiptr>(surface.size() * sizeof(SurfaceVertex)),
-                                    surface.data(), 0);
-            gl.glNamedBufferStorage(gpu.dentine_index_buffer,
-                                    static_cast<GLsizeiptr>(dentine_indices.size() * sizeof(std::uint32_t)),
-                                    dentine_indices.data(), 0);
-            gl.glVertexArrayVertexBuffer(gpu.dentine_vertex_array, 0, gpu.dentine_vertex_buffer, 0, sizeof(SurfaceVertex));
-            gl.glVertexArrayElementBuffer(gpu.dentine_vertex_array, gpu.dentine_index_buffer);
-            attribute(gl, gpu.dentine_vertex_array, 0, 3, GL_FLOAT, false, offsetof(SurfaceVertex, position));
-            attribute(gl, gpu.dentine_vertex_array, 1, 3, GL_FLOAT, false, offsetof(SurfaceVertex, normal));
+            gpu.dentine_source_triangles = static_cast<int>(dentine_indices.size() / 3);
+            const bool clustered = overBudget(dentine_indices.size() / 3, budget);
+            const IndexedTriangles drawn = clusteredCopy(positionsOf(surface, std::move(dentine_indices)));
+            std::vector<glm::vec3> normals;
+            if (clustered) {
+                normals = vertexNormals(drawn);
+            } else {  // as it is, with the dentine's own normals
+                normals.reserve(surface.size());
+                for (const SurfaceVertex& v : surface) normals.emplace_back(v.normal[0], v.normal[1], v.normal[2]);
+            }
+            uploadSurface(gl, drawn, normals, gpu.dentine_vertex_array, gpu.dentine_vertex_buffer,
+                          gpu.dentine_index_buffer, gpu.dentine_index_count);
         }
         meshes_.push_back(gpu);
     }
+    upload_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - upload_start).count();
 }
 
 GpuEnvironment::~GpuEnvironment() { release(); }

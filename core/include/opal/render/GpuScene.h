@@ -35,18 +35,40 @@ struct GpuMesh {
     // at its margin), so the layer draws can be one-sided: front faces for the nearest surface,
     // back faces for the farthest. index_count and dentine_index_count include the caps.
     int cap_count = 0;
+    // The enamel for the farthest layer, with position and normal (attributes 0 and 1). Every
+    // layer but the nearest enamel is seen only through thicknesses and the scattering kernel,
+    // so past a budget of triangles (FrameSettings::hidden_layer_triangle_budget) that layer and
+    // the dentine's two are drawn
+    // from a clustered copy (mesh/VertexClustering.h); below it, far_enamel_vertex_array is
+    // vertex_array and the dentine arrays hold the dentine itself.
+    unsigned far_enamel_vertex_array = 0;
+    int far_enamel_index_count = 0;
+    unsigned far_enamel_vertex_buffer = 0;  // 0 where the enamel's own arrays are drawn
+    unsigned far_enamel_index_buffer = 0;
+    int far_enamel_source_triangles = 0;    // how many triangles it stands for
+    int dentine_source_triangles = 0;
 };
+
+// Past this many triangles (caps included) a surface's hidden layers are drawn from a clustered
+// copy of about this many, by default. The bundled scans and most single teeth stay below it.
+inline constexpr int kHiddenLayerTriangleBudget = 65536;
 
 class GpuScene {
 public:
     ~GpuScene();
-    void update(QOpenGLFunctions_4_5_Core& gl, const Scene& scene);
+    // hidden_layer_triangle_budget: see GpuMesh; 0 draws every layer from the meshes themselves.
+    void update(QOpenGLFunctions_4_5_Core& gl, const Scene& scene, int hidden_layer_triangle_budget = kHiddenLayerTriangleBudget);
     void release();
     const std::vector<GpuMesh>& meshes() const { return meshes_; }
+    // The last update that uploaded anything: all of it, and the clustering within it.
+    double uploadMs() const { return upload_ms_; }
+    double clusteringMs() const { return clustering_ms_; }
 
 private:
     QOpenGLFunctions_4_5_Core* gl_ = nullptr;
     std::vector<GpuMesh> meshes_;
+    int hidden_layer_triangle_budget_ = kHiddenLayerTriangleBudget;
+    double upload_ms_ = 0.0, clustering_ms_ = 0.0;
 };
 
 // The environment as OpenGL state, prefiltered on the GPU when a map is loaded:

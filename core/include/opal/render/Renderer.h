@@ -55,6 +55,9 @@ public:
 
     // How long the last environment map took to prefilter (ms, on the GL clock of this thread).
     double environmentPrefilterMs() const { return gpu_environment_.prefilterMs(); }
+    // The last upload of changed meshes, and the part of it spent clustering hidden layers.
+    double sceneUploadMs() const { return gpu_scene_.uploadMs(); }
+    double hiddenLayerClusteringMs() const { return gpu_scene_.clusteringMs(); }
 
     void release();
 

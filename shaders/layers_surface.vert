@@ -1,4 +1,5 @@
-// The dentine surface.
+// A surface drawn for one of the layers behind the nearest enamel (the farthest enamel, the
+// dentine): its position and normal only.
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
 
