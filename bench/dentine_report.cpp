@@ -1,7 +1,9 @@
 // The table of docs/dentine.md: for each scan and each dentine method, the guarantees (a)-(c)
 // measured with CGAL (tests/dentine/DentineChecks.h) and the build time (median of three).
-//   build/release/bin/opal-dentine-report [SCAN...]
-// With no SCAN: the bundled samples and the shared scans that are there.
+//   build/release/bin/opal-dentine-report [--split-labels] [SCAN...]
+// With no SCAN: the bundled samples and the shared scans that are there. --split-labels splits
+// segmented scans by their label colours first (as opal-render --split-labels) and gives a row
+// for each tooth region.
 
 #include "DentineChecks.h"
 #include "ToothEdits.h"
@@ -36,7 +38,11 @@ std::vector<std::filesystem::path> defaultScans() {
 int main(int argc, char** argv) {
     QCoreApplication application(argc, argv);  // quiets Qt's warnings about a missing instance
     std::vector<std::filesystem::path> scans;
-    for (int i = 1; i < argc; ++i) scans.emplace_back(argv[i]);
+    bool split_labels = false;
+    for (int i = 1; i < argc; ++i) {
+        if (std::string(argv[i]) == "--split-labels") split_labels = true;
+        else scans.emplace_back(argv[i]);
+    }
     if (scans.empty()) scans = defaultScans();
     opal::PluginRegistry plugins;
     plugins.discover(opal::pluginSearchPath());
@@ -49,6 +55,19 @@ int main(int argc, char** argv) {
         if (auto imported = opal::importScans(plugins, {scan}, teeth); !imported) {
             std::fprintf(stderr, "%s\n", imported.error().c_str());
             continue;
+        }
+        if (split_labels) {
+            std::vector<opal::Tooth> regions;
+            for (const opal::Tooth& surface : teeth) {
+                auto split = opal::splitByLabels(surface);
+                if (!split) {
+                    regions.push_back(surface);
+                    continue;
+                }
+                for (opal::Tooth& region : *split)
+                    if (region.role() == opal::SurfaceRole::Tooth) regions.push_back(std::move(region));
+            }
+            teeth = std::move(regions);
         }
         for (const char* method : {"robust", "scaling"}) {
             std::vector<double> times;
@@ -64,16 +83,24 @@ int main(int argc, char** argv) {
             }
             if (failed) continue;
             std::sort(times.begin(), times.end());
-            // The largest part of a scan stands for it (the others are scan fragments).
-            const auto& tooth = *std::max_element(built.begin(), built.end(), [](const auto& a, const auto& b) {
-                return a.enamel().n_faces() < b.enamel().n_faces();
-            });
-            const opal::checks::DentineChecks g = opal::checks::checkDentine(tooth, *tooth.dentineShared(), true);
-            std::printf("| %s | %zu | %s | %zu | %s / %zu%s | %.1f%% of %zu | %.3f / %.3f / %.3f | %.0f |\n",
-                        scan.filename().c_str(), tooth.enamel().n_faces(), method, g.self_intersections,
-                        g.crosses_enamel ? "yes" : "no", g.outside, g.enamel_has_inside ? "" : " (sheet)",
-                        100.0 * g.within_quarter_fraction, g.checked_for_distance, g.error_p50, g.error_p95, g.error_p99,
-                        times[times.size() / 2]);
+            // The largest part of a scan stands for it (the others are scan fragments); split by
+            // labels, every tooth region does.
+            std::vector<const opal::Tooth*> reported;
+            if (split_labels)
+                for (const opal::Tooth& tooth : built) reported.push_back(&tooth);
+            else
+                reported.push_back(&*std::max_element(built.begin(), built.end(), [](const auto& a, const auto& b) {
+                    return a.enamel().n_faces() < b.enamel().n_faces();
+                }));
+            for (const opal::Tooth* tooth : reported) {
+                const opal::checks::DentineChecks g = opal::checks::checkDentine(*tooth, *tooth->dentineShared(), true);
+                const std::string name = split_labels ? scan.filename().string() + " " + tooth->name() : scan.filename().string();
+                std::printf("| %s | %zu | %s | %zu | %s / %zu%s | %.1f%% of %zu | %.3f / %.3f / %.3f | %.0f |\n",
+                            name.c_str(), tooth->enamel().n_faces(), method, g.self_intersections,
+                            g.crosses_enamel ? "yes" : "no", g.outside, g.enamel_has_inside ? "" : " (sheet)",
+                            100.0 * g.within_quarter_fraction, g.checked_for_distance, g.error_p50, g.error_p95,
+                            g.error_p99, times[times.size() / 2]);
+            }
             std::fflush(stdout);
         }
     }

@@ -38,8 +38,9 @@ Result<ToothMesh> RobustDentineBuilder::doBuild(const Tooth& tooth, const Enamel
                  report.scan_crossings, report.inherited_crossings);
     if (report.enamel_crossings > 0)
         qWarning("%s: %zu dentine faces cross the enamel (%s)", tooth.name().c_str(), report.enamel_crossings,
-                 report.enamel_closable ? "where the scan crosses itself, the repair could not separate them"
-                                        : "an open sheet, whose holes do not close: it has no inside");
+                 !report.enamel_closable   ? "an open sheet, whose holes do not close: it has no inside"
+                 : report.scan_crossings > 0 ? "where the scan crosses itself, the repair could not separate them"
+                                             : "the repair ran out of rounds before it separated them");
     recent_.remember(tooth, connectivity, thickness, std::make_shared<const ToothMesh>(*dentine));
     return dentine;
 }

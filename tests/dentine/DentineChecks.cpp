@@ -29,13 +29,30 @@ using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Primitive = CGAL::AABB_face_graph_triangle_primitive<ToothMesh>;
 using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
 
-// The enamel closed by caps over its holes: "inside" for a crown shell (b).
+// The enamel closed by caps over its holes: "inside" for a crown shell (b). A cap triangle
+// whose edge the surface already has twice (a chord between two margin vertices, common on a
+// ragged cut) cannot join the half-edge mesh: it goes in with corners of its own, at the same
+// positions, so the closure is geometric, which is all that the inside test and the rays need.
 ToothMesh capped(const ToothMesh& enamel) {
     ToothMesh closed = enamel;
     for (const BoundaryLoop& loop : boundaryLoops(enamel))
-        for (const auto& t : capTriangles(enamel, loop))
-            closed.add_face(loop.vertices[t[0]], loop.vertices[t[1]], loop.vertices[t[2]]);
+        for (const auto& t : capTriangles(enamel, loop)) {
+            const ToothMesh::VertexHandle corners[3] = {loop.vertices[t[0]], loop.vertices[t[1]], loop.vertices[t[2]]};
+            if (closed.add_face(corners[0], corners[1], corners[2]).is_valid()) continue;
+            closed.add_face(closed.add_vertex(enamel.point(corners[0])), closed.add_vertex(enamel.point(corners[1])),
+                            closed.add_vertex(enamel.point(corners[2])));
+        }
     return closed;
+}
+
+// Whether the holes cap into a closed surface: every margin vertex lies on one loop, once (a
+// sheet whose cut meets itself at a vertex has no inside).
+bool capsClose(const ToothMesh& enamel) {
+    std::vector<int> on_loops(enamel.n_vertices(), 0);
+    for (const BoundaryLoop& loop : boundaryLoops(enamel))
+        for (const auto v : loop.vertices)
+            if (++on_loops[std::size_t(v.idx())] > 1) return false;
+    return true;
 }
 
 double percentile(std::vector<double> values, double fraction) {
@@ -62,7 +79,7 @@ DentineChecks checkDentine(const Tooth& tooth, const ToothMesh& dentine, bool co
     // A sheet whose holes do not cap into a closed surface (an intraoral scan's ragged gum line
     // meets itself at single vertices) has no inside; there a vertex is outside when it lies on
     // the outer side of its closest enamel face.
-    g.enamel_has_inside = CGAL::is_closed(closed);
+    g.enamel_has_inside = capsClose(enamel);
     if (!g.enamel_has_inside) {
         Tree sheet(faces(enamel).first, faces(enamel).second, enamel);
         sheet.accelerate_distance_queries();

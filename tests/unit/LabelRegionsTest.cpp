@@ -1,5 +1,6 @@
 #include "opal/app/SceneLoading.h"
 #include "opal/layers/EnamelThickness.h"
+#include "opal/mesh/BoundaryLoops.h"
 #include "opal/mesh/LabelRegions.h"
 #include "opal/mesh/MeshGeometry.h"
 
@@ -7,6 +8,8 @@
 
 #include <cmath>
 #include <map>
+#include <set>
+#include <utility>
 
 using namespace opal;
 
@@ -54,17 +57,18 @@ TEST(LabelRegions, EachConnectedLabelIsARegionOfItsOwnLargestFirst) {
 
 TEST(LabelRegions, ASegmentedScanBecomesItsGingivaAndItsTeeth) {
     // 16 columns: tooth a (0-3), gingiva (4-11), tooth b (12-15), and in the gingiva one
-    // triangle of tooth a's colour: a sliver, under a twentieth of a tooth's 32 faces.
+    // triangle of tooth a's colour, alone: it joins the gingiva around it; and two of it side by
+    // side, a sliver under a twentieth of a tooth's 32 faces, which becomes gingiva of its own.
     ToothMesh mesh;
     std::vector<ToothMesh::VertexHandle> grid;
-    for (int y = 0; y <= 4; ++y)
+    for (int y = 0; y <= 8; ++y)
         for (int x = 0; x <= 16; ++x) grid.push_back(mesh.add_vertex({float(x), float(y), 0.f}));
-    for (int y = 0; y < 4; ++y)
+    for (int y = 0; y < 8; ++y)
         for (int x = 0; x < 16; ++x) {
             const auto a = grid[y * 17 + x], b = grid[y * 17 + x + 1], c = grid[(y + 1) * 17 + x + 1], d = grid[(y + 1) * 17 + x];
             const OpenMesh::Vec4uc colour = x < 4 ? tooth_a : x < 12 ? pink : tooth_b;
-            mesh.set_color(mesh.add_face(a, b, c), (x == 7 && y == 2) ? tooth_a : colour);
-            mesh.set_color(mesh.add_face(a, c, d), colour);
+            mesh.set_color(mesh.add_face(a, b, c), (x == 7 && y == 2) || (x == 9 && y == 1) ? tooth_a : colour);
+            mesh.set_color(mesh.add_face(a, c, d), (x == 9 && y == 1) ? tooth_a : colour);
         }
     recomputeNormals(mesh);
     const Tooth scan("arch", std::make_shared<const ToothMesh>(mesh), ToothType::Molar, Jaw::Lower);
@@ -73,13 +77,13 @@ TEST(LabelRegions, ASegmentedScanBecomesItsGingivaAndItsTeeth) {
     ASSERT_EQ(parts->size(), 4u);
     EXPECT_EQ(parts->front().role(), SurfaceRole::Gingiva);
     EXPECT_EQ(parts->front().name(), "arch gingiva");
-    EXPECT_EQ(parts->front().triangleCount(), 63u);
+    EXPECT_EQ(parts->front().triangleCount(), 126u);  // 128, less the sliver's 2; the lone triangle is back
     EXPECT_EQ((*parts)[1].name(), "arch tooth 1");
     EXPECT_TRUE((*parts)[1].isTooth());
     EXPECT_TRUE((*parts)[2].isTooth());
     EXPECT_EQ((*parts)[3].name(), "arch gingiva #1");
     EXPECT_EQ((*parts)[3].role(), SurfaceRole::Gingiva) << "a sliver gets no dentine";
-    EXPECT_EQ((*parts)[3].triangleCount(), 1u);
+    EXPECT_EQ((*parts)[3].triangleCount(), 2u);
 
     ToothMesh one_colour = labelledStrip();
     for (const auto f : one_colour.faces()) one_colour.set_color(f, pink);
@@ -99,7 +103,44 @@ TEST(LabelRegions, ASegmentedScanBecomesItsGingivaAndItsTeeth) {
     ASSERT_EQ(halves->size(), 2u);
     EXPECT_EQ(halves->front().triangleCount() + halves->back().triangleCount(), mesh.n_faces());
     // Column 4 (x 4..5) has two corners at x = 5 (pink) in one triangle and one in the other.
-    EXPECT_EQ((*halves)[1].triangleCount(), 4u * 4u * 2u + 4u);
+    EXPECT_EQ((*halves)[1].triangleCount(), 4u * 8u * 2u + 8u);
+}
+
+// A label painted face by face can meet itself at a single vertex: two fans of one region
+// around it. Such a region's border passes the vertex twice, so it has no simple loop to cap
+// and no inside for a dentine; the smaller fan goes to the region beside it.
+TEST(LabelRegions, ARegionThatMeetsItselfAtAVertexIsUnpinched) {
+    // 5 x 5 unit squares of gingiva; tooth a on squares (1,1) and (2,2), which meet only at the
+    // vertex (2,2), and joined the long way round through (1,0), (2,0), (3,0), (3,1), (3,2),
+    // which encloses the gingiva's square (2,1): a region of its own, pinched at (2,2) too.
+    const std::set<std::pair<int, int>> tooth_squares = {{1, 1}, {2, 2}, {1, 0}, {2, 0}, {3, 0}, {3, 1}, {3, 2}};
+    ToothMesh mesh;
+    std::vector<ToothMesh::VertexHandle> grid;
+    for (int y = 0; y <= 5; ++y)
+        for (int x = 0; x <= 5; ++x) grid.push_back(mesh.add_vertex({float(x), float(y), 0.f}));
+    for (int y = 0; y < 5; ++y)
+        for (int x = 0; x < 5; ++x) {
+            const auto a = grid[y * 6 + x], b = grid[y * 6 + x + 1], c = grid[(y + 1) * 6 + x + 1], d = grid[(y + 1) * 6 + x];
+            const OpenMesh::Vec4uc colour = tooth_squares.count({x, y}) ? tooth_a : pink;
+            for (const auto face : {mesh.add_face(a, b, c), mesh.add_face(a, c, d)}) mesh.set_color(face, colour);
+        }
+    recomputeNormals(mesh);
+    const std::vector<LabelRegion> regions = splitByFaceColour(mesh);
+    // One of the two squares at the pinch went over to the enclosed gingiva, which opened the
+    // tooth's ring: the outer gingiva (17 squares), the tooth (7 squares less one) and the
+    // enclosed square with the one it got.
+    ASSERT_EQ(regions.size(), 3u);
+    EXPECT_EQ(regions[0].colour, pink);
+    EXPECT_EQ(regions[0].mesh.n_faces(), 34u);
+    EXPECT_EQ(regions[1].colour, tooth_a);
+    EXPECT_EQ(regions[1].mesh.n_faces(), 12u);
+    EXPECT_EQ(regions[2].mesh.n_faces(), 4u);
+    for (const LabelRegion* region : {&regions[0], &regions[1], &regions[2]}) {
+        std::map<int, int> on_loops;
+        for (const BoundaryLoop& loop : boundaryLoops(region->mesh))
+            for (const auto v : loop.vertices) EXPECT_EQ(++on_loops[v.idx()], 1) << "a border vertex met twice";
+        for (const auto v : region->mesh.vertices()) EXPECT_TRUE(region->mesh.is_manifold(v));
+    }
 }
 
 TEST(LabelRegions, TheTeethOfASplitArchAreTypedByTheirPlaceAlongIt) {

@@ -5,6 +5,7 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <map>
 #include <set>
 
 namespace opal {
@@ -48,32 +49,142 @@ ToothMesh withFaceLabelsFromVertices(const ToothMesh& mesh) {
     return labelled;
 }
 
-std::vector<LabelRegion> splitByFaceColour(const ToothMesh& mesh) {
-    // Flood fill over edges between faces of the same colour.
-    std::vector<int> region_of(mesh.n_faces(), -1);
-    std::vector<std::vector<ToothMesh::FaceHandle>> regions;
+namespace {
+// Flood fill over edges between faces that `same` says belong together.
+template <class Same>
+std::vector<std::vector<ToothMesh::FaceHandle>> connectedFaceSets(const ToothMesh& mesh, Same same) {
+    std::vector<char> reached(mesh.n_faces(), 0);
+    std::vector<std::vector<ToothMesh::FaceHandle>> sets;
     for (const auto seed : mesh.faces()) {
-        if (region_of[std::size_t(seed.idx())] >= 0) continue;
-        const int region = int(regions.size());
-        regions.emplace_back();
+        if (reached[std::size_t(seed.idx())]) continue;
+        sets.emplace_back();
         std::vector<ToothMesh::FaceHandle> stack = {seed};
-        region_of[std::size_t(seed.idx())] = region;
+        reached[std::size_t(seed.idx())] = 1;
         while (!stack.empty()) {
             const auto face = stack.back();
             stack.pop_back();
-            regions.back().push_back(face);
+            sets.back().push_back(face);
             for (const auto neighbour : mesh.ff_range(face)) {
-                if (region_of[std::size_t(neighbour.idx())] >= 0 || !sameColour(mesh.color(neighbour), mesh.color(seed))) continue;
-                region_of[std::size_t(neighbour.idx())] = region;
+                if (reached[std::size_t(neighbour.idx())] || !same(neighbour, seed)) continue;
+                reached[std::size_t(neighbour.idx())] = 1;
                 stack.push_back(neighbour);
             }
         }
     }
+    return sets;
+}
+
+// Label borders drawn face by face (a segmentation painted on a decimated scan) pinch: a region
+// meets itself at a single vertex, in two fans around it, or keeps a lone triangle. A region with
+// such a vertex has no simple boundary loops, so its holes cannot be capped into a closed
+// surface and it has no inside for its dentine to stay in. Each pinch is undone by giving the
+// smaller fans to the region beside them, each lone triangle to the region around it, round after
+// round until no region pinches (each move only grows a neighbour's fan, so few rounds do).
+// Returns how many faces changed region.
+std::size_t unpinchRegionBorders(const ToothMesh& mesh, std::vector<int>& region_of) {
+    auto regionOf = [&](ToothMesh::FaceHandle f) { return f.is_valid() ? region_of[std::size_t(f.idx())] : -1; };
+    std::size_t moved = 0;
+    for (int round = 0; round < 32; ++round) {
+        std::size_t moved_this_round = 0;
+        for (const auto f : mesh.faces()) {
+            int neighbours[3] = {-1, -1, -1}, k = 0, same = 0;
+            for (const auto h : mesh.fh_range(f)) {
+                if (k == 3) break;
+                neighbours[k] = regionOf(mesh.face_handle(mesh.opposite_halfedge_handle(h)));
+                same += neighbours[k++] == regionOf(f);
+            }
+            if (same > 0) continue;
+            // A lone triangle: to the region of most of its neighbours (of the first, failing that).
+            int target = neighbours[0] >= 0 ? neighbours[0] : neighbours[1] >= 0 ? neighbours[1] : neighbours[2];
+            if (neighbours[1] >= 0 && neighbours[1] == neighbours[2]) target = neighbours[1];
+            if (target >= 0) region_of[std::size_t(f.idx())] = target, ++moved_this_round;
+        }
+        for (const auto v : mesh.vertices()) {
+            // The faces around v in order; an invalid handle where the scan itself has a border.
+            std::vector<ToothMesh::FaceHandle> ring;
+            for (const auto h : mesh.voh_range(v)) ring.push_back(mesh.face_handle(h));
+            const std::size_t n = ring.size();
+            if (n < 2) continue;
+            // The runs of consecutive faces of one region, around the ring.
+            struct Run {
+                int region;
+                std::size_t first, count;
+            };
+            std::vector<Run> runs;
+            std::size_t start = 0;  // a place where a run begins
+            while (start < n && regionOf(ring[start]) == regionOf(ring[(start + n - 1) % n])) ++start;
+            if (start == n) continue;  // one region all round
+            for (std::size_t i = 0; i < n; ++i) {
+                const std::size_t at = (start + i) % n;
+                if (i == 0 || regionOf(ring[at]) != regionOf(ring[(at + n - 1) % n]))
+                    runs.push_back({regionOf(ring[at]), at, 0});
+                ++runs.back().count;
+            }
+            // A region with two runs or more around v pinches there: all but its largest run
+            // (the first of equal ones) go, one per visit, to the region before them.
+            for (std::size_t r = 0; r < runs.size(); ++r) {
+                if (runs[r].region < 0) continue;
+                std::size_t keep = r;
+                for (std::size_t o = 0; o < runs.size(); ++o)
+                    if (runs[o].region == runs[r].region && runs[o].count > runs[keep].count) keep = o;
+                if (keep == r) {
+                    bool pinched = false;
+                    for (std::size_t o = r + 1; o < runs.size() && !pinched; ++o) pinched = runs[o].region == runs[r].region;
+                    if (!pinched) continue;
+                    // r is the largest: the next run of its region goes instead.
+                    for (std::size_t o = r + 1; o < runs.size(); ++o)
+                        if (runs[o].region == runs[r].region) {
+                            r = o;
+                            break;
+                        }
+                }
+                const Run& run = runs[r];
+                int target = regionOf(ring[(run.first + n - 1) % n]);
+                if (target < 0) target = regionOf(ring[(run.first + run.count) % n]);
+                if (target < 0) continue;
+                for (std::size_t i = 0; i < run.count; ++i) region_of[std::size_t(ring[(run.first + i) % n].idx())] = target;
+                moved_this_round += run.count;
+                break;  // the ring changed: v is looked at again next round
+            }
+        }
+        moved += moved_this_round;
+        if (moved_this_round == 0) break;
+    }
+    return moved;
+}
+}  // namespace
+
+std::vector<LabelRegion> splitByFaceColour(const ToothMesh& mesh) {
+    // The label of each face, then its borders unpinched, then one region per connected label.
+    std::vector<int> label_of(mesh.n_faces(), -1);
+    {
+        const auto labels = connectedFaceSets(
+            mesh, [&](ToothMesh::FaceHandle a, ToothMesh::FaceHandle b) { return sameColour(mesh.color(a), mesh.color(b)); });
+        for (std::size_t l = 0; l < labels.size(); ++l)
+            for (const auto f : labels[l]) label_of[std::size_t(f.idx())] = int(l);
+    }
+    unpinchRegionBorders(mesh, label_of);
+    const std::vector<std::vector<ToothMesh::FaceHandle>> regions = connectedFaceSets(
+        mesh, [&](ToothMesh::FaceHandle a, ToothMesh::FaceHandle b) {
+            return label_of[std::size_t(a.idx())] == label_of[std::size_t(b.idx())];
+        });
+    // A region takes the colour most of its faces had.
+    auto regionColour = [&](const std::vector<ToothMesh::FaceHandle>& faces) {
+        std::map<std::uint32_t, std::size_t> votes;
+        OpenMesh::Vec4uc best = mesh.color(faces.front());
+        std::size_t most = 0;
+        for (const auto f : faces) {
+            const auto c = mesh.color(f);
+            const std::size_t n = ++votes[std::uint32_t(c[0]) << 24 | std::uint32_t(c[1]) << 16 | std::uint32_t(c[2]) << 8 | c[3]];
+            if (n > most) most = n, best = c;
+        }
+        return best;
+    };
     std::vector<LabelRegion> result;
     std::vector<int> local(mesh.n_vertices(), -1);
     for (const auto& faces : regions) {
         LabelRegion out;
-        out.colour = mesh.color(faces.front());
+        out.colour = regionColour(faces);
         std::vector<ToothMesh::VertexHandle> touched;
         for (const auto face : faces) {
             ToothMesh::VertexHandle corners[3];
