@@ -16,21 +16,32 @@ using namespace opal;
 namespace {
 const OpenMesh::Vec4uc pink(200, 90, 90, 255), tooth_a(230, 230, 200, 255), tooth_b(100, 150, 250, 255);
 
-// A 12 x 4 strip of unit squares: columns 0-3 "tooth a", 4-7 gingiva, 8-11 "tooth b", and a
-// one-square island of "tooth a" colour inside the gingiva's row 3.
-ToothMesh labelledStrip() {
+// A width x height grid of unit squares in the z = 0 plane, each split along its diagonal from
+// (x, y) to (x + 1, y + 1) into its lower triangle (0) and its upper one (1), coloured by
+// colourOf(x, y, triangle).
+template <class ColourOf>
+ToothMesh labelledGrid(int width, int height, ColourOf colourOf) {
     ToothMesh mesh;
     std::vector<ToothMesh::VertexHandle> grid;
-    for (int y = 0; y <= 4; ++y)
-        for (int x = 0; x <= 12; ++x) grid.push_back(mesh.add_vertex({float(x), float(y), 0.f}));
-    for (int y = 0; y < 4; ++y)
-        for (int x = 0; x < 12; ++x) {
-            const auto a = grid[y * 13 + x], b = grid[y * 13 + x + 1], c = grid[(y + 1) * 13 + x + 1], d = grid[(y + 1) * 13 + x];
-            const OpenMesh::Vec4uc colour = (x == 5 && y == 3) ? tooth_a : x < 4 ? tooth_a : x < 8 ? pink : tooth_b;
-            for (const auto face : {mesh.add_face(a, b, c), mesh.add_face(a, c, d)}) mesh.set_color(face, colour);
+    for (int y = 0; y <= height; ++y)
+        for (int x = 0; x <= width; ++x) grid.push_back(mesh.add_vertex({float(x), float(y), 0.f}));
+    const int row = width + 1;
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            const auto a = grid[y * row + x], b = grid[y * row + x + 1], c = grid[(y + 1) * row + x + 1], d = grid[(y + 1) * row + x];
+            mesh.set_color(mesh.add_face(a, b, c), colourOf(x, y, 0));
+            mesh.set_color(mesh.add_face(a, c, d), colourOf(x, y, 1));
         }
     recomputeNormals(mesh);
     return mesh;
+}
+
+// A 12 x 4 strip of unit squares: columns 0-3 "tooth a", 4-7 gingiva, 8-11 "tooth b", and a
+// one-square island of "tooth a" colour inside the gingiva's row 3.
+ToothMesh labelledStrip() {
+    return labelledGrid(12, 4, [](int x, int y, int) {
+        return (x == 5 && y == 3) ? tooth_a : x < 4 ? tooth_a : x < 8 ? pink : tooth_b;
+    });
 }
 }  // namespace
 
@@ -59,18 +70,10 @@ TEST(LabelRegions, ASegmentedScanBecomesItsGingivaAndItsTeeth) {
     // 16 columns: tooth a (0-3), gingiva (4-11), tooth b (12-15), and in the gingiva one
     // triangle of tooth a's colour, alone: it joins the gingiva around it; and two of it side by
     // side, a sliver under a twentieth of a tooth's 32 faces, which becomes gingiva of its own.
-    ToothMesh mesh;
-    std::vector<ToothMesh::VertexHandle> grid;
-    for (int y = 0; y <= 8; ++y)
-        for (int x = 0; x <= 16; ++x) grid.push_back(mesh.add_vertex({float(x), float(y), 0.f}));
-    for (int y = 0; y < 8; ++y)
-        for (int x = 0; x < 16; ++x) {
-            const auto a = grid[y * 17 + x], b = grid[y * 17 + x + 1], c = grid[(y + 1) * 17 + x + 1], d = grid[(y + 1) * 17 + x];
-            const OpenMesh::Vec4uc colour = x < 4 ? tooth_a : x < 12 ? pink : tooth_b;
-            mesh.set_color(mesh.add_face(a, b, c), (x == 7 && y == 2) || (x == 9 && y == 1) ? tooth_a : colour);
-            mesh.set_color(mesh.add_face(a, c, d), (x == 9 && y == 1) ? tooth_a : colour);
-        }
-    recomputeNormals(mesh);
+    const ToothMesh mesh = labelledGrid(16, 8, [](int x, int y, int triangle) {
+        if ((x == 9 && y == 1) || (x == 7 && y == 2 && triangle == 0)) return tooth_a;
+        return x < 4 ? tooth_a : x < 12 ? pink : tooth_b;
+    });
     const Tooth scan("arch", std::make_shared<const ToothMesh>(mesh), ToothType::Molar, Jaw::Lower);
     auto parts = splitByLabels(scan);
     ASSERT_TRUE(parts) << parts.error();
@@ -114,17 +117,8 @@ TEST(LabelRegions, ARegionThatMeetsItselfAtAVertexIsUnpinched) {
     // vertex (2,2), and joined the long way round through (1,0), (2,0), (3,0), (3,1), (3,2),
     // which encloses the gingiva's square (2,1): a region of its own, pinched at (2,2) too.
     const std::set<std::pair<int, int>> tooth_squares = {{1, 1}, {2, 2}, {1, 0}, {2, 0}, {3, 0}, {3, 1}, {3, 2}};
-    ToothMesh mesh;
-    std::vector<ToothMesh::VertexHandle> grid;
-    for (int y = 0; y <= 5; ++y)
-        for (int x = 0; x <= 5; ++x) grid.push_back(mesh.add_vertex({float(x), float(y), 0.f}));
-    for (int y = 0; y < 5; ++y)
-        for (int x = 0; x < 5; ++x) {
-            const auto a = grid[y * 6 + x], b = grid[y * 6 + x + 1], c = grid[(y + 1) * 6 + x + 1], d = grid[(y + 1) * 6 + x];
-            const OpenMesh::Vec4uc colour = tooth_squares.count({x, y}) ? tooth_a : pink;
-            for (const auto face : {mesh.add_face(a, b, c), mesh.add_face(a, c, d)}) mesh.set_color(face, colour);
-        }
-    recomputeNormals(mesh);
+    const ToothMesh mesh =
+        labelledGrid(5, 5, [&](int x, int y, int) { return tooth_squares.count({x, y}) ? tooth_a : pink; });
     const std::vector<LabelRegion> regions = splitByFaceColour(mesh);
     // One of the two squares at the pinch went over to the enclosed gingiva, which opened the
     // tooth's ring: the outer gingiva (17 squares), the tooth (7 squares less one) and the
