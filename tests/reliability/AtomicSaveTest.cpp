@@ -1,6 +1,7 @@
 // A save killed at any moment (kill -9 in the middle of the write) never damages the file that
 // was there: the file is always one whole version, the old one or the new one.
 #include "FileBytes.h"
+#include "SampleMeshes.h"
 #include "TestPaths.h"
 
 #include "opal/io/Image.h"
@@ -22,11 +23,6 @@ using namespace opal::test;
 
 namespace {
 
-ToothMesh molar() {
-    ToothMesh mesh;
-    EXPECT_TRUE(OpenMesh::IO::read_mesh(mesh, sampleMolar().string()));
-    return mesh;
-}
 
 // Kills a child that saves `save(k)` over `target` again and again, at random moments, and
 // checks after each kill that the target is one of the versions whole.
@@ -65,7 +61,7 @@ void killDuringSaves(const std::filesystem::path& target, const std::vector<std:
 
 TEST(AtomicSave, AMeshSaveKilledAtAnyMomentLeavesAWholeFile) {
     const auto dir = scratchDir("atomic-mesh");
-    ToothMesh a = molar();
+    ToothMesh a = sampleMolarMesh();
     ToothMesh b = a;
     for (const auto v : b.vertices()) b.point(v) *= 1.01f;
     const auto target = dir / "crown.obj";  // text: the slowest write, the widest window

@@ -1,4 +1,5 @@
 // The reader of a session's meshes (opal/io/ExactPly.h): exact, and strict.
+#include "SampleMeshes.h"
 #include "TestPaths.h"
 
 #include "opal/io/ExactPly.h"
@@ -12,14 +13,6 @@
 
 using namespace opal;
 using namespace opal::test;
-
-namespace {
-ToothMesh molar() {
-    ToothMesh mesh;
-    EXPECT_TRUE(OpenMesh::IO::read_mesh(mesh, sampleMolar().string()));
-    return mesh;
-}
-}  // namespace
 
 // The reader of a session's meshes on what its fuzzer found (scripts/fuzz.sh): a count that
 // threw when parsed, faces OpenMesh threw on. Each is an error that names the file.
@@ -35,7 +28,7 @@ TEST(SessionMeshReader, RefusesWhatItsFuzzerFoundByName) {
 }
 
 TEST(SessionMeshReader, ReadsBackExactlyWhatItWrote) {
-    ToothMesh mesh = molar();
+    ToothMesh mesh = sampleMolarMesh();
     mesh.update_normals();
     const auto file = scratchDir("exact-ply") / "enamel.ply";
     std::ofstream(file, std::ios::binary) << exactPlyBytes(mesh);
