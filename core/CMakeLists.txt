@@ -1,6 +1,7 @@
 # libopal-core: the scene, the mesh, the plugin host and the render framework. No widgets.
 add_library(opal-core SHARED
   src/util/Paths.cpp
+  src/util/NumberList.cpp
   src/io/FileChecks.cpp
   src/io/Image.cpp
   src/io/MeshFile.cpp

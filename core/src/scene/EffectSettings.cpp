@@ -1,6 +1,7 @@
 #include "opal/scene/EffectSettings.h"
 
-#include <charconv>
+#include "opal/util/NumberList.h"
+
 #include <cmath>
 #include <sstream>
 
@@ -20,18 +21,9 @@ std::string number(double value) {
 }  // namespace
 
 Status EffectSettings::set(const EffectParameter& parameter, std::string_view text) {
-    std::vector<double> numbers;
-    std::size_t start = 0;
-    while (start <= text.size()) {
-        const std::size_t end = std::min(text.find(',', start), text.size());
-        const std::string_view piece = text.substr(start, end - start);
-        double value = 0.0;
-        const auto [rest, error] = std::from_chars(piece.data(), piece.data() + piece.size(), value);
-        if (error != std::errc() || rest != piece.data() + piece.size() || !std::isfinite(value))
-            return makeError(parameter.name + ": \"" + std::string(piece) + "\" is not a number");
-        numbers.push_back(value);
-        start = end + 1;
-    }
+    auto parsed = parseNumberList(parameter.name, text);
+    if (!parsed) return makeError(parsed.error());
+    std::vector<double> numbers = std::move(parsed).value();
     const std::size_t wanted = parameter.default_value.size();
     if (numbers.size() == 1 && wanted > 1) numbers.assign(wanted, numbers.front());
     if (numbers.size() != wanted)

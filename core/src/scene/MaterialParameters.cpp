@@ -1,13 +1,13 @@
 #include "opal/scene/MaterialParameters.h"
 
 #include "opal/io/FileChecks.h"
+#include "opal/util/NumberList.h"
 
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 
-#include <charconv>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -16,33 +16,15 @@ namespace opal {
 
 namespace {
 
-Result<std::vector<double>> numbers(std::string_view name, std::string_view text) {
-    std::vector<double> values;
-    std::size_t start = 0;
-    while (start <= text.size()) {
-        const std::size_t end = std::min(text.find(',', start), text.size());
-        std::string part(text.substr(start, end - start));
-        const auto first = part.find_first_not_of(" \t"), last = part.find_last_not_of(" \t");
-        part = first == std::string::npos ? std::string() : part.substr(first, last - first + 1);
-        double value = 0.0;
-        const auto [pointer, error] = std::from_chars(part.data(), part.data() + part.size(), value);
-        if (part.empty() || error != std::errc() || pointer != part.data() + part.size() || !std::isfinite(value))
-            return makeError(std::string(name) + ": \"" + part + "\" is not a number");
-        values.push_back(value);
-        start = end + 1;
-    }
-    return values;
-}
-
 Result<double> scalar(std::string_view name, std::string_view text) {
-    auto values = numbers(name, text);
+    auto values = parseNumberList(name, text);
     if (!values) return makeError(values.error());
     if (values->size() != 1) return makeError(std::string(name) + " takes one number");
     return values->front();
 }
 
 Result<glm::dvec3> colour(std::string_view name, std::string_view text) {
-    auto values = numbers(name, text);
+    auto values = parseNumberList(name, text);
     if (!values) return makeError(values.error());
     if (values->size() == 1) return glm::dvec3((*values)[0]);
     if (values->size() == 3) return glm::dvec3((*values)[0], (*values)[1], (*values)[2]);
