@@ -13,6 +13,7 @@ add_library(opal-core SHARED
   src/mesh/SurfacePick.cpp
   src/mesh/LabelRegions.cpp
   src/mesh/VertexClustering.cpp
+  src/mesh/LabelPaint.cpp
   src/scene/ToothKind.cpp
   src/scene/Material.cpp
   src/scene/MaterialParameters.cpp

@@ -11,8 +11,9 @@ layout(binding = 1) uniform sampler2D dentineFront;
 layout(binding = 2) uniform sampler2D thickness;     // r through the tooth, g through the dentine
 layout(binding = 3) uniform sampler2D enamelNormal;
 layout(binding = 4) uniform sampler2D term;          // scene-linear radiance of one term
+layout(binding = 5) uniform sampler2D surfaceColour; // the scan's colours or labels (sRGB code values)
 
-uniform int mode;          // 1 enamel thickness, 2 plain shading, 3 a term
+uniform int mode;          // 1 enamel thickness, 2 plain shading, 3 a term, 4 colours and labels
 uniform float rangeMm;     // the thickness at the top of the colour scale
 uniform float exposureScale;
 uniform float toneMapWhite;
@@ -32,10 +33,12 @@ void main() {
         vec4 dentine = texelFetch(dentineFront, pixel, 0);
         float enamel = dentine.w >= 0.5 ? distance(front.xyz, dentine.xyz) : texelFetch(thickness, pixel, 0).r;
         display = vec4(opalViridis(enamel / rangeMm), 1.0);
-    } else if (mode == 2) {
+    } else if (mode == 2 || mode == 4) {
         vec3 n = normalize(texelFetch(enamelNormal, pixel, 0).xyz);
         float lambert = abs(dot(n, normalize(eye - front.xyz)));
-        display = vec4(opalSrgbEncode(vec3(0.08 + 0.72 * lambert)), 1.0);
+        // Colours and labels: the surface's own colour (decoded to linear), shaded the same way.
+        vec3 albedo = mode == 4 ? opalSrgbDecode(texelFetch(surfaceColour, pixel, 0).rgb) : vec3(1.0);
+        display = vec4(opalSrgbEncode(albedo * (0.08 + 0.72 * lambert)), 1.0);
     } else {
         vec3 linear = texelFetch(term, pixel, 0).rgb * exposureScale;
         display = vec4(opalSrgbEncode(opalToneMap(linear, toneMapWhite)), 1.0);

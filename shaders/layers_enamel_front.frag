@@ -1,15 +1,19 @@
-// The nearest enamel: its normal and the enamel-to-dentine map. Its position comes from depth.
+// The nearest enamel: its normal, the enamel-to-dentine map and the scan's colour or label. Its
+// position comes from depth.
 #include "include/layers_surface.glsl"
 
 in vec3 worldNormal;
 in vec4 mapped;  // dentine position, enamel thickness
+in vec4 surfaceColour;
 
 uniform float toothIndex;
 
 layout(location = 0) out vec4 outNormal;
 layout(location = 1) out vec4 outMap;
+layout(location = 2) out vec4 outColour;
 
 void main() {
     outNormal = layerNormal(worldNormal, toothIndex);
     outMap = mapped;
+    outColour = surfaceColour;
 }

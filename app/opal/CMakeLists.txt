@@ -4,6 +4,7 @@ add_library(opal-gui STATIC
   Viewport.cpp Viewport.h ViewportTool.h
   SceneEditor.cpp SceneEditor.h
   SculptTool.cpp SculptTool.h
+  LabelTool.cpp LabelTool.h
   TransformTool.cpp TransformTool.h
   MaterialPanel.cpp MaterialPanel.h
   ToothPanel.cpp ToothPanel.h

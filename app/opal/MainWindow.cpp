@@ -4,6 +4,7 @@
 #include "opal/app/Session.h"
 #include "opal/io/MeshFile.h"
 #include "opal/layers/EnamelThickness.h"
+#include "opal/mesh/LabelPaint.h"
 #include "opal/plugin/DentineBuilder.h"
 #include "opal/plugin/ScanImporter.h"
 #include "opal/render/ShaderLibrary.h"
@@ -29,7 +30,9 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QPixmap>
 #include <QProgressDialog>
+#include <QPushButton>
 #include <QScrollArea>
 #include <QSettings>
 #include <QSlider>
@@ -54,6 +57,11 @@ MainWindow::MainWindow(const PluginRegistry& plugins, QWidget* parent) : QMainWi
     });
     connect(sculpt_tool_, &SculptTool::failed, this, &MainWindow::showError);
     connect(viewport_, &Viewport::clicked, this, &MainWindow::selectToothAt);
+    label_tool_ = new LabelTool(scene_, *editor_, this);
+    connect(label_tool_, &LabelTool::painted, this, [this] {
+        autosave_->markChanged();
+        viewport_->update();
+    });
     transform_tool_ = new TransformTool(scene_, *editor_, *viewport_, [this] {
         return tooth_panel_ ? std::max(tooth_panel_->currentTooth(), scene_.teeth.empty() ? -1 : 0) : -1;
     }, this);
@@ -173,6 +181,12 @@ void MainWindow::buildMenus() {
     transform_action_->setShortcut(Qt::Key_G);
     transform_action_->setToolTip("A gizmo on the selected tooth (G): arrows move it, rings turn it, the centre scales it");
     connect(transform_action_, &QAction::toggled, this, &MainWindow::setTransforming);
+    paint_action_ = edit->addAction("&Paint regions");
+    paint_action_->setCheckable(true);
+    paint_action_->setShortcut(Qt::Key_L);
+    paint_action_->setToolTip("The left button paints the chosen label onto the surface under it (L), for Tooth → Split by "
+                              "label colours; right drag turns the camera");
+    connect(paint_action_, &QAction::toggled, this, &MainWindow::setPaintingRegions);
 
     QMenu* view = menuBar()->addMenu("&View");
     QToolBar* toolbar = addToolBar("Views");
@@ -182,6 +196,7 @@ void MainWindow::buildMenus() {
     toolbar->addAction(fit);
     toolbar->addAction(sculpt_action_);
     toolbar->addAction(transform_action_);
+    toolbar->addAction(paint_action_);
     toolbar->addAction(undo);
     toolbar->addAction(redo);
     toolbar->addSeparator();
@@ -558,14 +573,25 @@ void MainWindow::adoptDentine(int, const DentineWorker::Outcome& outcome) {
 
 void MainWindow::setSculpting(bool on) {
     if (sculpt_action_->isChecked() != on) return sculpt_action_->setChecked(on);  // comes back here
-    if (on) transform_action_->setChecked(false);
+    if (on) transform_action_->setChecked(false), paint_action_->setChecked(false);
     if (on || viewport_->tool() == sculpt_tool_) viewport_->setTool(on ? sculpt_tool_ : nullptr);
 }
 
 void MainWindow::setTransforming(bool on) {
     if (transform_action_->isChecked() != on) return transform_action_->setChecked(on);
-    if (on) sculpt_action_->setChecked(false);
+    if (on) sculpt_action_->setChecked(false), paint_action_->setChecked(false);
     if (on || viewport_->tool() == transform_tool_) viewport_->setTool(on ? transform_tool_ : nullptr);
+}
+
+void MainWindow::setPaintingRegions(bool on) {
+    if (paint_action_->isChecked() != on) return paint_action_->setChecked(on);
+    if (on) {
+        sculpt_action_->setChecked(false);
+        transform_action_->setChecked(false);
+        // Painting needs to see the labels.
+        if (viewport_->layerView().view != LayerView::SurfaceColour) colours_view_action_->trigger();
+    }
+    if (on || viewport_->tool() == label_tool_) viewport_->setTool(on ? label_tool_ : nullptr);
 }
 
 void MainWindow::applyMaterialPreset(int index) {
@@ -614,6 +640,13 @@ void MainWindow::buildPanels() {
     sculpt_dock->setObjectName("sculpt");
     sculpt_dock->setWidget(sculpt_panel);
     addDockWidget(Qt::LeftDockWidgetArea, sculpt_dock);
+
+    auto* regions_panel = new QWidget(this);
+    buildRegionsPanel(regions_panel);
+    auto* regions_dock = new QDockWidget("Regions", this);
+    regions_dock->setObjectName("regions");
+    regions_dock->setWidget(regions_panel);
+    addDockWidget(Qt::LeftDockWidgetArea, regions_dock);
 
     material_panel_ = new MaterialPanel(this);
     connect(material_panel_, &MaterialPanel::materialEdited, editor_, &SceneEditor::setMaterial);
@@ -688,6 +721,7 @@ void MainWindow::buildLayerMenu(QMenu* view) {
     add("&Realistic", LayerView::Realistic, {}, Qt::Key_R)->setChecked(true);
     add("&Enamel thickness", LayerView::EnamelThickness, {}, Qt::Key_T);
     add("&Plain shading", LayerView::PlainShading, {}, Qt::Key_P);
+    colours_view_action_ = add("Scan &colours and labels", LayerView::SurfaceColour, {}, Qt::Key_C);
     layers->addSeparator();
     for (const TermName& term : shadingTermNames()) add(QString::fromStdString(term.label), LayerView::Term, term.name, {});
     layers->addSeparator();
@@ -807,6 +841,41 @@ void MainWindow::buildSculptPanel(QWidget* panel) {
             [this, kind] { sculpt_tool_->settings().kind = static_cast<BrushKind>(kind->currentData().toInt()); });
     connect(radius, &QDoubleSpinBox::valueChanged, this, [this](double mm) { sculpt_tool_->settings().radius_mm = mm; });
     connect(strength, &QSlider::valueChanged, this, [this](int percent) { sculpt_tool_->settings().strength = percent / 100.0; });
+}
+
+void MainWindow::buildRegionsPanel(QWidget* panel) {
+    auto* form = new QFormLayout(panel);
+    auto* enable = new QCheckBox("Paint regions with the left button (L)", panel);
+    connect(paint_action_, &QAction::toggled, enable, &QCheckBox::setChecked);
+    connect(enable, &QCheckBox::toggled, this, &MainWindow::setPaintingRegions);
+    auto* label = new QComboBox(panel);
+    label->setObjectName("label");
+    const auto& palette = labelPalette();
+    for (std::size_t i = 0; i < palette.size(); ++i) {
+        QPixmap swatch(14, 14);
+        swatch.fill(QColor(palette[i][0], palette[i][1], palette[i][2]));
+        label->addItem(QIcon(swatch), i == 0 ? QString("Gingiva") : QString("Tooth %1").arg(i), int(i));
+    }
+    label->setCurrentIndex(label_tool_->settings().label);
+    auto* radius = new QDoubleSpinBox(panel);
+    radius->setRange(0.2, 8.0);
+    radius->setSingleStep(0.1);
+    radius->setSuffix(" mm");
+    radius->setValue(label_tool_->settings().radius_mm);
+    auto* next = new QPushButton("Next tooth", panel);
+    next->setToolTip("The next tooth's label, for the tooth beside the one just painted");
+    auto* split = new QPushButton("Split by label colours", panel);
+    split->setToolTip("One surface per painted tooth; the largest region is the gingiva (Tooth menu)");
+    form->addRow(enable);
+    form->addRow("Label", label);
+    form->addRow("Radius", radius);
+    form->addRow(next, split);
+    connect(label, &QComboBox::currentIndexChanged, this, [this](int index) { label_tool_->settings().label = index; });
+    connect(radius, &QDoubleSpinBox::valueChanged, this, [this](double mm) { label_tool_->settings().radius_mm = mm; });
+    connect(next, &QPushButton::clicked, this, [label] {
+        label->setCurrentIndex(label->currentIndex() + 1 < label->count() ? std::max(1, label->currentIndex() + 1) : 1);
+    });
+    connect(split, &QPushButton::clicked, this, [this] { splitByLabelColours(std::max(tooth_panel_->currentTooth(), 0)); });
 }
 
 QString MainWindow::statusText() const { return triangles_label_->text() + " | " + frame_label_->text(); }

@@ -8,6 +8,7 @@
 #include "LightingPanel.h"
 #include "MaterialPanel.h"
 #include "SceneEditor.h"
+#include "LabelTool.h"
 #include "SculptTool.h"
 #include "ToothPanel.h"
 #include "TransformTool.h"
@@ -77,6 +78,10 @@ public:
     // Turns the gizmo on the selected tooth on or off (one tool at a time).
     void setTransforming(bool on);
     TransformTool& transformTool() { return *transform_tool_; }
+    // Turns region painting on (the left button paints the chosen label; the view shows labels)
+    // or off.
+    void setPaintingRegions(bool on);
+    LabelTool& labelTool() { return *label_tool_; }
     // Applies preset `index` of materialPresets() as one undoable step.
     void applyMaterialPreset(int index);
     // The tooth a click at the ray selects (or none).
@@ -121,6 +126,7 @@ private:
     void buildMenus();
     void buildPanels();
     void buildSculptPanel(QWidget* panel);
+    void buildRegionsPanel(QWidget* panel);
     // Builds, on the worker, the dentine of every tooth whose dentine was not made by its own
     // method (the scaled stand-in shown meanwhile); at once when there is none.
     void requestDentines();
@@ -161,6 +167,9 @@ private:
     QAction* sculpt_action_ = nullptr;
     TransformTool* transform_tool_ = nullptr;
     QAction* transform_action_ = nullptr;
+    LabelTool* label_tool_ = nullptr;
+    QAction* paint_action_ = nullptr;
+    QAction* colours_view_action_ = nullptr;
     QLabel* triangles_label_ = nullptr;
     QLabel* frame_label_ = nullptr;
     QString last_error_;

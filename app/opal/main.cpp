@@ -34,7 +34,8 @@ int main(int argc, char** argv) {
             std::cout << "Usage: opal [SCAN...]\n"
                          "Opens the scans (STL, PLY, OBJ, OFF), or the bundled sample when none is given.\n"
                          "  --list-plugins  list the plugins found, loaded and failed, and exit\n"
-                         "  --layer NAME    start with a layer view: thickness, plain, or a term (enamel_single,\n"
+                         "  --layer NAME    start with a layer view: thickness, plain, colours (the scan's colours or\n"
+                         "                  labels), or a term (enamel_single,\n"
                          "                  dentine_multiple, ...; see View > Layers); --split puts it beside\n"
                          "                  the realistic image\n"
                          "  --view NAME     start from a standard view: front, occlusal, buccal, lingual, mesial, distal\n"
@@ -75,11 +76,12 @@ int main(int argc, char** argv) {
         const QString name = at + 1 < files.size() ? files.at(at + 1) : QString();
         if (name == "thickness") layer_view.view = opal::LayerView::EnamelThickness;
         else if (name == "plain") layer_view.view = opal::LayerView::PlainShading;
+        else if (name == "colours") layer_view.view = opal::LayerView::SurfaceColour;
         else if (name != "realistic") {
             bool known = false;
             for (const auto& term : opal::shadingTermNames()) known = known || term.name == name.toStdString();
             if (!known) {
-                std::cerr << "opal: --layer " << name.toStdString() << ": not a layer view (thickness, plain, realistic or a term)\n";
+                std::cerr << "opal: --layer " << name.toStdString() << ": not a layer view (thickness, plain, colours, realistic or a term)\n";
                 return 2;
             }
             layer_view.view = opal::LayerView::Term;

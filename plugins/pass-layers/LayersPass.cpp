@@ -10,6 +10,7 @@ PassDeclaration LayersPass::doDeclare() const {
             {{"enamel.front.position", TextureFormat::RGBA32F},
              {"enamel.front.normal", TextureFormat::RGBA16F},
              {"enamel.map", TextureFormat::RGBA32F},
+             {"enamel.front.colour", TextureFormat::RGBA8},
              {"enamel.back.position", TextureFormat::RGBA32F},
              {"enamel.back.normal", TextureFormat::RGBA16F},
              {"dentine.front.position", TextureFormat::RGBA32F},
@@ -85,8 +86,8 @@ void LayersPass::doExecute(FrameContext& frame) {
     // rasteriser their cost grows with the bytes each fragment writes, and it is the only part
     // of the frame that grows with the triangle count.
     // (a) The enamel: nearest surface, then farthest.
-    frame.bindTargets({"enamel.front.normal", "enamel.map"}, "depth.enamel.front");
-    drawSurfaces(enamel_front_program_, 2, false, false);
+    frame.bindTargets({"enamel.front.normal", "enamel.map", "enamel.front.colour"}, "depth.enamel.front");
+    drawSurfaces(enamel_front_program_, 3, false, false);
     frame.bindTargets({"enamel.back.normal"}, "depth.enamel.back");
     drawSurfaces(enamel_back_program_, 1, false, true);
 

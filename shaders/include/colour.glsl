@@ -10,6 +10,12 @@ vec3 opalSrgbEncode(vec3 linear) {
     return mix(12.92 * c, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
 }
 
+// Its inverse: sRGB code values in [0,1] to linear.
+vec3 opalSrgbDecode(vec3 encoded) {
+    vec3 c = clamp(encoded, 0.0, 1.0);
+    return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), step(vec3(0.04045), c));
+}
+
 // Extended Reinhard on luminance (core/include/opal/render/ToneMap.h).
 vec3 opalToneMap(vec3 c, float white) {
     float luminance = opalLuminance(c);

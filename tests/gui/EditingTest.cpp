@@ -3,6 +3,7 @@
 
 #include "GuiFixture.h"
 
+#include "opal/mesh/LabelPaint.h"
 #include "opal/mesh/MeshGeometry.h"
 #include "opal/scene/MaterialControls.h"
 
@@ -380,4 +381,49 @@ TEST_F(EditingTest, ASegmentedIntraoralScanSplitsIntoGingivaAndTeethEachWithItsO
     EXPECT_EQ(window_->toothList().count(), int(parts.size()));
     window_->editor().undoStack().undo();
     EXPECT_EQ(window_->scene().teeth.size(), 1u);
+}
+
+// A scan without labels painted by hand: a stroke across the fitted molar paints its label, the
+// view shows it, and the split makes the painted part a tooth and the rest the gingiva.
+TEST_F(EditingTest, RegionsPaintedByHandShowInTheLabelViewAndSplitIntoToothAndGingiva) {
+    openMolar();
+    const Tooth original = window_->scene().teeth.front();
+    ASSERT_FALSE(original.hasFaceColours());
+    window_->setPaintingRegions(true);
+    EXPECT_EQ(window_->viewport().layerView().view, LayerView::SurfaceColour) << "painting shows the labels";
+    const QImage unpainted = frame();
+    window_->labelTool().settings() = {1, 2.5};
+    strokeAcrossTheMiddle(10);
+
+    const Tooth& painted = window_->scene().teeth.front();
+    ASSERT_NE(painted.enamelShared(), original.enamelShared()) << "the stroke did not reach the tooth";
+    EXPECT_TRUE(painted.hasFaceColours());
+    EXPECT_TRUE(samePoints(painted.enamel(), original.enamel())) << "painting moves nothing";
+    EXPECT_EQ(painted.dentineShared(), original.dentineShared()) << "and keeps the dentine";
+    const OpenMesh::Vec4uc label = labelPalette()[1], gingiva = labelPalette()[0];
+    std::size_t labelled = 0, rest = 0;
+    for (const auto f : painted.enamel().faces()) (painted.enamel().color(f) == label ? labelled : rest) += 1;
+    EXPECT_GT(labelled, 50u);
+    EXPECT_GT(rest, labelled) << "a stroke of 2.5 mm paints part of the molar";
+    EXPECT_EQ(window_->editor().undoStack().undoText(), "Paint region");
+    // The label is red (230, 25, 75): the painted frame is redder than the unpainted one.
+    const QImage shown = frame();
+    EXPECT_GT(meanChannel(shown, 0) - meanChannel(shown, 1), meanChannel(unpainted, 0) - meanChannel(unpainted, 1) + 5.0);
+
+    ASSERT_TRUE(window_->splitByLabelColours(0)) << window_->lastError().toStdString();
+    const auto& parts = window_->scene().teeth;
+    ASSERT_GE(parts.size(), 2u);
+    EXPECT_EQ(parts.front().role(), SurfaceRole::Gingiva);
+    EXPECT_EQ(parts.front().enamel().color(*parts.front().enamel().faces_begin()), gingiva);
+    int teeth = 0;
+    for (const Tooth& part : parts) teeth += part.isTooth();
+    EXPECT_EQ(teeth, 1);
+    EXPECT_EQ(window_->scene().triangleCount(), original.triangleCount()) << "no face is lost";
+
+    window_->editor().undoStack().undo();  // the split
+    window_->editor().undoStack().undo();  // the stroke
+    ASSERT_EQ(window_->scene().teeth.size(), 1u);
+    EXPECT_EQ(window_->scene().teeth.front().enamelShared(), original.enamelShared());
+    window_->setPaintingRegions(false);
+    EXPECT_EQ(window_->viewport().tool(), nullptr);
 }

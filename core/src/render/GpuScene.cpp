@@ -70,6 +70,24 @@ int appendCaps(const ToothMesh& mesh, std::vector<V>& vertices, std::vector<std:
 // A closed surface's triangles, clustered down to about the hidden layers' budget where it has
 // more (with the clustered surface's own normals), or as they are. The cell size from the
 // budget is an estimate, so one finer try follows if the first lands far above it.
+// What the enamel's colour target shows at a vertex (LayerView::SurfaceColour): the label most
+// of its faces carry on a labelled scan, the scan's own colour on a colour scan, white otherwise.
+OpenMesh::Vec4uc surfaceColourAt(const Tooth& tooth, ToothMesh::VertexHandle v) {
+    const ToothMesh& mesh = tooth.enamel();
+    if (tooth.hasFaceColours() && mesh.has_face_colors()) {
+        OpenMesh::Vec4uc best(255, 255, 255, 255);
+        int best_count = 0;
+        for (const auto f : mesh.vf_range(v)) {
+            int count = 0;
+            for (const auto g : mesh.vf_range(v)) count += mesh.color(g) == mesh.color(f);
+            if (count > best_count) best_count = count, best = mesh.color(f);
+        }
+        return best;
+    }
+    if (tooth.hasVertexColours() && mesh.has_vertex_colors()) return mesh.color(v);
+    return OpenMesh::Vec4uc(255, 255, 255, 255);
+}
+
 bool overBudget(std::size_t triangles, int budget) { return budget > 0 && triangles > static_cast<std::size_t>(budget); }
 
 IndexedTriangles hiddenLayerSurface(IndexedTriangles surface, int budget) {
@@ -175,7 +193,7 @@ void GpuScene::update(QOpenGLFunctions_4_5_Core& gl, const Scene& scene, int hid
         for (const auto v : mesh.vertices()) {
             const auto& p = mesh.point(v);
             const auto& n = mesh.normal(v);
-            const auto& c = mesh.color(v);
+            const OpenMesh::Vec4uc c = surfaceColourAt(tooth, v);
             // Without any dentine, a vertex maps onto itself: all enamel.
             const OpenMesh::Vec3f d = mapped ? dentine->point(v)
                                       : !nearest.empty() ? OpenMesh::Vec3f(nearest[v.idx()].x, nearest[v.idx()].y, nearest[v.idx()].z)

@@ -59,7 +59,11 @@ void LayerViewPresenter::draw(QOpenGLFunctions_4_5_Core& gl, const Renderer& ren
     gl.glBindTextureUnit(2, renderer.outputTexture("thickness"));
     gl.glBindTextureUnit(3, renderer.outputTexture("enamel.front.normal"));
     gl.glBindTextureUnit(4, choice.view == LayerView::Term ? renderer.outputTexture("aov." + choice.term) : 0);
-    const int mode = choice.view == LayerView::EnamelThickness ? 1 : choice.view == LayerView::PlainShading ? 2 : 3;
+    gl.glBindTextureUnit(5, renderer.outputTexture("enamel.front.colour"));
+    const int mode = choice.view == LayerView::EnamelThickness ? 1
+                     : choice.view == LayerView::PlainShading  ? 2
+                     : choice.view == LayerView::SurfaceColour ? 4
+                                                               : 3;
     gl.glUniform1i(gl.glGetUniformLocation(program_, "mode"), mode);
     gl.glUniform1f(gl.glGetUniformLocation(program_, "rangeMm"), static_cast<float>(choice.thickness_range_mm));
     gl.glUniform1f(gl.glGetUniformLocation(program_, "exposureScale"), static_cast<float>(std::exp2(exposure_stops)));

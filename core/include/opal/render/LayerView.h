@@ -15,7 +15,9 @@ class QOpenGLFunctions_4_5_Core;
 
 namespace opal {
 
-enum class LayerView { Realistic = 0, EnamelThickness, PlainShading, Term };
+// SurfaceColour: plain shading in the scan's own colours (a colour intraoral scan) or its label
+// colours (a segmented scan, or regions painted by hand), white where it has none.
+enum class LayerView { Realistic = 0, EnamelThickness, PlainShading, Term, SurfaceColour };
 
 struct LayerViewChoice {
     LayerView view = LayerView::Realistic;
