@@ -3,6 +3,7 @@
 
 #include "RenderFixture.h"
 
+#include "opal/mesh/MeshGeometry.h"
 #include "opal/render/LayerView.h"
 #include "opal/render/ToneMap.h"
 
@@ -131,4 +132,50 @@ TEST_F(LayerViewTest, ASplitViewLeavesTheLeftHalfToTheRealisticImage) {
             else right_changed += !untouched;
         }
     EXPECT_EQ(right_changed, std::size_t(width / 2) * height) << "the right half is all layer view (teeth and background)";
+}
+
+// The scan's colours and labels: the enamel's colour target holds each face's label (the
+// majority around each vertex), and the view is that colour under the plain shading.
+TEST_F(LayerViewTest, TheLabelViewShowsEachFacesLabelUnderPlainShading) {
+    // Label the half of the molar on the camera's right in red, the rest in the gingiva's pink.
+    Tooth& tooth = scene_.teeth.front();
+    ToothMesh labelled = tooth.enamel();
+    const glm::dvec3 right = glm::normalize(glm::cross(scene_.camera.target() - scene_.camera.eye(), scene_.camera.up()));
+    const glm::dvec3 middle = tooth.barycentre();
+    const OpenMesh::Vec4uc red(230, 25, 75, 255), pink(214, 140, 140, 255);
+    for (const auto f : labelled.faces()) {
+        glm::dvec3 centroid(0.0);
+        for (const auto v : labelled.fv_range(f)) centroid += toGlm(labelled.point(v)) / 3.0;
+        labelled.set_color(f, glm::dot(centroid - middle, right) > 0.0 ? red : pink);
+    }
+    Tooth painted = tooth.withEnamel(std::make_shared<const ToothMesh>(std::move(labelled)));
+    painted.setDentine(tooth.dentineShared(), tooth.dentineCorrespondence());
+    painted.setColourFlags(false, true);
+    tooth = std::move(painted);
+    ASSERT_TRUE(renderer_->render(scene_, width, height, FrameSettings{}));
+
+    const std::vector<float> shown = present({LayerView::SurfaceColour, {}, 3.0, false});
+    const FloatImage colour = read("enamel.front.colour"), normal = read("enamel.front.normal"),
+                     front = read("enamel.front.position");
+    const auto decode = [](float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); };
+    std::size_t red_left = 0, red_right = 0, covered = 0;
+    double worst = 0.0;
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            if (front.at(x, y, 3) < 0.5f) continue;
+            ++covered;
+            const bool is_red = std::abs(colour.at(x, y, 0) - 230.f / 255.f) < 0.01f && std::abs(colour.at(x, y, 1) - 25.f / 255.f) < 0.01f;
+            (x < width / 2 ? red_left : red_right) += is_red;
+            const glm::vec3 p(front.at(x, y, 0), front.at(x, y, 1), front.at(x, y, 2));
+            const glm::vec3 n = glm::normalize(glm::vec3(normal.at(x, y, 0), normal.at(x, y, 1), normal.at(x, y, 2)));
+            const float lambert = std::abs(glm::dot(n, glm::normalize(glm::vec3(scene_.camera.eye()) - p)));
+            for (int c = 0; c < 3; ++c) {
+                const float expected = srgbEncode(decode(colour.at(x, y, c)) * (0.08f + 0.72f * lambert));
+                worst = std::max(worst, double(std::abs(shown[(std::size_t(y) * width + x) * 4 + c] - expected)));
+            }
+        }
+    ASSERT_GT(covered, 2000u);
+    EXPECT_GT(red_right, 20 * (red_left + 1)) << "the label is on the half it was painted on";
+    EXPECT_GT(red_right, covered / 4);
+    EXPECT_LT(worst, 3e-3);
 }
