@@ -262,4 +262,20 @@ TEST_F(DentineGuarantees, AnEditIsUpdatedWhereItReachesAndKeepsTheGuarantees) {
     EXPECT_GT(far_vertices, tooth.enamel().n_vertices() / 4);
     EXPECT_EQ(kept, far_vertices) << "an edit changed the dentine far from it";
     EXPECT_GT(moved_near, near_vertices / 2) << "the dentine under the edit did not follow it";
+
+    // And it is the dentine a full build gives the edited tooth, to within a small part of t.
+    std::vector<Tooth> rebuilt = {checks::thickened(edited, 1).front()};
+    ASSERT_TRUE(buildDentine(plugins_, rebuilt, "robust"));
+    const layers::ToothFrame frame = layers::toothFrame(tooth.enamel(), tooth.heightAxis());
+    const std::vector<double> t = layers::enamelThickness(tooth.enamel(), frame, tooth.enamelThickness());
+    std::vector<double> deviation;
+    for (const auto v : tooth.enamel().vertices())
+        deviation.push_back(double((tooth.dentineShared()->point(v) - rebuilt.front().dentineShared()->point(v)).length()) /
+                            t[std::size_t(v.idx())]);
+    std::sort(deviation.begin(), deviation.end());
+    const double p95 = deviation[deviation.size() * 95 / 100], p99 = deviation[deviation.size() * 99 / 100];
+    // (On this stroke: 1.2% of t at the 95th percentile, 5.7% at the 99th, 18% at most.)
+    EXPECT_LT(p95, 0.05);
+    EXPECT_LT(p99, 0.15);
+    EXPECT_LT(deviation.back(), 0.5);
 }
