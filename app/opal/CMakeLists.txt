@@ -2,6 +2,7 @@
 add_library(opal-gui STATIC
   MainWindow.cpp MainWindow.h
   Viewport.cpp Viewport.h ViewportTool.h
+  SurfaceBrushTool.cpp SurfaceBrushTool.h
   SceneEditor.cpp SceneEditor.h
   SculptTool.cpp SculptTool.h
   LabelTool.cpp LabelTool.h

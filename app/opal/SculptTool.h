@@ -1,13 +1,12 @@
 #pragma once
-// The sculpt brushes (mesh/Brush.h) in the viewport. A stroke is the press, the drags and the
-// release of the left button over a tooth: a dab wherever the pointer has moved a fifth of the
-// brush radius over that tooth's surface. Each dab gives the tooth its new enamel and, at once,
-// the paper's scaled dentine for it (a millisecond), so that no frame shows an enamel with a
-// dentine made for another; the window has the tooth's own dentine method rebuild it when the
-// stroke ends. The whole stroke is one step in the undo history.
+// The sculpt brushes (mesh/Brush.h) in the viewport, in strokes over a tooth (SurfaceBrushTool).
+// Each dab gives the tooth its new enamel and, at once, the paper's scaled dentine for it (a
+// millisecond), so that no frame shows an enamel with a dentine made for another; the window has
+// the tooth's own dentine method rebuild it when the stroke ends. The whole stroke is one step in
+// the undo history.
 
 #include "SceneEditor.h"
-#include "ViewportTool.h"
+#include "SurfaceBrushTool.h"
 
 #include "opal/mesh/Brush.h"
 #include "opal/plugin/PluginRegistry.h"
@@ -15,7 +14,6 @@
 #include <QElapsedTimer>
 #include <QObject>
 
-#include <optional>
 #include <vector>
 
 namespace opal::gui {
@@ -26,18 +24,12 @@ struct BrushSettings {
     double strength = 0.5;  // 0..1
 };
 
-class SculptTool : public QObject, public ViewportTool {
+class SculptTool : public QObject, public SurfaceBrushTool {
     Q_OBJECT
 public:
     SculptTool(Scene& scene, SceneEditor& editor, const PluginRegistry& plugins, QObject* parent = nullptr);
 
     BrushSettings& settings() { return settings_; }
-
-    bool press(const Camera::Ray& ray, QPointF position) override;
-    void drag(const Camera::Ray& ray, QPointF position) override;
-    void release() override;
-    void hover(const Camera::Ray& ray, QPointF position) override;
-    void paintOverlay(QPainter& painter) override;
 
     // The viewport has shown a frame: the time from the dab that asked for it is a latency.
     void frameShown();
@@ -55,19 +47,15 @@ signals:
     void failed(const QString& message);
 
 private:
-    void dab(const glm::dvec3& centre);
-    // The brush's radius on screen at `distance_mm` from the eye.
-    double ringPixels(double distance_mm) const;
+    void beginStroke(int tooth) override;
+    void dab(int tooth, const SurfaceHit& hit) override;
+    void endStroke(int tooth) override;
+    double radiusMm() const override { return settings_.radius_mm; }
 
-    Scene& scene_;
     SceneEditor& editor_;
     const PluginRegistry& plugins_;
     BrushSettings settings_;
-    std::optional<int> tooth_;  // the tooth being stroked
     std::vector<Tooth> before_;
-    std::optional<glm::dvec3> last_dab_;
-    QPointF pointer_;
-    double ring_pixels_ = 0.0;
     bool awaiting_frame_ = false;
     QElapsedTimer since_dab_;
     std::vector<double> latencies_ms_;
