@@ -1,3 +1,5 @@
+#include "GridMeshes.h"
+
 #include "opal/mesh/Brush.h"
 #include "opal/mesh/MeshGeometry.h"
 
@@ -10,18 +12,10 @@
 using namespace opal;
 
 namespace {
-// A flat 11 x 11 grid of unit squares in z = 0, facing +z.
+// A flat grid of 10 x 10 unit squares in z = 0, facing +z.
 ToothMesh flatGrid() {
     ToothMesh mesh;
-    std::vector<ToothMesh::VertexHandle> grid;
-    for (int y = 0; y <= 10; ++y)
-        for (int x = 0; x <= 10; ++x) grid.push_back(mesh.add_vertex({float(x), float(y), 0.f}));
-    for (int y = 0; y < 10; ++y)
-        for (int x = 0; x < 10; ++x) {
-            const auto a = grid[y * 11 + x], b = grid[y * 11 + x + 1], c = grid[(y + 1) * 11 + x + 1], d = grid[(y + 1) * 11 + x];
-            mesh.add_face(a, b, c);
-            mesh.add_face(a, c, d);
-        }
+    test::addSquareGrid(mesh, 10, 10);
     recomputeNormals(mesh);
     return mesh;
 }

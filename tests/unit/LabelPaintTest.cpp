@@ -1,3 +1,5 @@
+#include "GridMeshes.h"
+
 #include "opal/mesh/LabelPaint.h"
 #include "opal/mesh/LabelRegions.h"
 #include "opal/mesh/MeshGeometry.h"
@@ -15,17 +17,7 @@ namespace {
 // [4.5, 8.5], y in [0,4].
 ToothMesh twoStrips() {
     ToothMesh mesh;
-    for (const float x0 : {0.f, 4.5f}) {
-        std::vector<ToothMesh::VertexHandle> grid;
-        for (int y = 0; y <= 4; ++y)
-            for (int x = 0; x <= 4; ++x) grid.push_back(mesh.add_vertex({x0 + float(x), float(y), 0.f}));
-        for (int y = 0; y < 4; ++y)
-            for (int x = 0; x < 4; ++x) {
-                const auto a = grid[y * 5 + x], b = grid[y * 5 + x + 1], c = grid[(y + 1) * 5 + x + 1], d = grid[(y + 1) * 5 + x];
-                mesh.add_face(a, b, c);
-                mesh.add_face(a, c, d);
-            }
-    }
+    for (const float x0 : {0.f, 4.5f}) test::addSquareGrid(mesh, 4, 4, x0);
     recomputeNormals(mesh);
     return mesh;
 }

@@ -1,3 +1,5 @@
+#include "GridMeshes.h"
+
 #include "opal/app/SceneLoading.h"
 #include "opal/layers/EnamelThickness.h"
 #include "opal/mesh/BoundaryLoops.h"
@@ -16,22 +18,16 @@ using namespace opal;
 namespace {
 const OpenMesh::Vec4uc pink(200, 90, 90, 255), tooth_a(230, 230, 200, 255), tooth_b(100, 150, 250, 255);
 
-// A width x height grid of unit squares in the z = 0 plane, each split along its diagonal from
-// (x, y) to (x + 1, y + 1) into its lower triangle (0) and its upper one (1), coloured by
-// colourOf(x, y, triangle).
+// A width x height grid of unit squares (GridMeshes.h), square (x, y)'s lower triangle (0) and
+// upper one (1) coloured by colourOf(x, y, triangle).
 template <class ColourOf>
 ToothMesh labelledGrid(int width, int height, ColourOf colourOf) {
     ToothMesh mesh;
-    std::vector<ToothMesh::VertexHandle> grid;
-    for (int y = 0; y <= height; ++y)
-        for (int x = 0; x <= width; ++x) grid.push_back(mesh.add_vertex({float(x), float(y), 0.f}));
-    const int row = width + 1;
+    const std::vector<ToothMesh::FaceHandle> faces = test::addSquareGrid(mesh, width, height);
     for (int y = 0; y < height; ++y)
-        for (int x = 0; x < width; ++x) {
-            const auto a = grid[y * row + x], b = grid[y * row + x + 1], c = grid[(y + 1) * row + x + 1], d = grid[(y + 1) * row + x];
-            mesh.set_color(mesh.add_face(a, b, c), colourOf(x, y, 0));
-            mesh.set_color(mesh.add_face(a, c, d), colourOf(x, y, 1));
-        }
+        for (int x = 0; x < width; ++x)
+            for (int triangle = 0; triangle < 2; ++triangle)
+                mesh.set_color(faces[std::size_t(2 * (y * width + x) + triangle)], colourOf(x, y, triangle));
     recomputeNormals(mesh);
     return mesh;
 }
