@@ -67,9 +67,6 @@ int appendCaps(const ToothMesh& mesh, std::vector<V>& vertices, std::vector<std:
     return static_cast<int>(loops.size());
 }
 
-// A closed surface's triangles, clustered down to about the hidden layers' budget where it has
-// more (with the clustered surface's own normals), or as they are. The cell size from the
-// budget is an estimate, so one finer try follows if the first lands far above it.
 // What the enamel's colour target shows at a vertex (LayerView::SurfaceColour): the label most
 // of its faces carry on a labelled scan, the scan's own colour on a colour scan, white otherwise.
 OpenMesh::Vec4uc surfaceColourAt(const Tooth& tooth, ToothMesh::VertexHandle v) {
@@ -90,8 +87,9 @@ OpenMesh::Vec4uc surfaceColourAt(const Tooth& tooth, ToothMesh::VertexHandle v) 
 
 bool overBudget(std::size_t triangles, int budget) { return budget > 0 && triangles > static_cast<std::size_t>(budget); }
 
-IndexedTriangles hiddenLayerSurface(IndexedTriangles surface, int budget) {
-    if (!overBudget(surface.triangleCount(), budget)) return surface;
+// A closed surface's triangles clustered down to about the hidden layers' budget. The cell size
+// from the budget is an estimate, so one finer try follows if the first lands far above it.
+IndexedTriangles hiddenLayerSurface(const IndexedTriangles& surface, int budget) {
     const auto wanted = static_cast<std::size_t>(budget);
     const double cell_mm = clusterCellSizeForBudget(surface, wanted);
     IndexedTriangles coarse = clusterVertices(surface, cell_mm);
@@ -174,9 +172,9 @@ void GpuScene::update(QOpenGLFunctions_4_5_Core& gl, const Scene& scene, int hid
     const int budget = hidden_layer_triangle_budget;
     const auto upload_start = std::chrono::steady_clock::now();
     clustering_ms_ = 0.0;
-    auto clusteredCopy = [&](IndexedTriangles surface) {
+    auto clusteredCopy = [&](const IndexedTriangles& surface) {
         const auto start = std::chrono::steady_clock::now();
-        IndexedTriangles result = hiddenLayerSurface(std::move(surface), budget);
+        IndexedTriangles result = hiddenLayerSurface(surface, budget);
         clustering_ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         return result;
     };
@@ -226,7 +224,6 @@ void GpuScene::update(QOpenGLFunctions_4_5_Core& gl, const Scene& scene, int hid
         attribute(gl, gpu.vertex_array, 2, 4, GL_UNSIGNED_BYTE, true, offsetof(Vertex, colour));
         attribute(gl, gpu.vertex_array, 3, 3, GL_FLOAT, false, offsetof(Vertex, dentine_position));
         attribute(gl, gpu.vertex_array, 4, 1, GL_FLOAT, false, offsetof(Vertex, thickness_mm));
-        gpu.far_enamel_source_triangles = gpu.index_count / 3;
         if (overBudget(indices.size() / 3, budget)) {
             const IndexedTriangles far_enamel = clusteredCopy(positionsOf(vertices, indices));
             uploadSurface(gl, far_enamel, vertexNormals(far_enamel), gpu.far_enamel_vertex_array,
@@ -246,10 +243,10 @@ void GpuScene::update(QOpenGLFunctions_4_5_Core& gl, const Scene& scene, int hid
             std::vector<std::uint32_t> dentine_indices = triangleIndices(*dentine);
             appendCaps(*dentine, surface, dentine_indices);
             gpu.dentine_source_triangles = static_cast<int>(dentine_indices.size() / 3);
-            const bool clustered = overBudget(dentine_indices.size() / 3, budget);
-            const IndexedTriangles drawn = clusteredCopy(positionsOf(surface, std::move(dentine_indices)));
+            IndexedTriangles drawn = positionsOf(surface, std::move(dentine_indices));
             std::vector<glm::vec3> normals;
-            if (clustered) {
+            if (overBudget(drawn.triangleCount(), budget)) {
+                drawn = clusteredCopy(drawn);
                 normals = vertexNormals(drawn);
             } else {  // as it is, with the dentine's own normals
                 normals.reserve(surface.size());

@@ -38,15 +38,13 @@ struct GpuMesh {
     // The enamel for the farthest layer, with position and normal (attributes 0 and 1). Every
     // layer but the nearest enamel is seen only through thicknesses and the scattering kernel,
     // so past a budget of triangles (FrameSettings::hidden_layer_triangle_budget) that layer and
-    // the dentine's two are drawn
-    // from a clustered copy (mesh/VertexClustering.h); below it, far_enamel_vertex_array is
-    // vertex_array and the dentine arrays hold the dentine itself.
+    // the dentine's two are drawn from a clustered copy (mesh/VertexClustering.h); below it,
+    // far_enamel_vertex_array is vertex_array and the dentine arrays hold the dentine itself.
     unsigned far_enamel_vertex_array = 0;
     int far_enamel_index_count = 0;
     unsigned far_enamel_vertex_buffer = 0;  // 0 where the enamel's own arrays are drawn
     unsigned far_enamel_index_buffer = 0;
-    int far_enamel_source_triangles = 0;    // how many triangles it stands for
-    int dentine_source_triangles = 0;
+    int dentine_source_triangles = 0;       // the dentine's own, caps included, that its arrays stand for
 };
 
 // Past this many triangles (caps included) a surface's hidden layers are drawn from a clustered
