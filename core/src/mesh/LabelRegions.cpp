@@ -120,32 +120,26 @@ std::size_t unpinchRegionBorders(const ToothMesh& mesh, std::vector<int>& region
                     runs.push_back({regionOf(ring[at]), at, 0});
                 ++runs.back().count;
             }
-            // A region with two runs or more around v pinches there: all but its largest run
-            // (the first of equal ones) go, one per visit, to the region before them.
-            for (std::size_t r = 0; r < runs.size(); ++r) {
-                if (runs[r].region < 0) continue;
-                std::size_t keep = r;
-                for (std::size_t o = 0; o < runs.size(); ++o)
-                    if (runs[o].region == runs[r].region && runs[o].count > runs[keep].count) keep = o;
-                if (keep == r) {
-                    bool pinched = false;
-                    for (std::size_t o = r + 1; o < runs.size() && !pinched; ++o) pinched = runs[o].region == runs[r].region;
-                    if (!pinched) continue;
-                    // r is the largest: the next run of its region goes instead.
-                    for (std::size_t o = r + 1; o < runs.size(); ++o)
-                        if (runs[o].region == runs[r].region) {
-                            r = o;
-                            break;
-                        }
-                }
-                const Run& run = runs[r];
-                int target = regionOf(ring[(run.first + n - 1) % n]);
-                if (target < 0) target = regionOf(ring[(run.first + run.count) % n]);
-                if (target < 0) continue;
-                for (std::size_t i = 0; i < run.count; ++i) region_of[std::size_t(ring[(run.first + i) % n].idx())] = target;
-                moved_this_round += run.count;
-                break;  // the ring changed: v is looked at again next round
+            // A region with two runs or more around v pinches there. The first such region's
+            // first run stays if none of its others is larger, and its next run goes instead;
+            // one run per visit, to the region before it (the ring has changed after a move).
+            const Run* moving = nullptr;
+            for (std::size_t r = 0; r < runs.size() && !moving; ++r) {
+                const int region = runs[r].region;
+                if (region < 0) continue;
+                std::size_t next = r + 1;
+                while (next < runs.size() && runs[next].region != region) ++next;
+                if (next == runs.size()) continue;  // one run: no pinch
+                bool largest = true;
+                for (const Run& other : runs) largest = largest && !(other.region == region && other.count > runs[r].count);
+                moving = &runs[largest ? next : r];
             }
+            if (!moving) continue;
+            int target = regionOf(ring[(moving->first + n - 1) % n]);
+            if (target < 0) target = regionOf(ring[(moving->first + moving->count) % n]);
+            if (target < 0) continue;
+            for (std::size_t i = 0; i < moving->count; ++i) region_of[std::size_t(ring[(moving->first + i) % n].idx())] = target;
+            moved_this_round += moving->count;
         }
         moved += moved_this_round;
         if (moved_this_round == 0) break;
