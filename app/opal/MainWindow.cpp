@@ -187,6 +187,10 @@ void MainWindow::buildMenus() {
     paint_action_->setToolTip("The left button paints the chosen label onto the surface under it (L), for Tooth → Split by "
                               "label colours; right drag turns the camera");
     connect(paint_action_, &QAction::toggled, this, &MainWindow::setPaintingRegions);
+    // One tool at a time, or none: checking one unchecks the others.
+    auto* tools = new QActionGroup(this);
+    tools->setExclusionPolicy(QActionGroup::ExclusionPolicy::ExclusiveOptional);
+    for (QAction* action : {sculpt_action_, transform_action_, paint_action_}) tools->addAction(action);
 
     QMenu* view = menuBar()->addMenu("&View");
     QToolBar* toolbar = addToolBar("Views");
@@ -571,27 +575,19 @@ void MainWindow::adoptDentine(int, const DentineWorker::Outcome& outcome) {
     emit dentineAdopted();
 }
 
-void MainWindow::setSculpting(bool on) {
-    if (sculpt_action_->isChecked() != on) return sculpt_action_->setChecked(on);  // comes back here
-    if (on) transform_action_->setChecked(false), paint_action_->setChecked(false);
-    if (on || viewport_->tool() == sculpt_tool_) viewport_->setTool(on ? sculpt_tool_ : nullptr);
+void MainWindow::useTool(QAction* action, ViewportTool* tool, bool on) {
+    if (action->isChecked() != on) return action->setChecked(on);  // comes back here, through toggled
+    if (on || viewport_->tool() == tool) viewport_->setTool(on ? tool : nullptr);
 }
 
-void MainWindow::setTransforming(bool on) {
-    if (transform_action_->isChecked() != on) return transform_action_->setChecked(on);
-    if (on) sculpt_action_->setChecked(false), paint_action_->setChecked(false);
-    if (on || viewport_->tool() == transform_tool_) viewport_->setTool(on ? transform_tool_ : nullptr);
-}
+void MainWindow::setSculpting(bool on) { useTool(sculpt_action_, sculpt_tool_, on); }
+
+void MainWindow::setTransforming(bool on) { useTool(transform_action_, transform_tool_, on); }
 
 void MainWindow::setPaintingRegions(bool on) {
-    if (paint_action_->isChecked() != on) return paint_action_->setChecked(on);
-    if (on) {
-        sculpt_action_->setChecked(false);
-        transform_action_->setChecked(false);
-        // Painting needs to see the labels.
-        if (viewport_->layerView().view != LayerView::SurfaceColour) colours_view_action_->trigger();
-    }
-    if (on || viewport_->tool() == label_tool_) viewport_->setTool(on ? label_tool_ : nullptr);
+    useTool(paint_action_, label_tool_, on);
+    // Painting needs to see the labels.
+    if (on && viewport_->layerView().view != LayerView::SurfaceColour) colours_view_action_->trigger();
 }
 
 void MainWindow::applyMaterialPreset(int index) {
@@ -629,24 +625,13 @@ void MainWindow::buildPanels() {
     connect(tooth_panel_, &ToothPanel::toothEdited, this, &MainWindow::editTooth);
     connect(tooth_panel_, &ToothPanel::flipRequested, this, &MainWindow::flipHeightAxis);
     connect(tooth_panel_, &ToothPanel::selectionChanged, viewport_, [this] { viewport_->update(); });
-    auto* teeth_dock = new QDockWidget("Teeth", this);
-    teeth_dock->setObjectName("teeth");
-    teeth_dock->setWidget(tooth_panel_);
-    addDockWidget(Qt::LeftDockWidgetArea, teeth_dock);
-
+    addPanel("Teeth", "teeth", tooth_panel_, Qt::LeftDockWidgetArea);
     auto* sculpt_panel = new QWidget(this);
     buildSculptPanel(sculpt_panel);
-    auto* sculpt_dock = new QDockWidget("Sculpt", this);
-    sculpt_dock->setObjectName("sculpt");
-    sculpt_dock->setWidget(sculpt_panel);
-    addDockWidget(Qt::LeftDockWidgetArea, sculpt_dock);
-
+    addPanel("Sculpt", "sculpt", sculpt_panel, Qt::LeftDockWidgetArea);
     auto* regions_panel = new QWidget(this);
     buildRegionsPanel(regions_panel);
-    auto* regions_dock = new QDockWidget("Regions", this);
-    regions_dock->setObjectName("regions");
-    regions_dock->setWidget(regions_panel);
-    addDockWidget(Qt::LeftDockWidgetArea, regions_dock);
+    addPanel("Regions", "regions", regions_panel, Qt::LeftDockWidgetArea);
 
     material_panel_ = new MaterialPanel(this);
     connect(material_panel_, &MaterialPanel::materialEdited, editor_, &SceneEditor::setMaterial);
@@ -656,10 +641,7 @@ void MainWindow::buildPanels() {
     scroll->setWidgetResizable(true);
     scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     scroll->setMinimumWidth(material_panel_->sizeHint().width() + 24);
-    auto* material_dock = new QDockWidget("Material", this);
-    material_dock->setObjectName("material");
-    material_dock->setWidget(scroll);
-    addDockWidget(Qt::RightDockWidgetArea, material_dock);
+    addPanel("Material", "material", scroll, Qt::RightDockWidgetArea);
 
     lighting_panel_ = new LightingPanel(plugins_, this);
     connect(lighting_panel_, &LightingPanel::environmentFileChosen, this, &MainWindow::loadEnvironmentFile);
@@ -680,10 +662,7 @@ void MainWindow::buildPanels() {
         settings.background_bottom = background.bottom;
         viewport_->setFrameSettings(settings);
     });
-    auto* lighting_dock = new QDockWidget("Lighting and display", this);
-    lighting_dock->setObjectName("lighting");
-    lighting_dock->setWidget(lighting_panel_);
-    addDockWidget(Qt::RightDockWidgetArea, lighting_dock);
+    addPanel("Lighting and display", "lighting", lighting_panel_, Qt::RightDockWidgetArea);
 }
 
 bool MainWindow::setDisplay(const QString& display, const QString& view) {
@@ -841,6 +820,13 @@ void MainWindow::buildSculptPanel(QWidget* panel) {
             [this, kind] { sculpt_tool_->settings().kind = static_cast<BrushKind>(kind->currentData().toInt()); });
     connect(radius, &QDoubleSpinBox::valueChanged, this, [this](double mm) { sculpt_tool_->settings().radius_mm = mm; });
     connect(strength, &QSlider::valueChanged, this, [this](int percent) { sculpt_tool_->settings().strength = percent / 100.0; });
+}
+
+void MainWindow::addPanel(const QString& title, const char* name, QWidget* widget, Qt::DockWidgetArea area) {
+    auto* dock = new QDockWidget(title, this);
+    dock->setObjectName(name);  // for the window state kept in QSettings
+    dock->setWidget(widget);
+    addDockWidget(area, dock);
 }
 
 void MainWindow::buildRegionsPanel(QWidget* panel) {

@@ -127,6 +127,9 @@ private:
     void buildPanels();
     void buildSculptPanel(QWidget* panel);
     void buildRegionsPanel(QWidget* panel);
+    void addPanel(const QString& title, const char* name, QWidget* widget, Qt::DockWidgetArea area);
+    // Makes `tool` the viewport's (on) or none (off, if it was this one), with `action` checked to match.
+    void useTool(QAction* action, ViewportTool* tool, bool on);
     // Builds, on the worker, the dentine of every tooth whose dentine was not made by its own
     // method (the scaled stand-in shown meanwhile); at once when there is none.
     void requestDentines();

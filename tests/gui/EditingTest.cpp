@@ -389,7 +389,9 @@ TEST_F(EditingTest, RegionsPaintedByHandShowInTheLabelViewAndSplitIntoToothAndGi
     openMolar();
     const Tooth original = window_->scene().teeth.front();
     ASSERT_FALSE(original.hasFaceColours());
+    window_->setSculpting(true);
     window_->setPaintingRegions(true);
+    EXPECT_EQ(window_->viewport().tool(), &window_->labelTool()) << "one tool at a time: painting replaces sculpting";
     EXPECT_EQ(window_->viewport().layerView().view, LayerView::SurfaceColour) << "painting shows the labels";
     const QImage unpainted = frame();
     window_->labelTool().settings() = {1, 2.5};
