@@ -6,6 +6,9 @@
 #include <CGAL/boost/graph/graph_traits_TriMesh_ArrayKernelT.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <unordered_map>
 #include <iterator>
 
 namespace opal::dentine {
@@ -30,6 +33,71 @@ std::vector<Box> faceBoxes(const ToothMesh& mesh, const Faces& faces) {
     for (const auto f : faces) boxes.emplace_back(triangle(mesh, f).bbox(), f.idx());
     return boxes;
 }
+// Boxes on a uniform hash grid whose cells are about as large as the typical box: whether a box
+// overlaps any of them costs a few cell lookups.
+class BoxGrid {
+public:
+    explicit BoxGrid(const std::vector<Box>& boxes) : boxes_(boxes) {
+        std::vector<double> extents;
+        for (const Box& box : boxes)
+            for (int axis = 0; axis < 3; ++axis) extents.push_back(box.max_coord(axis) - box.min_coord(axis));
+        std::nth_element(extents.begin(), extents.begin() + extents.size() / 2, extents.end());
+        cell_ = std::max(2.0 * extents[extents.size() / 2], 1e-9);
+        for (std::size_t k = 0; k < boxes.size(); ++k) {
+            // (A box over many cells, a long sliver's, is kept aside and tested against each box.)
+            if (cellsOf(boxes[k].bbox()) > 64)
+                oversized_.push_back(int(k));
+            else
+                forCells(boxes[k].bbox(), [&](std::uint64_t key) {
+                    cells_[key].push_back(int(k));
+                    return false;
+                });
+        }
+    }
+
+    bool overlaps(const CGAL::Bbox_3& box) const {
+        for (const int k : oversized_)
+            if (CGAL::do_overlap(box, boxes_[k].bbox())) return true;
+        if (cellsOf(box) > 64)  // a box larger than the cells: against each box
+            return std::any_of(boxes_.begin(), boxes_.end(), [&](const Box& b) { return CGAL::do_overlap(box, b.bbox()); });
+        return forCells(box, [&](std::uint64_t key) {
+            const auto found = cells_.find(key);
+            if (found == cells_.end()) return false;
+            for (const int k : found->second)
+                if (CGAL::do_overlap(box, boxes_[k].bbox())) return true;
+            return false;
+        });
+    }
+
+private:
+    double cellsOf(const CGAL::Bbox_3& box) const {
+        double count = 1.0;
+        for (int axis = 0; axis < 3; ++axis)
+            count *= std::floor(box.max(axis) / cell_) - std::floor(box.min(axis) / cell_) + 1.0;
+        return count;
+    }
+
+    // Calls `visit` with the key of each cell the box overlaps, until it returns true.
+    template <class Visit>
+    bool forCells(const CGAL::Bbox_3& box, Visit visit) const {
+        auto cell = [&](double x) { return std::int64_t(std::floor(x / cell_)); };
+        const std::int64_t x0 = cell(box.xmin()), x1 = cell(box.xmax()), y0 = cell(box.ymin()), y1 = cell(box.ymax()),
+                           z0 = cell(box.zmin()), z1 = cell(box.zmax());
+        for (std::int64_t x = x0; x <= x1; ++x)
+            for (std::int64_t y = y0; y <= y1; ++y)
+                for (std::int64_t z = z0; z <= z1; ++z) {
+                    const std::uint64_t key = (std::uint64_t(x & 0x1fffff) << 42) | (std::uint64_t(y & 0x1fffff) << 21) |
+                                              std::uint64_t(z & 0x1fffff);
+                    if (visit(key)) return true;
+                }
+        return false;
+    }
+
+    const std::vector<Box>& boxes_;
+    double cell_ = 1.0;
+    std::unordered_map<std::uint64_t, std::vector<int>> cells_;
+    std::vector<int> oversized_;
+};
 }  // namespace
 
 std::vector<FacePair> selfIntersections(const ToothMesh& mesh, const std::vector<ToothMesh::FaceHandle>& faces) {
@@ -41,6 +109,31 @@ std::vector<FacePair> selfIntersections(const ToothMesh& mesh, const std::vector
 std::vector<FacePair> selfIntersections(const ToothMesh& mesh) {
     std::vector<FacePair> pairs;
     CGAL::Polygon_mesh_processing::self_intersections(faces(mesh), mesh, std::back_inserter(pairs));
+    return pairs;
+}
+
+std::vector<FacePair> selfIntersectionsOf(const ToothMesh& mesh, const std::vector<ToothMesh::FaceHandle>& moved,
+                                          const std::vector<ToothMesh::FaceHandle>& scope) {
+    if (moved.empty()) return {};
+    // The moved faces and the faces of the scope whose boxes overlap theirs, tested as one set by
+    // CGAL (which knows how faces that share an edge or a corner may meet); of its pairs, those
+    // with a moved face are kept. The overlaps are found on a hash grid of the moved boxes: the
+    // scope's faces are many and the moved few, which CGAL's box intersection (sorting both) does
+    // not profit from.
+    std::vector<char> is_moved(mesh.n_faces(), 0), in_set(mesh.n_faces(), 0);
+    std::vector<ToothMesh::FaceHandle> set;
+    for (const auto f : moved)
+        if (!in_set[f.idx()]) is_moved[f.idx()] = in_set[f.idx()] = 1, set.push_back(f);
+    const std::vector<Box> moved_boxes = faceBoxes(mesh, set);
+    const BoxGrid grid(moved_boxes);
+    for (const auto f : scope) {
+        if (in_set[f.idx()]) continue;
+        if (grid.overlaps(triangle(mesh, f).bbox())) in_set[f.idx()] = 1, set.push_back(f);
+    }
+    std::vector<FacePair> pairs = selfIntersections(mesh, set);
+    pairs.erase(std::remove_if(pairs.begin(), pairs.end(),
+                               [&](const FacePair& pair) { return !is_moved[pair.first.idx()] && !is_moved[pair.second.idx()]; }),
+                pairs.end());
     return pairs;
 }
 

@@ -16,6 +16,12 @@ std::vector<FacePair> selfIntersections(const ToothMesh& mesh, const std::vector
 
 std::vector<FacePair> selfIntersections(const ToothMesh& mesh);
 
+// The pairs with a face among `moved` and the other among `moved` or `scope`: after some faces
+// moved, the crossings that can have appeared, at a cost that follows `moved` (only the faces of
+// `scope` whose boxes overlap a moved face's are tested).
+std::vector<FacePair> selfIntersectionsOf(const ToothMesh& mesh, const std::vector<ToothMesh::FaceHandle>& moved,
+                                          const std::vector<ToothMesh::FaceHandle>& scope);
+
 // The faces among `faces` of `inner` that intersect or touch a face of `outer`.
 std::vector<ToothMesh::FaceHandle> facesCrossing(const ToothMesh& inner, const std::vector<ToothMesh::FaceHandle>& faces,
                                                  const ToothMesh& outer);

@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <future>
 #include <limits>
@@ -27,6 +28,20 @@ namespace opal::dentine {
 namespace {
 using VertexHandle = ToothMesh::VertexHandle;
 using FaceHandle = ToothMesh::FaceHandle;
+
+// Milliseconds since it was made or last asked.
+class Stopwatch {
+public:
+    double lap() {
+        const auto now = std::chrono::steady_clock::now();
+        const double ms = std::chrono::duration<double, std::milli>(now - last_).count();
+        last_ = now;
+        return ms;
+    }
+
+private:
+    std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
 
 OpenMesh::Vec3f toVec3f(const glm::dvec3& p) { return {float(p.x), float(p.y), float(p.z)}; }
 
@@ -114,12 +129,20 @@ public:
 
     Result<ToothMesh> run() {
         if (Status reach = findWhatTheEditReaches(); !reach) return makeError(reach.error());
+        Stopwatch clock;
         findDirections();
+        out_.ms.directions = clock.lap();
         findRoom();
+        out_.ms.room = clock.lap() - out_.ms.trees;
         findOffsets();
+        out_.ms.offsets = clock.lap();
         moveOntoOffsetSurface();
+        out_.ms.onto_offset = clock.lap();
         untangle();
-        return repair();
+        out_.ms.untangle = clock.lap();
+        Result<ToothMesh> dentine = repair();
+        out_.ms.repair = clock.lap();
+        return dentine;
     }
 
 private:
@@ -204,7 +227,9 @@ private:
             for (const auto& t : capTriangles(enamel_, loop))
                 caps.push_back({enamel_point_[loop.vertices[t[0]].idx()], enamel_point_[loop.vertices[t[1]].idx()],
                                 enamel_point_[loop.vertices[t[2]].idx()]});
+        Stopwatch trees;
         queries_ = std::make_unique<EnamelQueries>(enamel_, std::move(caps), query_faces_);
+        out_.ms.trees = trees.lap();
         // The ray starts a little inside, so that it does not hit the faces around its own vertex.
         const double start = 1e-5 * boundingBox(enamel_).diagonal();
         parallelFor(n_, [&](std::size_t begin, std::size_t end) {
@@ -330,19 +355,27 @@ private:
                 if (glm::dot(normal, face_normal[g.idx()]) < options_.fold_cosine) return true;
             return false;
         };
+        // The normals and the folds are found once, then after each round again only where
+        // its points moved: a face's fold depends on its own normal and its neighbours'.
+        std::vector<char> is_changed(enamel_.n_faces(), 0);
+        for (const auto f : changed_faces_) {
+            is_changed[f.idx()] = 1;
+            face_normal[f.idx()] = faceNormal(f);
+            for (const auto g : enamel_.ff_range(f)) face_normal[g.idx()] = faceNormal(g);
+        }
+        std::vector<char> is_folded(enamel_.n_faces(), 0);
+        std::vector<FaceHandle> folded_faces;
+        for (const auto f : changed_faces_)
+            if (folded(f)) is_folded[f.idx()] = 1, folded_faces.push_back(f);
+        std::vector<int> face_stamp(enamel_.n_faces(), -1);
+        std::vector<char> in_region(n_, 0);
         // Folds that smoothing does not undo in a few rounds are left to the repair.
         std::size_t fewest_folded = std::numeric_limits<std::size_t>::max();
         for (int round = 0, stalled = 0; round < options_.untangle_rounds && stalled < 4; ++round) {
-            for (const auto f : changed_faces_) {
-                face_normal[f.idx()] = faceNormal(f);
-                for (const auto g : enamel_.ff_range(f)) face_normal[g.idx()] = faceNormal(g);
-            }
-            std::vector<char> in_region(n_, 0);
             std::vector<VertexHandle> region;
-            for (const auto f : changed_faces_)
-                if (folded(f))
-                    for (const auto v : enamel_.fv_range(f))
-                        if (!in_region[v.idx()]) in_region[v.idx()] = 1, region.push_back(v);
+            for (const auto f : folded_faces)
+                for (const auto v : enamel_.fv_range(f))
+                    if (!in_region[v.idx()]) in_region[v.idx()] = 1, region.push_back(v);
             keepActive(region);
             if (region.empty()) break;
             stalled = region.size() < fewest_folded ? 0 : stalled + 1;
@@ -361,14 +394,40 @@ private:
                     if (!margin_[i] && offset_[i] > 0.0) position_[i] = toOffset(i, position_[i]);
                 }
             });
+            // The faces around the points that moved get new normals; they and their
+            // neighbours are judged again.
+            std::vector<FaceHandle> moved_faces;
+            std::fill(in_region.begin(), in_region.end(), 0);
+            for (const auto v : region)
+                for (const auto f : enamel_.vf_range(v))
+                    if (face_stamp[f.idx()] != 2 * round) {
+                        face_stamp[f.idx()] = 2 * round;
+                        face_normal[f.idx()] = faceNormal(f);
+                        moved_faces.push_back(f);
+                    }
+            std::vector<FaceHandle> still_folded;
+            auto judge = [&](FaceHandle f) {
+                if (face_stamp[f.idx()] == 2 * round + 1 || !is_changed[f.idx()]) return;
+                face_stamp[f.idx()] = 2 * round + 1;
+                is_folded[f.idx()] = folded(f);
+                if (is_folded[f.idx()]) still_folded.push_back(f);
+            };
+            for (const auto f : moved_faces) {
+                judge(f);
+                for (const auto g : enamel_.ff_range(f)) judge(g);
+            }
+            // Folded faces away from the moved points stay folded (inactive ones, after an edit).
+            for (const auto f : folded_faces)
+                if (face_stamp[f.idx()] != 2 * round + 1) still_folded.push_back(f);
+            folded_faces.swap(still_folded);
         }
     }
 
     // 6. Repair. Where the offset surface still crosses itself (sheets that meet from two sides
     // of a fissure, a scan that folds, which an offset copies) or the enamel, the region around
     // the crossing is smoothed, and after a few rounds its displacements are also shrunk. After
-    // the first full check (CGAL, exact predicates) only the faces around the last repairs are
-    // checked again, and the whole surface once more at the end.
+    // the first full check (CGAL, exact predicates) only the faces the last repair moved, and
+    // those still crossing, are checked again, against all the others.
     Result<ToothMesh> repair() {
         ToothMesh dentine = enamel_;
         for (std::size_t i = 0; i < n_; ++i) dentine.set_point(VertexHandle(int(i)), toVec3f(position_[i]));
@@ -377,8 +436,10 @@ private:
         // The faces a crossing can involve: all, or after an edit those near it (a crossing needs a
         // recomputed face, and the dentine lies within 2 t of its enamel).
         std::vector<FaceHandle> all_faces = edit_ ? query_faces_ : std::vector<FaceHandle>(dentine.faces_begin(), dentine.faces_end());
-        std::vector<FaceHandle> checked = all_faces;
-        bool checking_all = true;
+        // First all of them (after an edit, the recomputed ones: the others kept a dentine that
+        // was checked when it was built).
+        std::vector<FaceHandle> checked = edit_ ? changed_faces_ : all_faces;
+        bool checking_all = !edit_;
         int round = 0;
         // Where the scan crosses itself (a cast's broken base, a flap of scanner noise) its offset
         // crosses itself around the same places, which no repair of the offset can undo. When the
@@ -391,7 +452,8 @@ private:
             std::future<std::vector<FaceHandle>> through_future = std::async(std::launch::async, [&] {
                 return closable_ ? facesCrossing(dentine, checked, enamel_) : std::vector<FaceHandle>();
             });
-            std::vector<FacePair> crossings = selfIntersections(dentine, checked);
+            std::vector<FacePair> crossings =
+                checking_all ? selfIntersections(dentine, checked) : selfIntersectionsOf(dentine, checked, all_faces);
             std::vector<FaceHandle> through_enamel = through_future.get();
             if (round == options_.scan_crossings_round && scan_crossing_zone.empty() && !crossings.empty()) {
                 const std::vector<FacePair> own = selfIntersections(enamel_);
@@ -404,12 +466,7 @@ private:
                                 crossings.end());
                 through_enamel.erase(std::remove_if(through_enamel.begin(), through_enamel.end(), inherited), through_enamel.end());
             }
-            if (crossings.empty() && through_enamel.empty()) {
-                if (checking_all) break;
-                checked = all_faces;
-                checking_all = true;
-                continue;
-            }
+            if (crossings.empty() && through_enamel.empty()) break;
             if (round == options_.max_repair_rounds) {
                 // A scan that crosses itself (a cast's broken base, a flap of scanner noise) gives
                 // an offset that crosses itself around the same places, and the local repair cannot
@@ -447,17 +504,22 @@ private:
             smoothRegion(dentine, region, margin_, axis_, 3, position_);
             for (const auto v : region) dentine.set_point(v, toVec3f(position_[v.idx()]));
             for (const auto v : region) repaired[v.idx()] = 1;
-            // Check again the faces of the region and a ring around it.
+            // Check again the faces that moved, and those that crossed (a crossing the region
+            // could not move, after an edit, stays in sight).
             std::vector<char> face_seen(dentine.n_faces(), 0);
             checked.clear();
+            auto check = [&](FaceHandle f) {
+                if (!face_seen[f.idx()]) face_seen[f.idx()] = 1, checked.push_back(f);
+            };
             for (const auto v : region)
-                for (const auto f : dentine.vf_range(v))
-                    if (!face_seen[f.idx()]) face_seen[f.idx()] = 1, checked.push_back(f);
+                for (const auto f : dentine.vf_range(v)) check(f);
+            for (const auto& [f, g] : crossings) check(f), check(g);
+            for (const auto f : through_enamel) check(f);
             checking_all = false;
         }
         if (!scan_crossing_zone.empty()) {
             out_.inherited_crossings = selfIntersections(dentine).size();
-            if (closable_) out_.enamel_crossings += facesCrossing(dentine, all_faces, enamel_).size();
+            if (closable_) out_.enamel_crossings = facesCrossing(dentine, all_faces, enamel_).size();
         }
         // An enamel without an inside (an open sheet: an intraoral scan's teeth and gums in one
         // surface) is not repaired against: the dentine faces through it are counted only.
