@@ -63,7 +63,10 @@ EnamelQueries::EnamelQueries(const ToothMesh& enamel, std::vector<std::array<glm
 
 EnamelQueries::~EnamelQueries() = default;
 
-std::optional<double> EnamelQueries::room(const glm::dvec3& origin, const glm::dvec3& direction) const {
+std::optional<double> EnamelQueries::room(const glm::dvec3& origin, const glm::dvec3& direction, double farthest) const {
+    const Kernel::Segment_3 segment(toPoint(origin), toPoint(origin + farthest * direction));
+    if (!trees_->surface_tree.do_intersect(segment) && (trees_->caps.empty() || !trees_->cap_tree.do_intersect(segment)))
+        return std::nullopt;
     const Kernel::Ray_3 ray(toPoint(origin), Kernel::Vector_3(direction.x, direction.y, direction.z));
     std::optional<double> hit = firstHit(trees_->surface_tree, ray);
     if (!trees_->caps.empty()) {

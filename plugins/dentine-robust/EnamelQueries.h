@@ -25,8 +25,9 @@ public:
     EnamelQueries& operator=(const EnamelQueries&) = delete;
 
     // The distance along the unit direction from `origin` to the first wall (enamel or cap);
-    // nullopt when the ray leaves without hitting one.
-    std::optional<double> room(const glm::dvec3& origin, const glm::dvec3& direction) const;
+    // nullopt when there is none within `farthest` (a segment that hits nothing is much cheaper
+    // to follow than a ray to the far wall).
+    std::optional<double> room(const glm::dvec3& origin, const glm::dvec3& direction, double farthest) const;
 
     // Whether some enamel (caps excluded) lies within `radius` of `p`: much cheaper than the
     // closest point when the answer is no, for the search stops at the sphere.

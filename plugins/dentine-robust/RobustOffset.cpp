@@ -191,11 +191,15 @@ private:
     // along the height axis: the normals are smoothed at the thinnest and at the thickest enamel
     // and blended between by each vertex's own t.
     void findDirections() {
+        // The two scales side by side, one on each core.
+        std::future<std::vector<glm::dvec3>> high_future;
+        if (t_high_ > 1.05 * t_low_)
+            high_future = std::async(std::launch::async, [&] {
+                return smoothedNormals(enamel_, options_.direction_scale * t_high_, query_faces_, active_);
+            });
         const std::vector<glm::dvec3> smooth_low =
             smoothedNormals(enamel_, options_.direction_scale * t_low_, query_faces_, active_);
-        const std::vector<glm::dvec3> smooth_high =
-            t_high_ > 1.05 * t_low_ ? smoothedNormals(enamel_, options_.direction_scale * t_high_, query_faces_, active_)
-                                    : smooth_low;
+        const std::vector<glm::dvec3> smooth_high = high_future.valid() ? high_future.get() : smooth_low;
         for (const auto v : enamel_.vertices()) {
             const std::size_t i = v.idx();
             const double w = t_high_ > t_low_ ? (target_[i] - t_low_) / (t_high_ - t_low_) : 0.0;
@@ -236,7 +240,9 @@ private:
         parallelFor(n_, [&](std::size_t begin, std::size_t end) {
             for (std::size_t i = begin; i < end; ++i) {
                 if (!active_[i] || glm::length(inward_[i]) == 0.0) continue;
-                if (const auto hit = queries_->room(enamel_point_[i] + start * inward_[i], inward_[i])) room_[i] = *hit + start;
+                // Room beyond 4 t changes nothing (the offset is t, the reach 2 t): it is not sought.
+                if (const auto hit = queries_->room(enamel_point_[i] + start * inward_[i], inward_[i], 4.0 * target_[i]))
+                    room_[i] = *hit + start;
             }
         });
     }
