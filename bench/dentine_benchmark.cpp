@@ -56,7 +56,8 @@ void buildDentine(benchmark::State& state, const std::string& method) {
     std::size_t triangles = 0;
     for (const auto& tooth : teeth) triangles += tooth.enamel().n_faces();
     state.SetLabel(scans()[index].filename().string());
-    int run = 0;
+    // Never a thickness seen before, across repetitions too (the builder remembers recent teeth).
+    static int run = 0;
     for (auto _ : state) {
         // Each run's enamel a nanometre thicker than the last: a full build each time.
         std::vector<opal::Tooth> copy = opal::checks::thickened(teeth, ++run);

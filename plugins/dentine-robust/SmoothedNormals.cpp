@@ -32,24 +32,26 @@ public:
         return sum;
     }
 
-    // One pass of the binomial kernel [1 2 1]/4 along each axis.
+    // The binomial kernel [1 8 28 56 70 56 28 8 1]/256 along each axis: four passes of
+    // [1 2 1]/4 in one. Through the cells in memory order (a line along the slowest axis would
+    // miss the cache at every cell), cells outside the grid counting as zero.
     void blur() {
-        std::vector<glm::dvec3> line;
+        static constexpr std::array<double, 9> kWeights = {1 / 256.0,  8 / 256.0,  28 / 256.0, 56 / 256.0, 70 / 256.0,
+                                                           56 / 256.0, 28 / 256.0, 8 / 256.0,  1 / 256.0};
+        std::vector<glm::dvec3> source;
+        const std::array<std::ptrdiff_t, 3> stride = {1, size_[0], std::ptrdiff_t(size_[0]) * size_[1]};
         for (int a = 0; a < 3; ++a) {
-            const int b = (a + 1) % 3, c = (a + 2) % 3;
-            line.resize(size_[a]);
-            for (int j = 0; j < size_[b]; ++j)
-                for (int k = 0; k < size_[c]; ++k) {
-                    std::array<int, 3> at{};
-                    at[b] = j, at[c] = k;
-                    for (int i = 0; i < size_[a]; ++i) at[a] = i, line[i] = cells_[index(at)];
-                    for (int i = 0; i < size_[a]; ++i) {
-                        const glm::dvec3 before = i > 0 ? line[i - 1] : glm::dvec3(0.0);
-                        const glm::dvec3 after = i + 1 < size_[a] ? line[i + 1] : glm::dvec3(0.0);
-                        at[a] = i;
-                        cells_[index(at)] = 0.25 * before + 0.5 * line[i] + 0.25 * after;
+            source = cells_;
+            std::ptrdiff_t i = 0;
+            for (int z = 0; z < size_[2]; ++z)
+                for (int y = 0; y < size_[1]; ++y)
+                    for (int x = 0; x < size_[0]; ++x, ++i) {
+                        const int along = a == 0 ? x : a == 1 ? y : z;
+                        const int first = std::max(0, along - 4), last = std::min(size_[a] - 1, along + 4);
+                        glm::dvec3 sum(0.0);
+                        for (int j = first; j <= last; ++j) sum += kWeights[j - along + 4] * source[i + (j - along) * stride[a]];
+                        cells_[i] = sum;
                     }
-                }
         }
     }
 
@@ -99,7 +101,7 @@ std::vector<glm::dvec3> smoothedNormals(const ToothMesh& mesh, double scale, con
     Aabb box;
     for (const auto f : used)
         for (const auto v : mesh.fv_range(f)) box.extend(toGlm(mesh.point(v)));
-    // Four blur passes of the binomial kernel and the trilinear splat and read give a standard
+    // The blur (four passes of [1 2 1]) and the trilinear splat and read give a standard
     // deviation of about 1.5 cells. A grid finer than half the mesh's triangles smooths nothing
     // more (a scale below the triangles leaves the normals as they are), and the grid is kept
     // under about a million cells (an arch's grid is then still finer than its teeth).
@@ -116,7 +118,7 @@ std::vector<glm::dvec3> smoothedNormals(const ToothMesh& mesh, double scale, con
         // Half the cross product: the face's area times its unit normal.
         grid.splat((p[0] + p[1] + p[2]) / 3.0, 0.5 * glm::cross(p[1] - p[0], p[2] - p[0]));
     }
-    for (int pass = 0; pass < 4; ++pass) grid.blur();
+    grid.blur();
     std::vector<glm::dvec3> normals(mesh.n_vertices());
     for (const auto v : mesh.vertices()) {
         const glm::dvec3 own = glm::normalize(toGlm(mesh.normal(v)));
