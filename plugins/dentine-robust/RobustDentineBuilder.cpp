@@ -48,7 +48,7 @@ Result<ToothMesh> RobustDentineBuilder::doBuild(const Tooth& tooth, const Enamel
         qWarning("%s: %zu dentine faces cross the enamel (%s)", tooth.name().c_str(), report.enamel_crossings,
                  !report.enamel_closable   ? "an open sheet, whose holes do not close: it has no inside"
                  : report.scan_crossings > 0 ? "where the scan crosses itself, the repair could not separate them"
-                                             : "the repair ran out of rounds before it separated them");
+                                             : "the repair stopped when it no longer reduced them");
     recent_.remember(tooth, connectivity, thickness, std::make_shared<const ToothMesh>(*dentine));
     return dentine;
 }

@@ -464,6 +464,11 @@ private:
         // faces around them are left alone (and counted at the end).
         std::vector<char> scan_crossing_zone;
         auto inherited = [&](FaceHandle f) { return !scan_crossing_zone.empty() && scan_crossing_zone[f.idx()]; };
+        struct Fewest {
+            std::size_t total = std::numeric_limits<std::size_t>::max(), crossings = 0, through_enamel = 0;
+            int round = 0;
+            std::vector<glm::dvec3> position;
+        } best;
         for (;;) {
             // The two checks read the same meshes and nothing else: one on each core.
             std::future<std::vector<FaceHandle>> through_future = std::async(std::launch::async, [&] {
@@ -472,10 +477,11 @@ private:
             std::vector<FacePair> crossings =
                 checking_all ? selfIntersections(dentine, checked) : selfIntersectionsOf(dentine, checked, all_faces);
             std::vector<FaceHandle> through_enamel = through_future.get();
+            bool zone_found_now = false;
             if (round == options_.scan_crossings_round && scan_crossing_zone.empty() && !crossings.empty()) {
                 const std::vector<FacePair> own = selfIntersections(enamel_);
                 out_.scan_crossings = own.size();
-                if (!own.empty()) scan_crossing_zone = facesNear(enamel_, enamel_point_, own, 2.0 * t_high_);
+                if (!own.empty()) scan_crossing_zone = facesNear(enamel_, enamel_point_, own, 2.0 * t_high_), zone_found_now = true;
             }
             if (!scan_crossing_zone.empty()) {
                 crossings.erase(std::remove_if(crossings.begin(), crossings.end(),
@@ -484,15 +490,26 @@ private:
                 through_enamel.erase(std::remove_if(through_enamel.begin(), through_enamel.end(), inherited), through_enamel.end());
             }
             if (crossings.empty() && through_enamel.empty()) break;
-            if (round == options_.max_repair_rounds) {
+            // The checked faces hold every crossing left (those of the last round were checked
+            // again), so these counts are the dentine's. Where the repair stalls it can also
+            // make things worse (a region grown over a thin wall pushes more of it through), so
+            // the dentine with the fewest crossings is kept aside.
+            if (zone_found_now) best.total = std::numeric_limits<std::size_t>::max();
+            if (crossings.size() + through_enamel.size() < best.total) {
+                best = {crossings.size() + through_enamel.size(), crossings.size(), through_enamel.size(), round, position_};
+            }
+            const bool stalled = round >= options_.scan_crossings_round && round - best.round >= options_.stalled_repairs;
+            if (round == options_.max_repair_rounds || stalled) {
                 // A scan that crosses itself (a cast's broken base, a flap of scanner noise) gives
                 // an offset that crosses itself around the same places, and the local repair cannot
                 // always separate them. Such a dentine is kept, with its crossings reported; on a
                 // scan that does not cross itself, a crossing left is a failure.
-                if (!crossings.empty() && scan_crossing_zone.empty())
-                    return makeError("the dentine offset still intersects itself in " + std::to_string(crossings.size()) +
+                if (best.crossings > 0 && scan_crossing_zone.empty())
+                    return makeError("the dentine offset still intersects itself in " + std::to_string(best.crossings) +
                                      " places after " + std::to_string(round) + " rounds of repair");
-                out_.enamel_crossings = through_enamel.size();
+                position_ = best.position;
+                for (std::size_t i = 0; i < n_; ++i) dentine.set_point(VertexHandle(int(i)), toVec3f(position_[i]));
+                out_.enamel_crossings = best.through_enamel;
                 break;
             }
             ++round;

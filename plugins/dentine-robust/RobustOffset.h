@@ -39,7 +39,7 @@ struct RobustOffsetReport {
     std::size_t scan_crossings = 0;
     std::size_t inherited_crossings = 0;
     // Dentine faces left crossing the enamel: where its holes do not cap into a closed surface
-    // (an open sheet), or where the repair ran out of rounds.
+    // (an open sheet), or where the repair stopped before it separated them.
     std::size_t enamel_crossings = 0;
     bool enamel_closable = true;  // its holes cap into a closed surface: it has an inside
     std::size_t recomputed_vertices = 0;  // all of them, or those an edit reached
@@ -58,6 +58,7 @@ struct RobustOffsetOptions {
     double fold_cosine = -0.5;      // neighbouring triangles folded back further than this are folded
     int smoothing_only_repairs = 4;  // repair rounds that smooth before any also shrinks
     int scan_crossings_round = 8;     // repair rounds after which the scan's own crossings are sought
+    int stalled_repairs = 6;          // rounds without fewer crossings after which the repair stops
     int max_repair_rounds = 40;
 };
 

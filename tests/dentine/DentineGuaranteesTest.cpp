@@ -178,8 +178,7 @@ TEST_F(DentineGuarantees, RobustDentineOfTheBundledSamplesStaysInsideAtTheIntend
 
 TEST_F(DentineGuarantees, RobustDentineOfTheSharedScansStaysInsideAtTheIntendedThickness) {
     if (!std::filesystem::exists(sharedScans())) GTEST_SKIP() << "no shared scans at " << sharedScans();
-    // The stone-model arch is left out: the scan intersects itself in 125 places (its cast base),
-    // which its dentine inherits; docs/dentine.md gives its figures. The intraoral arch is an open
+    // The stone-model arch has a test of its own (below). The intraoral arch is an open
     // sheet of teeth and gums without an inside: a few of its dentine's vertices lie on the outer
     // side of the sheet, between the teeth.
     const std::pair<const char*, Expected> scans[] = {
@@ -194,6 +193,26 @@ TEST_F(DentineGuarantees, RobustDentineOfTheSharedScansStaysInsideAtTheIntendedT
         ASSERT_TRUE(buildDentine(plugins_, teeth, "robust")) << scan;
         for (const Tooth& tooth : teeth) expectGuarantees(tooth, expected);
     }
+}
+
+// The stone-model arch intersects itself in 125 places (its cast base): its dentine keeps some
+// crossings near those, but no more than a quarter of the scan's own, and it lies inside the cast
+// and at the intended thickness nearly everywhere else.
+TEST_F(DentineGuarantees, OnAStoneArchThatCrossesItselfTheDentineKeepsFewCrossingsAndItsThickness) {
+    if (!std::filesystem::exists(sharedScans())) GTEST_SKIP() << "no shared scans at " << sharedScans();
+    auto teeth = import(sharedScans() / "arch_upper_stone_model_scan_G0004555.obj");
+    ASSERT_EQ(teeth.size(), 1u);
+    ASSERT_TRUE(buildDentine(plugins_, teeth, "robust"));
+    const Tooth& arch = teeth.front();
+    const DentineChecks g = checkDentine(arch, *arch.dentineShared(), /*count_self_intersections=*/true);
+    EXPECT_LE(g.self_intersections, 125u / 4) << "(a)";
+    EXPECT_LE(g.outside, arch.enamel().n_vertices() / 100) << "(b)";
+    EXPECT_GE(g.within_quarter_fraction, 0.95) << "(c)";
+    EXPECT_TRUE(g.same_connectivity) << "(d)";
+    EXPECT_TRUE(g.outward) << "(d)";
+    std::printf("%s: (a) %zu crossing pairs; (b) %zu vertices outside; (c) %.1f%% of %zu within 25%% of t\n",
+                arch.name().c_str(), g.self_intersections, g.outside, 100.0 * g.within_quarter_fraction,
+                g.checked_for_distance);
 }
 
 TEST_F(DentineGuarantees, HoldOnAConcaveShapeWhereTheScalingLeavesTheTooth) {
