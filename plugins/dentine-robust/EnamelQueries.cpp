@@ -5,6 +5,9 @@
 #include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Simple_cartesian.h>
 
+#include <glm/geometric.hpp>
+
+#include <algorithm>
 #include <cmath>
 
 namespace opal::dentine {
@@ -74,6 +77,18 @@ std::optional<double> EnamelQueries::room(const glm::dvec3& origin, const glm::d
         if (cap_hit && (!hit || *cap_hit < *hit)) hit = cap_hit;
     }
     return hit;
+}
+
+std::optional<double> EnamelQueries::capCrossing(const glm::dvec3& from, const glm::dvec3& to) const {
+    const double length = glm::length(to - from);
+    if (trees_->caps.empty() || length <= 0.0) return std::nullopt;
+    const Kernel::Segment_3 segment(toPoint(from), toPoint(to));
+    if (!trees_->cap_tree.do_intersect(segment)) return std::nullopt;
+    const glm::dvec3 direction = (to - from) / length;
+    const std::optional<double> hit =
+        firstHit(trees_->cap_tree, Kernel::Ray_3(toPoint(from), Kernel::Vector_3(direction.x, direction.y, direction.z)));
+    if (!hit) return 0.0;  // along a cap's plane: crossing from the start
+    return std::min(1.0, *hit / length);
 }
 
 bool EnamelQueries::within(const glm::dvec3& p, double radius) const {

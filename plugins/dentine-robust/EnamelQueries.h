@@ -29,6 +29,10 @@ public:
     // to follow than a ray to the far wall).
     std::optional<double> room(const glm::dvec3& origin, const glm::dvec3& direction, double farthest) const;
 
+    // How far along the segment from `from` to `to` it first crosses a cap, as a fraction of its
+    // length; nullopt when it crosses none.
+    std::optional<double> capCrossing(const glm::dvec3& from, const glm::dvec3& to) const;
+
     // Whether some enamel (caps excluded) lies within `radius` of `p`: much cheaper than the
     // closest point when the answer is no, for the search stops at the sphere.
     bool within(const glm::dvec3& p, double radius) const;

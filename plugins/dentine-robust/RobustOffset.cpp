@@ -140,6 +140,7 @@ public:
         moveOntoOffsetSurface();
         out_.ms.onto_offset = clock.lap();
         untangle();
+        keepInsideCaps();
         out_.ms.untangle = clock.lap();
         Result<ToothMesh> dentine = repair();
         out_.ms.repair = clock.lap();
@@ -438,6 +439,27 @@ private:
                 if (face_stamp[f.idx()] != 2 * round + 1) still_folded.push_back(f);
             folded_faces.swap(still_folded);
         }
+    }
+
+    // After the moves onto the offset surface and the untangling, which follow the enamel and not
+    // the caps, a point near a wavy margin can have passed under the cap that closes it (out of
+    // the crown): it goes back along its way from the vertex to halfway to the cap.
+    void keepInsideCaps() {
+        if (!closable_) return;
+        const double start = 1e-5 * boundingBox(enamel_).diagonal();
+        parallelFor(n_, [&](std::size_t begin, std::size_t end) {
+            for (std::size_t i = begin; i < end; ++i) {
+                if (!active_[i] || margin_[i]) continue;
+                const glm::dvec3 moved = position_[i] - enamel_point_[i];
+                const double length = glm::length(moved);
+                if (length <= start) continue;
+                const glm::dvec3 from = enamel_point_[i] + (start / length) * moved;
+                if (const auto crossing = queries_->capCrossing(from, position_[i])) {
+                    const double to_cap = start + *crossing * (length - start);
+                    position_[i] = enamel_point_[i] + (0.5 * to_cap / length) * moved;
+                }
+            }
+        });
     }
 
     // 6. Repair. Where the offset surface still crosses itself (sheets that meet from two sides

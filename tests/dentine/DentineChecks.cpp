@@ -13,6 +13,7 @@
 #include <CGAL/Polygon_mesh_processing/intersection.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Side_of_triangle_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/graph_traits_TriMesh_ArrayKernelT.h>
 
 #include <glm/geometric.hpp>
@@ -20,6 +21,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <optional>
 #include <vector>
 
 namespace opal::checks {
@@ -53,6 +55,17 @@ bool capsClose(const ToothMesh& enamel) {
         for (const auto v : loop.vertices)
             if (++on_loops[std::size_t(v.idx())] > 1) return false;
     return true;
+}
+
+using TriangleTree = Tree;
+
+// Inside a geometrically closed surface: an odd number of crossings along most of three rays in
+// unrelated directions (a ray through an edge or a corner counts it twice; the vote outweighs it).
+bool insideByRays(const TriangleTree& tree, const Kernel::Point_3& p) {
+    static const Kernel::Vector_3 directions[3] = {{0.5377, 0.8163, 0.2108}, {-0.7071, 0.3162, -0.6325}, {0.2673, -0.5345, 0.8018}};
+    int odd = 0;
+    for (const auto& d : directions) odd += tree.number_of_intersected_primitives(Kernel::Ray_3(p, d)) % 2;
+    return odd >= 2;
 }
 
 double percentile(std::vector<double> values, double fraction) {
@@ -92,11 +105,20 @@ DentineChecks checkDentine(const Tooth& tooth, const ToothMesh& dentine, bool co
             if (side >= 0.0) ++g.outside;
         }
     } else {
-        CGAL::Side_of_triangle_mesh<ToothMesh, Kernel> inside(closed);
+        // A closure with chord caps of their own corners is closed geometrically but not as a
+        // half-edge mesh, which Side_of_triangle_mesh asks for: rays count its crossings then.
+        const bool closed_mesh = CGAL::is_closed(closed);
+        std::optional<CGAL::Side_of_triangle_mesh<ToothMesh, Kernel>> side;
+        std::optional<TriangleTree> soup;
+        if (closed_mesh)
+            side.emplace(closed);
+        else
+            soup.emplace(faces(closed).first, faces(closed).second, closed);
         for (const auto v : dentine.vertices()) {
             if (dentine.is_boundary(v)) continue;  // a margin vertex lies in the cap's plane
             const auto& p = dentine.point(v);
-            if (inside(Kernel::Point_3(p[0], p[1], p[2])) != CGAL::ON_BOUNDED_SIDE) ++g.outside;
+            const Kernel::Point_3 q(p[0], p[1], p[2]);
+            if (!(closed_mesh ? (*side)(q) == CGAL::ON_BOUNDED_SIDE : insideByRays(*soup, q))) ++g.outside;
         }
     }
 
