@@ -44,6 +44,10 @@ Result<ToothMesh> RobustDentineBuilder::doBuild(const Tooth& tooth, const Enamel
     if (report.scan_crossings > 0)
         qWarning("%s: the scan intersects itself in %zu places; its dentine keeps %zu crossings", tooth.name().c_str(),
                  report.scan_crossings, report.inherited_crossings);
+    if (report.collapsed_vertices > 0)
+        qWarning("%s: %zu dentine vertices lie just under the enamel, where the repair could not separate the dentine's "
+                 "own crossings otherwise",
+                 tooth.name().c_str(), report.collapsed_vertices);
     if (report.enamel_crossings > 0)
         qWarning("%s: %zu dentine faces cross the enamel (%s)", tooth.name().c_str(), report.enamel_crossings,
                  !report.enamel_closable   ? "an open sheet, whose holes do not close: it has no inside"

@@ -462,6 +462,38 @@ private:
         });
     }
 
+    // The last resort of the repair, on a scan that does not cross itself: around the crossings
+    // it could not undo, the dentine goes to a hair's breadth under the enamel, along each
+    // vertex's own normal (an offset that small cannot cross itself where the enamel does not).
+    // It is all enamel there. Whether it succeeded.
+    bool collapseWhereItCrossesItself(ToothMesh& dentine) {
+        const std::vector<FacePair> crossings = selfIntersections(dentine);
+        std::vector<char> in_region(n_, 0);
+        std::vector<VertexHandle> region;
+        for (const auto& [f, g] : crossings)
+            for (const auto face : {f, g})
+                for (const auto v : dentine.fv_range(face))
+                    if (!in_region[v.idx()]) in_region[v.idx()] = 1, region.push_back(v);
+        growRegion(dentine, 2, in_region, region);
+        keepActive(region);
+        for (const auto v : region) {
+            const std::size_t i = v.idx();
+            const glm::dvec3 own = -glm::normalize(toGlm(enamel_.normal(v)));
+            position_[i] = enamel_point_[i] + 0.01 * t_low_ * (margin_[i] ? inMarginPlane(own, axis_) : own);
+            dentine.set_point(v, toVec3f(position_[i]));
+        }
+        std::vector<char> face_seen(dentine.n_faces(), 0);
+        std::vector<FaceHandle> moved;
+        for (const auto v : region)
+            for (const auto f : dentine.vf_range(v))
+                if (!face_seen[f.idx()]) face_seen[f.idx()] = 1, moved.push_back(f);
+        const std::vector<FaceHandle> all(dentine.faces_begin(), dentine.faces_end());
+        if (!selfIntersectionsOf(dentine, moved, all).empty()) return false;
+        out_.collapsed_vertices = region.size();
+        if (closable_) out_.enamel_crossings = facesCrossing(dentine, all, enamel_).size();
+        return true;
+    }
+
     // 6. Repair. Where the offset surface still crosses itself (sheets that meet from two sides
     // of a fissure, a scan that folds, which an offset copies) or the enamel, the region around
     // the crossing is smoothed, and after a few rounds its displacements are also shrunk. After
@@ -520,18 +552,21 @@ private:
             if (crossings.size() + through_enamel.size() < best.total) {
                 best = {crossings.size() + through_enamel.size(), crossings.size(), through_enamel.size(), round, position_};
             }
-            const bool stalled = round >= options_.scan_crossings_round && round - best.round >= options_.stalled_repairs;
+            // (A dentine that crosses itself where the scan does not is a failure: its repair goes
+            // on to the last round.)
+            const bool stalled = round >= options_.scan_crossings_round && round - best.round >= options_.stalled_repairs &&
+                                 (best.crossings == 0 || !scan_crossing_zone.empty());
             if (round == options_.max_repair_rounds || stalled) {
                 // A scan that crosses itself (a cast's broken base, a flap of scanner noise) gives
                 // an offset that crosses itself around the same places, and the local repair cannot
                 // always separate them. Such a dentine is kept, with its crossings reported; on a
                 // scan that does not cross itself, a crossing left is a failure.
-                if (best.crossings > 0 && scan_crossing_zone.empty())
-                    return makeError("the dentine offset still intersects itself in " + std::to_string(best.crossings) +
-                                     " places after " + std::to_string(round) + " rounds of repair");
                 position_ = best.position;
                 for (std::size_t i = 0; i < n_; ++i) dentine.set_point(VertexHandle(int(i)), toVec3f(position_[i]));
                 out_.enamel_crossings = best.through_enamel;
+                if (best.crossings > 0 && scan_crossing_zone.empty() && !collapseWhereItCrossesItself(dentine))
+                    return makeError("the dentine offset still intersects itself in " + std::to_string(best.crossings) +
+                                     " places after " + std::to_string(round) + " rounds of repair");
                 break;
             }
             ++round;

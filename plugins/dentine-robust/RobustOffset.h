@@ -43,6 +43,9 @@ struct RobustOffsetReport {
     std::size_t enamel_crossings = 0;
     bool enamel_closable = true;  // its holes cap into a closed surface: it has an inside
     std::size_t recomputed_vertices = 0;  // all of them, or those an edit reached
+    // Vertices the repair's last resort put just under the enamel, around crossings it could not
+    // undo otherwise.
+    std::size_t collapsed_vertices = 0;
     // Wall-clock time of each step, in ms (steps 1-6 of the list above; trees: the AABB trees).
     struct StepTimes {
         double directions = 0, trees = 0, room = 0, offsets = 0, onto_offset = 0, untangle = 0, repair = 0;

@@ -215,6 +215,40 @@ TEST_F(DentineGuarantees, OnAStoneArchThatCrossesItselfTheDentineKeepsFewCrossin
                 g.checked_for_distance);
 }
 
+// The intraoral arch split by its label colours: 13 crowns, open at the gum line and, where they
+// touched their neighbours, up their sides. None crosses itself; together they keep at most 1% of
+// their vertices outside their capped crowns; (c) holds on most and reaches 65% on every one.
+TEST_F(DentineGuarantees, TheCrownsOfALabelledIntraoralArchKeepTheirDentineInside) {
+    if (!std::filesystem::exists(sharedScans())) GTEST_SKIP() << "no shared scans at " << sharedScans();
+    auto surfaces = import(sharedScans() / "arch_lower_intraoral_iosseg_027_L_16k.ply");
+    std::vector<Tooth> crowns;
+    for (const Tooth& surface : surfaces) {
+        auto split = splitByLabels(surface);
+        if (!split) continue;  // a floating fragment without labels
+        for (Tooth& region : *split)
+            if (region.role() == SurfaceRole::Tooth) crowns.push_back(std::move(region));
+    }
+    ASSERT_EQ(crowns.size(), 13u);
+    ASSERT_TRUE(buildDentine(plugins_, crowns, "robust"));
+    std::size_t outside = 0, vertices = 0, with_room = 0, within = 0;
+    for (const Tooth& crown : crowns) {
+        const DentineChecks g = checkDentine(crown, *crown.dentineShared(), /*count_self_intersections=*/true);
+        EXPECT_EQ(g.self_intersections, 0u) << crown.name() << " (a)";
+        EXPECT_TRUE(g.enamel_has_inside) << crown.name();
+        EXPECT_TRUE(g.same_connectivity) << crown.name() << " (d)";
+        outside += g.outside;
+        vertices += crown.enamel().n_vertices();
+        if (g.checked_for_distance == 0) continue;  // the smallest crown has no room for 2t anywhere
+        ++with_room;
+        within += g.within_quarter_fraction >= 0.95;
+        EXPECT_GE(g.within_quarter_fraction, 0.65) << crown.name() << " (c)";
+        std::printf("%s: (b) %zu vertices outside%s; (c) %.1f%% of %zu within 25%% of t\n", crown.name().c_str(), g.outside,
+                    g.crosses_enamel ? ", crosses the enamel" : "", 100.0 * g.within_quarter_fraction, g.checked_for_distance);
+    }
+    EXPECT_LE(outside, vertices / 100) << "(b)";
+    EXPECT_GE(within, with_room * 3 / 4) << "(c) within ±25% of t for at least 95% of the vertices on too few crowns";
+}
+
 TEST_F(DentineGuarantees, HoldOnAConcaveShapeWhereTheScalingLeavesTheTooth) {
     auto cleaned = cleanScan(cShapedPrism());
     ASSERT_TRUE(cleaned) << cleaned.error();

@@ -50,10 +50,53 @@ bool insideTriangle(const glm::dvec2& p, const glm::dvec2& a, const glm::dvec2& 
 }
 }  // namespace
 
+namespace {
+// The triangulation of the loop, without new corners, of the least total area (dynamic
+// programming over its chords, O(n³)): for a loop that leaves its plane far (a crown split from
+// an arch, whose border climbs the sides where it touched its neighbours) it spans the loop like
+// a soap film, where a triangulation of its projection would cut through the tooth.
+std::vector<std::array<std::uint32_t, 3>> leastAreaTriangles(const std::vector<glm::dvec3>& p) {
+    const std::size_t n = p.size();
+    std::vector<double> area(n * n, 0.0);
+    std::vector<std::uint32_t> split(n * n, 0);
+    for (std::size_t span = 2; span < n; ++span)
+        for (std::size_t i = 0; i + span < n; ++i) {
+            const std::size_t j = i + span;
+            double best = std::numeric_limits<double>::infinity();
+            for (std::size_t k = i + 1; k < j; ++k) {
+                const double a = area[i * n + k] + area[k * n + j] + 0.5 * glm::length(glm::cross(p[k] - p[i], p[j] - p[i]));
+                if (a < best) best = a, split[i * n + j] = std::uint32_t(k);
+            }
+            area[i * n + j] = best;
+        }
+    std::vector<std::array<std::uint32_t, 3>> triangles;
+    std::vector<std::pair<std::size_t, std::size_t>> pending = {{0, n - 1}};
+    while (!pending.empty()) {
+        const auto [i, j] = pending.back();
+        pending.pop_back();
+        if (j < i + 2) continue;
+        const std::size_t k = split[i * n + j];
+        triangles.push_back({std::uint32_t(i), std::uint32_t(k), std::uint32_t(j)});
+        pending.push_back({i, k});
+        pending.push_back({k, j});
+    }
+    return triangles;
+}
+
+// Loops up to this many corners get the least-area cap (8M area terms at most); longer ones,
+// such as the flat base of a cast, the ear clipping.
+constexpr std::size_t kLeastAreaCorners = 300;
+}  // namespace
+
 std::vector<std::array<std::uint32_t, 3>> capTriangles(const ToothMesh& mesh, const BoundaryLoop& loop) {
     std::vector<std::array<std::uint32_t, 3>> triangles;
     const std::size_t n = loop.vertices.size();
     if (n < 3) return triangles;
+    if (n <= kLeastAreaCorners) {
+        std::vector<glm::dvec3> corners(n);
+        for (std::size_t i = 0; i < n; ++i) corners[i] = toGlm(mesh.point(loop.vertices[i])) - loop.centroid;
+        return leastAreaTriangles(corners);
+    }
     // A frame in the loop's plane in which the loop runs counter-clockwise.
     const double area2 = glm::length(loop.newell_normal);
     const glm::dvec3 normal = area2 > 0.0 ? loop.newell_normal / area2 : glm::dvec3(0.0, 0.0, 1.0);

@@ -22,11 +22,12 @@ struct BoundaryLoop {
 
 std::vector<BoundaryLoop> boundaryLoops(const ToothMesh& mesh);
 
-// Triangles that close the loop, as indices into loop.vertices, wound like the surface: ear
-// clipping in the plane of the loop's Newell normal, so that a horseshoe-shaped cut (the open
-// top of an arch model) is covered once, where a fan from its centroid would fold over itself.
-// Where the projected loop crosses itself no ear may exist; the sharpest corner is then cut
-// anyway, so that every loop is closed.
+// Triangles that close the loop, as indices into loop.vertices, wound like the surface. Up to
+// 300 corners, the triangulation of least area, which spans a loop far out of its plane (a crown
+// split from an arch) like a soap film; longer loops, ear clipping in the plane of the loop's
+// Newell normal, so that a horseshoe-shaped cut (the open top of an arch model) is covered once,
+// where a fan from its centroid would fold over itself. Where the projected loop crosses itself
+// no ear may exist; the sharpest corner is then cut anyway, so that every loop is closed.
 std::vector<std::array<std::uint32_t, 3>> capTriangles(const ToothMesh& mesh, const BoundaryLoop& loop);
 
 // The enclosed volume of the surface closed by centroid fans over its holes: positive when the
