@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
 #include <set>
 
 using namespace opal;
@@ -82,6 +84,61 @@ TEST(BoundaryLoops, CapsAHorseshoeOnceWithoutFolding) {
         area += -0.5 * n.z;
     }
     EXPECT_NEAR(area, 13.0, 1e-9);  // covered exactly once
+}
+
+// A fan of 24 triangles around the origin whose rim climbs out of its plane twice, as the border
+// of a crown split from an arch climbs its sides where it touched its neighbours: z = 0.6 cos 2θ.
+ToothMesh saddleFan() {
+    ToothMesh mesh;
+    const auto centre = mesh.add_vertex({0.f, 0.f, 0.f});
+    std::vector<ToothMesh::VertexHandle> rim;
+    for (int i = 0; i < 24; ++i) {
+        const double a = 2.0 * 3.14159265358979 * i / 24.0;
+        rim.push_back(mesh.add_vertex({float(std::cos(a)), float(std::sin(a)), float(0.6 * std::cos(2.0 * a))}));
+    }
+    for (int i = 0; i < 24; ++i) mesh.add_face(centre, rim[i], rim[(i + 1) % 24]);
+    return mesh;
+}
+
+double triangleArea(const ToothMesh& mesh, const BoundaryLoop& loop, const std::array<std::uint32_t, 3>& t) {
+    const glm::dvec3 a = toGlm(mesh.point(loop.vertices[t[0]])), b = toGlm(mesh.point(loop.vertices[t[1]])),
+                     c = toGlm(mesh.point(loop.vertices[t[2]]));
+    return 0.5 * glm::length(glm::cross(b - a, c - a));
+}
+
+TEST(BoundaryLoops, CapsALoopThatLeavesItsPlaneWithTheLeastArea) {
+    const ToothMesh fan = saddleFan();
+    const auto loops = boundaryLoops(fan);
+    ASSERT_EQ(loops.size(), 1u);
+    const BoundaryLoop& loop = loops[0];
+    const std::size_t n = loop.vertices.size();
+    const auto cap = capTriangles(fan, loop);
+    ASSERT_EQ(cap.size(), n - 2);
+    // Every rim edge is an edge of the cap, once, and no corner is a new one.
+    std::set<std::pair<std::uint32_t, std::uint32_t>> edges;
+    for (const auto& t : cap)
+        for (int k = 0; k < 3; ++k) {
+            ASSERT_LT(t[k], n);
+            edges.insert({t[k], t[(k + 1) % 3]});
+        }
+    for (std::uint32_t i = 0; i < n; ++i) EXPECT_TRUE(edges.count({i, std::uint32_t((i + 1) % n)})) << "rim edge " << i;
+    double area = 0.0;
+    for (const auto& t : cap) area += triangleArea(fan, loop, t);
+    // No triangulation without new corners has less area: not the fan from any rim corner, nor
+    // the zigzag strip across the saddle's two low sides.
+    for (std::uint32_t apex = 0; apex < n; ++apex) {
+        double fan_area = 0.0;
+        for (std::uint32_t k = 1; k + 1 < n; ++k)
+            fan_area += triangleArea(fan, loop, {apex, std::uint32_t((apex + k) % n), std::uint32_t((apex + k + 1) % n)});
+        EXPECT_LE(area, fan_area + 1e-9) << "the fan from corner " << apex;
+    }
+    double strip = 0.0;
+    for (std::uint32_t lo = 0, hi = std::uint32_t(n - 1); hi - lo >= 2;) {
+        strip += triangleArea(fan, loop, {lo, std::uint32_t(lo + 1), hi});
+        ++lo;
+        if (hi - lo >= 2) strip += triangleArea(fan, loop, {lo, std::uint32_t(hi - 1), hi}), --hi;
+    }
+    EXPECT_LE(area, strip + 1e-9);
 }
 
 TEST(BoundaryLoops, CappedVolumeOfAnOpenShellIsItsEnclosedVolumeWhereverItLies) {

@@ -83,9 +83,10 @@ std::vector<std::array<std::uint32_t, 3>> leastAreaTriangles(const std::vector<g
     return triangles;
 }
 
-// Loops up to this many corners get the least-area cap (8M area terms at most); longer ones,
-// such as the flat base of a cast, the ear clipping.
-constexpr std::size_t kLeastAreaCorners = 300;
+// Loops up to this many corners get the least-area cap (n³/6 area terms: 0.7M, a few ms, at most).
+// Longer ones, the ear clipping: a crown shell's cervical margin (200-300 corners, within a fifth
+// of its width of its plane) or the flat base of a cast, whose projections cap them well.
+constexpr std::size_t kLeastAreaCorners = 160;
 }  // namespace
 
 std::vector<std::array<std::uint32_t, 3>> capTriangles(const ToothMesh& mesh, const BoundaryLoop& loop) {

@@ -23,7 +23,7 @@ struct BoundaryLoop {
 std::vector<BoundaryLoop> boundaryLoops(const ToothMesh& mesh);
 
 // Triangles that close the loop, as indices into loop.vertices, wound like the surface. Up to
-// 300 corners, the triangulation of least area, which spans a loop far out of its plane (a crown
+// 160 corners, the triangulation of least area, which spans a loop far out of its plane (a crown
 // split from an arch) like a soap film; longer loops, ear clipping in the plane of the loop's
 // Newell normal, so that a horseshoe-shaped cut (the open top of an arch model) is covered once,
 // where a fan from its centroid would fold over itself. Where the projected loop crosses itself
