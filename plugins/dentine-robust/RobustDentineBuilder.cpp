@@ -45,8 +45,8 @@ Result<ToothMesh> RobustDentineBuilder::doBuild(const Tooth& tooth, const Enamel
         qWarning("%s: the scan intersects itself in %zu places; its dentine keeps %zu crossings", tooth.name().c_str(),
                  report.scan_crossings, report.inherited_crossings);
     if (report.collapsed_vertices > 0)
-        qWarning("%s: %zu dentine vertices lie just under the enamel, where the repair could not separate the dentine's "
-                 "own crossings otherwise",
+        qWarning("%s: %zu dentine vertices lie just under the enamel, where the repair could not separate its crossings "
+                 "otherwise",
                  tooth.name().c_str(), report.collapsed_vertices);
     if (report.enamel_crossings > 0)
         qWarning("%s: %zu dentine faces cross the enamel (%s)", tooth.name().c_str(), report.enamel_crossings,

@@ -462,36 +462,71 @@ private:
         });
     }
 
-    // The last resort of the repair, on a scan that does not cross itself: around the crossings
-    // it could not undo, the dentine goes to a hair's breadth under the enamel, along each
-    // vertex's own normal (an offset that small cannot cross itself where the enamel does not).
-    // It is all enamel there. Whether it succeeded.
-    bool collapseWhereItCrossesItself(ToothMesh& dentine) {
-        const std::vector<FacePair> crossings = selfIntersections(dentine);
-        std::vector<char> in_region(n_, 0);
-        std::vector<VertexHandle> region;
-        for (const auto& [f, g] : crossings)
-            for (const auto face : {f, g})
+    // The last resort of the repair: around the crossings it could not undo (with itself, or
+    // through the enamel where a wall is thinner than its triangles) the dentine goes to a hair's
+    // breadth under the enamel, along each vertex's own normal, round after round while faces
+    // next to those still cross. It is all enamel there, as at the paper's thin edges (an offset
+    // that small cannot cross itself where the enamel does not). Faces `inherited` from the scan's
+    // own crossings are left alone. Returns the crossings with itself left.
+    template <class Inherited>
+    std::size_t collapseWhereItCrosses(ToothMesh& dentine, const Inherited& inherited) {
+        const std::vector<FaceHandle> all(dentine.faces_begin(), dentine.faces_end());
+        std::vector<FacePair> crossings = selfIntersections(dentine);
+        std::vector<FaceHandle> through = closable_ ? facesCrossing(dentine, all, enamel_) : std::vector<FaceHandle>();
+        auto keepOwn = [&] {
+            crossings.erase(std::remove_if(crossings.begin(), crossings.end(),
+                                           [&](const FacePair& pair) { return inherited(pair.first) && inherited(pair.second); }),
+                            crossings.end());
+            through.erase(std::remove_if(through.begin(), through.end(), inherited), through.end());
+        };
+        keepOwn();
+        // Kept only if it leaves fewer crossings (with itself first): next to a crease a dentine
+        // this near the enamel can cross it where the offset did not.
+        const std::size_t self_before = crossings.size(), through_before = through.size();
+        const std::vector<glm::dvec3> before = position_;
+        std::vector<char> collapsed(n_, 0);
+        for (int round = 0; round < 8 && (!crossings.empty() || !through.empty()); ++round) {
+            std::vector<char> in_region(n_, 0);
+            std::vector<VertexHandle> region;
+            std::vector<FaceHandle> crossing_faces(through);
+            for (const auto& [f, g] : crossings) crossing_faces.push_back(f), crossing_faces.push_back(g);
+            for (const auto face : crossing_faces)
                 for (const auto v : dentine.fv_range(face))
                     if (!in_region[v.idx()]) in_region[v.idx()] = 1, region.push_back(v);
-        growRegion(dentine, 2, in_region, region);
-        keepActive(region);
-        for (const auto v : region) {
-            const std::size_t i = v.idx();
-            const glm::dvec3 own = -glm::normalize(toGlm(enamel_.normal(v)));
-            position_[i] = enamel_point_[i] + 0.01 * t_low_ * (margin_[i] ? inMarginPlane(own, axis_) : own);
-            dentine.set_point(v, toVec3f(position_[i]));
+            growRegion(dentine, 1, in_region, region);
+            keepActive(region);
+            region.erase(std::remove_if(region.begin(), region.end(), [&](VertexHandle v) { return collapsed[v.idx()]; }),
+                         region.end());
+            if (region.empty()) break;
+            for (const auto v : region) {
+                const std::size_t i = v.idx();
+                const glm::dvec3 own = -glm::normalize(toGlm(enamel_.normal(v)));
+                position_[i] = enamel_point_[i] + 0.01 * t_low_ * (margin_[i] ? inMarginPlane(own, axis_) : own);
+                dentine.set_point(v, toVec3f(position_[i]));
+                collapsed[i] = 1;
+            }
+            // Checked again: the faces that moved, and those that crossed.
+            std::vector<char> face_seen(dentine.n_faces(), 0);
+            std::vector<FaceHandle> checked;
+            auto check = [&](FaceHandle f) {
+                if (!face_seen[f.idx()]) face_seen[f.idx()] = 1, checked.push_back(f);
+            };
+            for (const auto v : region)
+                for (const auto f : dentine.vf_range(v)) check(f);
+            for (const auto f : crossing_faces) check(f);
+            crossings = selfIntersectionsOf(dentine, checked, all);
+            through = closable_ ? facesCrossing(dentine, checked, enamel_) : std::vector<FaceHandle>();
+            keepOwn();
         }
-        std::vector<char> face_seen(dentine.n_faces(), 0);
-        std::vector<FaceHandle> moved;
-        for (const auto v : region)
-            for (const auto f : dentine.vf_range(v))
-                if (!face_seen[f.idx()]) face_seen[f.idx()] = 1, moved.push_back(f);
-        const std::vector<FaceHandle> all(dentine.faces_begin(), dentine.faces_end());
-        if (!selfIntersectionsOf(dentine, moved, all).empty()) return false;
-        out_.collapsed_vertices = region.size();
-        if (closable_) out_.enamel_crossings = facesCrossing(dentine, all, enamel_).size();
-        return true;
+        if (crossings.size() > self_before || (crossings.size() == self_before && through.size() >= through_before)) {
+            position_ = before;
+            for (std::size_t i = 0; i < n_; ++i)
+                if (collapsed[i]) dentine.set_point(VertexHandle(int(i)), toVec3f(position_[i]));
+            return self_before;
+        }
+        out_.collapsed_vertices = static_cast<std::size_t>(std::count(collapsed.begin(), collapsed.end(), 1));
+        if (closable_) out_.enamel_crossings = through.size();
+        return crossings.size();
     }
 
     // 6. Repair. Where the offset surface still crosses itself (sheets that meet from two sides
@@ -564,9 +599,10 @@ private:
                 position_ = best.position;
                 for (std::size_t i = 0; i < n_; ++i) dentine.set_point(VertexHandle(int(i)), toVec3f(position_[i]));
                 out_.enamel_crossings = best.through_enamel;
-                if (best.crossings > 0 && scan_crossing_zone.empty() && !collapseWhereItCrossesItself(dentine))
-                    return makeError("the dentine offset still intersects itself in " + std::to_string(best.crossings) +
-                                     " places after " + std::to_string(round) + " rounds of repair");
+                const std::size_t left = collapseWhereItCrosses(dentine, inherited);
+                if (left > 0 && scan_crossing_zone.empty())
+                    return makeError("the dentine offset still intersects itself in " + std::to_string(left) + " places after " +
+                                     std::to_string(round) + " rounds of repair");
                 break;
             }
             ++round;
