@@ -14,6 +14,7 @@ add_library(opal-core SHARED
   src/mesh/LabelRegions.cpp
   src/mesh/VertexClustering.cpp
   src/mesh/LabelPaint.cpp
+  src/mesh/TriangleBvh.cpp
   src/scene/ToothKind.cpp
   src/scene/Material.cpp
   src/scene/MaterialParameters.cpp

@@ -1,5 +1,7 @@
 #include "EnamelQueries.h"
 
+#include "opal/mesh/TriangleBvh.h"
+
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
@@ -9,6 +11,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <future>
+#include <memory>
 
 namespace opal::dentine {
 
@@ -34,20 +38,25 @@ std::optional<double> firstHit(const Tree& tree, const Kernel::Ray_3& ray) {
 
 struct EnamelQueries::Trees {
     std::vector<Triangle> surface, caps;
-    Tree surface_tree, cap_tree;
+    Tree surface_tree, cap_tree;  // for the rays
+    std::unique_ptr<TriangleBvh> distances;  // for the distances: several times faster than the AABB tree's
 };
 
 EnamelQueries::EnamelQueries(const ToothMesh& enamel, std::vector<std::array<glm::dvec3, 3>> caps,
                              const std::vector<ToothMesh::FaceHandle>& faces)
     : trees_(new Trees) {
+    std::vector<TriangleBvh::Triangle> corners;
     auto add = [&](ToothMesh::FaceHandle f) {
         std::array<Point, 3> p;
+        TriangleBvh::Triangle t;
         int k = 0;
         for (const auto v : enamel.fv_range(f)) {
             const auto& q = enamel.point(v);
+            t[k] = glm::dvec3(q[0], q[1], q[2]);
             p[k++] = Point(q[0], q[1], q[2]);
         }
         trees_->surface.emplace_back(p[0], p[1], p[2]);
+        corners.push_back(t);
     };
     if (faces.empty()) {
         trees_->surface.reserve(enamel.n_faces());
@@ -56,12 +65,15 @@ EnamelQueries::EnamelQueries(const ToothMesh& enamel, std::vector<std::array<glm
         trees_->surface.reserve(faces.size());
         for (const auto f : faces) add(f);
     }
+    // The two structures over the same triangles, one on each core.
+    std::future<std::unique_ptr<TriangleBvh>> distances =
+        std::async(std::launch::async, [&corners] { return std::make_unique<TriangleBvh>(std::move(corners)); });
     trees_->surface_tree.insert(trees_->surface.begin(), trees_->surface.end());
     trees_->surface_tree.build();
-    trees_->surface_tree.accelerate_distance_queries();
     for (const auto& c : caps) trees_->caps.emplace_back(toPoint(c[0]), toPoint(c[1]), toPoint(c[2]));
     trees_->cap_tree.insert(trees_->caps.begin(), trees_->caps.end());
     trees_->cap_tree.build();
+    trees_->distances = distances.get();
 }
 
 EnamelQueries::~EnamelQueries() = default;
@@ -91,18 +103,10 @@ std::optional<double> EnamelQueries::capCrossing(const glm::dvec3& from, const g
     return std::min(1.0, *hit / length);
 }
 
-bool EnamelQueries::within(const glm::dvec3& p, double radius) const {
-    return trees_->surface_tree.do_intersect(Kernel::Sphere_3(toPoint(p), radius * radius));
-}
-
-glm::dvec3 EnamelQueries::closestPoint(const glm::dvec3& p, const glm::dvec3& hint) const {
-    const Point q = trees_->surface_tree.closest_point(toPoint(p), toPoint(hint));
-    return {q.x(), q.y(), q.z()};
-}
-
-glm::dvec3 EnamelQueries::closestPoint(const glm::dvec3& p) const {
-    const Point q = trees_->surface_tree.closest_point(toPoint(p));
-    return {q.x(), q.y(), q.z()};
+std::optional<glm::dvec3> EnamelQueries::closestWithin(const glm::dvec3& p, double radius) const {
+    const TriangleBvh::Closest found = trees_->distances->closest(p, radius * radius);
+    if (found.triangle < 0) return std::nullopt;
+    return found.point;
 }
 
 }  // namespace opal::dentine

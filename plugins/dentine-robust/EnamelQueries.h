@@ -1,6 +1,6 @@
 #pragma once
-// The geometric questions the dentine offset asks of the enamel, answered by CGAL AABB trees
-// over its triangles and over the caps that close its holes. Built once per enamel; the queries
+// The geometric questions the dentine offset asks of the enamel: the rays by CGAL AABB trees over
+// its triangles and over the caps that close its holes, the distances by a TriangleBvh. Built once per enamel; the queries
 // are const and safe from several threads.
 
 #include "opal/mesh/ToothMesh.h"
@@ -33,15 +33,10 @@ public:
     // length; nullopt when it crosses none.
     std::optional<double> capCrossing(const glm::dvec3& from, const glm::dvec3& to) const;
 
-    // Whether some enamel (caps excluded) lies within `radius` of `p`: much cheaper than the
-    // closest point when the answer is no, for the search stops at the sphere.
-    bool within(const glm::dvec3& p, double radius) const;
-
-    // The closest point of the enamel surface (caps excluded) to `p`. `hint`, a point of the
-    // enamel near the answer (the closest point of a nearby query), bounds the search from the
-    // start: a query from deep inside a tooth is several times faster with a good one.
-    glm::dvec3 closestPoint(const glm::dvec3& p) const;
-    glm::dvec3 closestPoint(const glm::dvec3& p, const glm::dvec3& hint) const;
+    // The closest point of the enamel surface (caps excluded) to `p` if it lies nearer than
+    // `radius`; nullopt when none does. One search for both questions: is anything that near,
+    // and where.
+    std::optional<glm::dvec3> closestWithin(const glm::dvec3& p, double radius) const;
 
 private:
     struct Trees;

@@ -118,8 +118,7 @@ public:
         : enamel_(enamel), options_(options), out_(out), edit_(edit), n_(enamel.n_vertices()),
           frame_(layers::toothFrame(enamel, height_axis)), target_(layers::enamelThickness(enamel, frame_, thickness)),
           axis_(glm::normalize(height_axis)), enamel_point_(n_), margin_(n_, 0), active_(n_, 1), position_(n_), inward_(n_),
-          room_(n_, std::numeric_limits<double>::infinity()), offset_(n_), closest_(n_), has_closest_(n_, 0),
-          clear_at_(n_), clear_by_(n_, -std::numeric_limits<double>::infinity()) {
+          room_(n_, std::numeric_limits<double>::infinity()), offset_(n_),           clear_at_(n_), clear_by_(n_, -std::numeric_limits<double>::infinity()) {
         for (const auto v : enamel.vertices()) {
             enamel_point_[v.idx()] = toGlm(enamel.point(v));
             margin_[v.idx()] = enamel.is_boundary(v);
@@ -282,25 +281,20 @@ private:
     glm::dvec3 toOffset(std::size_t i, glm::dvec3 p) {
         // Within 15% of o is at o. A point found at least 0.9 o from the enamel stays at o while
         // it moves by less than the difference (the distance changes no faster than the point
-        // moves): the untangling's small moves need no new query. The sphere query that finds it
-        // clear is fast only when the sphere stays clear of the enamel around the vertex.
+        // moves): the untangling's small moves need no new query. The search that finds nothing
+        // within 0.9 o is fast only when that sphere stays clear of the enamel around the vertex.
         constexpr double near_enough = 0.85, found_clear = 0.9;
         if (glm::length(p - clear_at_[i]) <= clear_by_[i] - near_enough * offset_[i]) return p;
         const double s_max = reach(i);
         for (int step = 0; step < options_.distance_steps; ++step) {
-            if (!queries_->within(p, found_clear * offset_[i])) {  // already at o (most points, at once)
+            // Nothing within 0.9 o: already at o (most points, at once).
+            const std::optional<glm::dvec3> closest = queries_->closestWithin(p, found_clear * offset_[i]);
+            if (!closest) {
                 clear_at_[i] = p, clear_by_[i] = found_clear * offset_[i];
                 break;
             }
-            // The last closest point found for the vertex is the hint for its next query.
-            closest_[i] = has_closest_[i] ? queries_->closestPoint(p, closest_[i]) : queries_->closestPoint(p);
-            has_closest_[i] = 1;
-            const glm::dvec3 to_point = p - closest_[i];
+            const glm::dvec3 to_point = p - *closest;
             const double distance = glm::length(to_point);
-            if (distance >= found_clear * offset_[i]) {
-                clear_at_[i] = p, clear_by_[i] = distance;
-                break;
-            }
             if (distance <= 0.0) break;
             const glm::dvec3 away = to_point / distance;
             const double rate = glm::dot(inward_[i], away);
@@ -673,8 +667,6 @@ private:
     std::vector<glm::dvec3> position_;       // the dentine's points
     std::vector<glm::dvec3> inward_;
     std::vector<double> room_, offset_;
-    std::vector<glm::dvec3> closest_;        // the last closest enamel point found for each vertex
-    std::vector<char> has_closest_;
     // Where each point was last found clear of the enamel, and by how much (toOffset).
     std::vector<glm::dvec3> clear_at_;
     std::vector<double> clear_by_;

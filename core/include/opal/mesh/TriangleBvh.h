@@ -1,0 +1,60 @@
+#pragma once
+// A bounding volume hierarchy over triangles for the distance question the dentine offset asks
+// tens of thousands of times a build: which point of the triangles is closest to a point, if
+// any lies within a given distance. Measurements, in plain doubles (the decisions
+// about crossings are CGAL's, with exact predicates).
+//
+// Built by median splits along the longest axis of the centroids, leaves of up to four
+// triangles, nodes in one array in depth-first order (the nearer child is searched first and a
+// subtree is skipped as soon as its box lies beyond the best distance so far). Read-only once
+// built: queries are safe from several threads.
+
+#include <glm/vec3.hpp>
+
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace opal {
+
+class TriangleBvh {
+public:
+    using Triangle = std::array<glm::dvec3, 3>;
+
+    explicit TriangleBvh(std::vector<Triangle> triangles);
+
+    struct Closest {
+        glm::dvec3 point{0.0};
+        double squared_distance = std::numeric_limits<double>::infinity();
+        int triangle = -1;  // index into the triangles given; -1: none within the bound
+    };
+
+    // The closest point of the triangles to `p` among those nearer than sqrt(bound2). The tighter
+    // the bound, the faster: with none within it, the search ends where the sphere leaves the
+    // boxes.
+    Closest closest(const glm::dvec3& p, double bound2 = std::numeric_limits<double>::infinity()) const;
+
+    std::size_t size() const { return triangles_.size(); }
+
+private:
+    struct Node {
+        glm::dvec3 min, max;
+        std::uint32_t first;  // a leaf's first triangle, or an inner node's second child
+        std::uint32_t count;  // triangles of a leaf; 0 for an inner node (its first child follows it)
+    };
+    struct Item {
+        Triangle corners;
+        int original;
+    };
+
+    std::uint32_t build(std::uint32_t begin, std::uint32_t end);
+
+    std::vector<Item> triangles_;
+    std::vector<Node> nodes_;
+};
+
+// The point of triangle abc closest to p (Ericson, Real-Time Collision Detection, 5.1.5).
+glm::dvec3 closestPointOnTriangle(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c);
+
+}  // namespace opal

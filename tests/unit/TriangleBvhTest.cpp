@@ -1,0 +1,98 @@
+#include "opal/mesh/TriangleBvh.h"
+
+#include <glm/geometric.hpp>
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+using namespace opal;
+
+namespace {
+// Small triangles scattered through a box, as a scan's triangles are through its bounding box,
+// and larger slivers among them.
+std::vector<TriangleBvh::Triangle> scatteredTriangles(std::mt19937& random, int count) {
+    std::uniform_real_distribution<double> in_box(-10.0, 10.0), offset(-0.4, 0.4), sliver(-3.0, 3.0);
+    std::vector<TriangleBvh::Triangle> triangles;
+    for (int i = 0; i < count; ++i) {
+        const glm::dvec3 a(in_box(random), in_box(random), in_box(random));
+        auto near = [&](double scale) { return a + scale * glm::dvec3(offset(random), offset(random), offset(random)); };
+        triangles.push_back({a, near(i % 10 == 0 ? 8.0 : 1.0), near(1.0)});
+    }
+    triangles.push_back({glm::dvec3(1.0), glm::dvec3(1.0), glm::dvec3(1.0)});  // degenerate: a point
+    return triangles;
+}
+
+double bruteForceSquaredDistance(const std::vector<TriangleBvh::Triangle>& triangles, const glm::dvec3& p) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& t : triangles) {
+        const glm::dvec3 q = closestPointOnTriangle(p, t[0], t[1], t[2]);
+        best = std::min(best, glm::dot(q - p, q - p));
+    }
+    return best;
+}
+}  // namespace
+
+TEST(TriangleBvh, TheClosestPointOfATriangleIsOnItAndNoSampleOfItIsNearer) {
+    std::mt19937 random(7);
+    std::uniform_real_distribution<double> coordinate(-2.0, 2.0), unit(0.0, 1.0);
+    for (int trial = 0; trial < 200; ++trial) {
+        const glm::dvec3 a(coordinate(random), coordinate(random), coordinate(random)),
+            b(coordinate(random), coordinate(random), coordinate(random)), c(coordinate(random), coordinate(random), coordinate(random));
+        const glm::dvec3 p(coordinate(random), coordinate(random), coordinate(random));
+        const glm::dvec3 q = closestPointOnTriangle(p, a, b, c);
+        // On the triangle: barycentric coordinates in [0, 1] that give q back.
+        const glm::dvec3 n = glm::cross(b - a, c - a);
+        const double area2 = glm::dot(n, n);
+        const double u = glm::dot(glm::cross(c - b, q - b), n) / area2, v = glm::dot(glm::cross(a - c, q - c), n) / area2;
+        EXPECT_GE(u, -1e-9);
+        EXPECT_GE(v, -1e-9);
+        EXPECT_GE(1.0 - u - v, -1e-9);
+        EXPECT_LT(glm::length(u * a + v * b + (1.0 - u - v) * c - q), 1e-9);
+        for (int sample = 0; sample < 200; ++sample) {
+            double s = unit(random), t = unit(random);
+            if (s + t > 1.0) s = 1.0 - s, t = 1.0 - t;
+            const glm::dvec3 x = a + s * (b - a) + t * (c - a);
+            ASSERT_LE(glm::length(q - p), glm::length(x - p) + 1e-12);
+        }
+    }
+}
+
+TEST(TriangleBvh, FindsWhatSearchingEveryTriangleFinds) {
+    std::mt19937 random(11);
+    const auto triangles = scatteredTriangles(random, 3000);
+    const TriangleBvh bvh(triangles);
+    ASSERT_EQ(bvh.size(), triangles.size());
+    std::uniform_real_distribution<double> around(-12.0, 12.0), radius(0.0, 1.5);
+    std::uniform_int_distribution<std::size_t> any(0, triangles.size() - 1);
+    int within = 0;
+    for (int query = 0; query < 500; ++query) {
+        const glm::dvec3 p(around(random), around(random), around(random));
+        const double truth = bruteForceSquaredDistance(triangles, p);
+        const TriangleBvh::Closest found = bvh.closest(p);
+        ASSERT_GE(found.triangle, 0);
+        EXPECT_NEAR(found.squared_distance, truth, 1e-12 * (1.0 + truth));
+        EXPECT_NEAR(glm::dot(found.point - p, found.point - p), found.squared_distance, 1e-9);
+        const auto& t = triangles[std::size_t(found.triangle)];
+        const glm::dvec3 on = closestPointOnTriangle(p, t[0], t[1], t[2]);
+        EXPECT_LT(glm::length(on - found.point), 1e-9) << "the triangle named is the one the point is on";
+        // A bound from some point of the surface (here a corner of any triangle) gives the same.
+        const glm::dvec3 corner = triangles[any(random)][0];
+        const TriangleBvh::Closest bounded = bvh.closest(p, glm::dot(corner - p, corner - p) * (1.0 + 1e-12) + 1e-12);
+        EXPECT_NEAR(bounded.squared_distance, truth, 1e-12 * (1.0 + truth));
+        // A bound below the distance finds nothing.
+        EXPECT_EQ(bvh.closest(p, 0.5 * truth).triangle, -1);
+        // Within a radius: the closest point if it lies within, else none.
+        const double r = radius(random);
+        EXPECT_EQ(bvh.closest(p, r * r).triangle >= 0, truth < r * r) << "r " << r << ", distance " << std::sqrt(truth);
+        within += truth < r * r;
+    }
+    EXPECT_GT(within, 50);   // both answers were asked for
+    EXPECT_LT(within, 450);
+}
+
+TEST(TriangleBvh, AnEmptySetHasNothingNear) {
+    const TriangleBvh bvh({});
+    EXPECT_EQ(bvh.closest(glm::dvec3(0.0)).triangle, -1);
+    EXPECT_EQ(bvh.closest(glm::dvec3(0.0), 1.0).triangle, -1);
+}
