@@ -1,7 +1,7 @@
 #pragma once
-// The geometric questions the dentine offset asks of the enamel: the rays by CGAL AABB trees over
-// its triangles and over the caps that close its holes, the distances by a TriangleBvh. Built once per enamel; the queries
-// are const and safe from several threads.
+// The geometric questions the dentine offset asks of the enamel, answered by bounding volume
+// hierarchies (opal/mesh/TriangleBvh.h) over its triangles and over the caps that close its holes.
+// Built once per enamel; the queries are const and safe from several threads.
 
 #include "opal/mesh/ToothMesh.h"
 
@@ -25,8 +25,8 @@ public:
     EnamelQueries& operator=(const EnamelQueries&) = delete;
 
     // The distance along the unit direction from `origin` to the first wall (enamel or cap);
-    // nullopt when there is none within `farthest` (a segment that hits nothing is much cheaper
-    // to follow than a ray to the far wall).
+    // nullopt when there is none within `farthest` (a short ray that hits nothing is much cheaper
+    // to follow than one to the far wall).
     std::optional<double> room(const glm::dvec3& origin, const glm::dvec3& direction, double farthest) const;
 
     // How far along the segment from `from` to `to` it first crosses a cap, as a fraction of its

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <random>
 
 using namespace opal;
@@ -89,6 +90,45 @@ TEST(TriangleBvh, FindsWhatSearchingEveryTriangleFinds) {
     }
     EXPECT_GT(within, 50);   // both answers were asked for
     EXPECT_LT(within, 450);
+}
+
+TEST(TriangleBvh, ARayMeetsFirstTheTriangleThatSearchingEveryTriangleFindsFirst) {
+    std::mt19937 random(13);
+    const auto triangles = scatteredTriangles(random, 3000);
+    const TriangleBvh bvh(triangles);
+    std::uniform_real_distribution<double> around(-12.0, 12.0), axis(-1.0, 1.0), reach(1.0, 30.0);
+    int hits = 0;
+    for (int query = 0; query < 500; ++query) {
+        const glm::dvec3 origin(around(random), around(random), around(random));
+        // Every other ray aimed at some triangle's centre, so that many meet one.
+        const auto& aim = triangles[std::size_t(query * 7) % triangles.size()];
+        const glm::dvec3 direction = query % 2 ? glm::normalize((aim[0] + aim[1] + aim[2]) / 3.0 - origin)
+                                               : glm::normalize(glm::dvec3(axis(random), axis(random), axis(random)));
+        const double farthest = reach(random);
+        // Every triangle, by the same test on its plane and its edges (u, v, 1 - u - v >= 0).
+        std::optional<double> truth;
+        for (const auto& t : triangles) {
+            const glm::dvec3 n = glm::cross(t[1] - t[0], t[2] - t[0]);
+            const double along = glm::dot(n, direction);
+            if (std::abs(along) < 1e-300) continue;
+            const double distance = glm::dot(n, t[0] - origin) / along;
+            if (distance < 0.0 || distance > farthest) continue;
+            const glm::dvec3 x = origin + distance * direction;
+            const double area2 = glm::dot(n, n);
+            const double u = glm::dot(glm::cross(t[2] - t[1], x - t[1]), n) / area2;
+            const double v = glm::dot(glm::cross(t[0] - t[2], x - t[2]), n) / area2;
+            if (u < 0.0 || v < 0.0 || u + v > 1.0) continue;
+            if (!truth || distance < *truth) truth = distance;
+        }
+        const std::optional<double> found = bvh.firstHit(origin, direction, farthest);
+        ASSERT_EQ(found.has_value(), truth.has_value()) << "query " << query;
+        if (truth) {
+            EXPECT_NEAR(*found, *truth, 1e-9);
+            ++hits;
+        }
+    }
+    EXPECT_GT(hits, 100);  // both answers were asked for
+    EXPECT_LT(hits, 450);
 }
 
 TEST(TriangleBvh, AnEmptySetHasNothingNear) {

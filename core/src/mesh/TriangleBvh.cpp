@@ -110,4 +110,58 @@ TriangleBvh::Closest TriangleBvh::closest(const glm::dvec3& p, double bound2) co
     return best;
 }
 
+std::optional<double> TriangleBvh::firstHit(const glm::dvec3& origin, const glm::dvec3& direction, double farthest) const {
+    if (nodes_.empty()) return std::nullopt;
+    const glm::dvec3 inverse = 1.0 / direction;  // infinite along an axis the ray runs across
+    // The distances along the ray at which it enters and leaves the box (enter > leave: a miss).
+    auto entry = [&](const Node& node, double& enter) {
+        const glm::dvec3 t0 = (node.min - origin) * inverse, t1 = (node.max - origin) * inverse;
+        const glm::dvec3 near = glm::min(t0, t1), far = glm::max(t0, t1);
+        enter = std::max({near.x, near.y, near.z, 0.0});
+        const double leave = std::min({far.x, far.y, far.z});
+        return enter <= leave;
+    };
+    double best = farthest;
+    bool found = false;
+    std::uint32_t stack[64];
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+        const Node& node = nodes_[stack[--top]];
+        double enter = 0.0;
+        if (!entry(node, enter) || enter > best) continue;
+        if (node.count > 0) {
+            for (std::uint32_t i = node.first; i < node.first + node.count; ++i) {
+                const Triangle& t = triangles_[i].corners;
+                const glm::dvec3 e1 = t[1] - t[0], e2 = t[2] - t[0];
+                const glm::dvec3 p = glm::cross(direction, e2);
+                const double determinant = glm::dot(e1, p);
+                if (std::abs(determinant) < 1e-300) continue;
+                const glm::dvec3 s = origin - t[0];
+                const double u = glm::dot(s, p) / determinant;
+                if (u < 0.0 || u > 1.0) continue;
+                const glm::dvec3 q = glm::cross(s, e1);
+                const double v = glm::dot(direction, q) / determinant;
+                if (v < 0.0 || u + v > 1.0) continue;
+                const double distance = glm::dot(e2, q) / determinant;
+                if (distance >= 0.0 && distance <= best) best = distance, found = true;
+            }
+            continue;
+        }
+        const std::uint32_t first = std::uint32_t(&node - nodes_.data()) + 1, second = node.first;
+        double enter_first = 0.0, enter_second = 0.0;
+        const bool hits_first = entry(nodes_[first], enter_first), hits_second = entry(nodes_[second], enter_second);
+        // The nearer child last on the stack, so that it is searched first.
+        if (enter_first <= enter_second) {
+            if (hits_second) stack[top++] = second;
+            if (hits_first) stack[top++] = first;
+        } else {
+            if (hits_first) stack[top++] = first;
+            if (hits_second) stack[top++] = second;
+        }
+    }
+    if (!found) return std::nullopt;
+    return best;
+}
+
 }  // namespace opal

@@ -1,7 +1,7 @@
 #pragma once
-// A bounding volume hierarchy over triangles for the distance question the dentine offset asks
-// tens of thousands of times a build: which point of the triangles is closest to a point, if
-// any lies within a given distance. Measurements, in plain doubles (the decisions
+// A bounding volume hierarchy over triangles for the questions the dentine offset asks tens of
+// thousands of times a build: which point of the triangles is closest to a point, if any lies
+// within a given distance, and where a ray first meets them. Measurements, in plain doubles (the decisions
 // about crossings are CGAL's, with exact predicates).
 //
 // Built by median splits along the longest axis of the centroids, leaves of up to four
@@ -14,6 +14,7 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <vector>
 
 namespace opal {
@@ -34,6 +35,11 @@ public:
     // the bound, the faster: with none within it, the search ends where the sphere leaves the
     // boxes.
     Closest closest(const glm::dvec3& p, double bound2 = std::numeric_limits<double>::infinity()) const;
+
+    // How far along the ray from `origin` in the unit `direction` it first meets a triangle, if
+    // within `farthest` (Möller-Trumbore; a ray along a triangle's plane does not meet it).
+    std::optional<double> firstHit(const glm::dvec3& origin, const glm::dvec3& direction,
+                                   double farthest = std::numeric_limits<double>::infinity()) const;
 
     std::size_t size() const { return triangles_.size(); }
 
