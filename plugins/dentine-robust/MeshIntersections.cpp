@@ -6,6 +6,9 @@
 #include <CGAL/boost/graph/graph_traits_TriMesh_ArrayKernelT.h>
 
 #include <algorithm>
+#include <future>
+#include <limits>
+#include <thread>
 #include <cmath>
 #include <cstdint>
 #include <unordered_map>
@@ -69,6 +72,26 @@ public:
         });
     }
 
+    // Calls `visit(k)` for each box k that overlaps `box` (a box in several cells may come more
+    // than once).
+    template <class Visit>
+    void forEachOverlap(const CGAL::Bbox_3& box, Visit visit) const {
+        for (const int k : oversized_)
+            if (CGAL::do_overlap(box, boxes_[k].bbox())) visit(k);
+        if (cellsOf(box) > 64) {  // a box larger than the cells: against each box
+            for (std::size_t k = 0; k < boxes_.size(); ++k)
+                if (CGAL::do_overlap(box, boxes_[k].bbox())) visit(int(k));
+            return;
+        }
+        forCells(box, [&](std::uint64_t key) {
+            const auto found = cells_.find(key);
+            if (found != cells_.end())
+                for (const int k : found->second)
+                    if (CGAL::do_overlap(box, boxes_[k].bbox())) visit(k);
+            return false;
+        });
+    }
+
 private:
     double cellsOf(const CGAL::Bbox_3& box) const {
         double count = 1.0;
@@ -100,16 +123,58 @@ private:
 };
 }  // namespace
 
-std::vector<FacePair> selfIntersections(const ToothMesh& mesh, const std::vector<ToothMesh::FaceHandle>& faces) {
+namespace {
+std::vector<FacePair> selfIntersectionsOnOneCore(const ToothMesh& mesh, const std::vector<ToothMesh::FaceHandle>& faces) {
     std::vector<FacePair> pairs;
     CGAL::Polygon_mesh_processing::self_intersections(faces, mesh, std::back_inserter(pairs));
     return pairs;
 }
+}  // namespace
+
+std::vector<FacePair> selfIntersections(const ToothMesh& mesh, const std::vector<ToothMesh::FaceHandle>& faces) {
+    // Many faces: two halves, split at the median along the longest axis, on two cores, and then
+    // the pairs across the split among the faces whose boxes reach over it.
+    if (faces.size() < 4000 || std::thread::hardware_concurrency() < 2) return selfIntersectionsOnOneCore(mesh, faces);
+    const std::vector<Box> boxes = faceBoxes(mesh, faces);
+    CGAL::Bbox_3 all = boxes.front().bbox();
+    for (const Box& box : boxes) all += box.bbox();
+    int axis = 0;
+    for (int a = 1; a < 3; ++a)
+        if (all.max(a) - all.min(a) > all.max(axis) - all.min(axis)) axis = a;
+    std::vector<std::size_t> order(faces.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    auto centre = [&](std::size_t i) { return boxes[i].min_coord(axis) + boxes[i].max_coord(axis); };
+    const std::size_t half = order.size() / 2;
+    std::nth_element(order.begin(), order.begin() + std::ptrdiff_t(half), order.end(),
+                     [&](std::size_t a, std::size_t b) { return centre(a) < centre(b); });
+    std::vector<ToothMesh::FaceHandle> low, high;
+    double low_reach = -std::numeric_limits<double>::infinity(), high_reach = std::numeric_limits<double>::infinity();
+    std::vector<char> in_low(mesh.n_faces(), 0);
+    for (std::size_t k = 0; k < order.size(); ++k) {
+        const std::size_t i = order[k];
+        if (k < half) {
+            low.push_back(faces[i]), in_low[faces[i].idx()] = 1;
+            low_reach = std::max(low_reach, boxes[i].max_coord(axis));
+        } else {
+            high.push_back(faces[i]);
+            high_reach = std::min(high_reach, boxes[i].min_coord(axis));
+        }
+    }
+    std::future<std::vector<FacePair>> low_pairs =
+        std::async(std::launch::async, [&] { return selfIntersectionsOnOneCore(mesh, low); });
+    std::vector<FacePair> pairs = selfIntersectionsOnOneCore(mesh, high);
+    std::vector<ToothMesh::FaceHandle> band;
+    for (std::size_t i = 0; i < faces.size(); ++i)
+        if (in_low[faces[i].idx()] ? boxes[i].max_coord(axis) >= high_reach : boxes[i].min_coord(axis) <= low_reach)
+            band.push_back(faces[i]);
+    for (const FacePair& pair : selfIntersectionsOnOneCore(mesh, band))
+        if (in_low[pair.first.idx()] != in_low[pair.second.idx()]) pairs.push_back(pair);
+    for (const FacePair& pair : low_pairs.get()) pairs.push_back(pair);
+    return pairs;
+}
 
 std::vector<FacePair> selfIntersections(const ToothMesh& mesh) {
-    std::vector<FacePair> pairs;
-    CGAL::Polygon_mesh_processing::self_intersections(faces(mesh), mesh, std::back_inserter(pairs));
-    return pairs;
+    return selfIntersections(mesh, std::vector<ToothMesh::FaceHandle>(mesh.faces_begin(), mesh.faces_end()));
 }
 
 std::vector<FacePair> selfIntersectionsOf(const ToothMesh& mesh, const std::vector<ToothMesh::FaceHandle>& moved,
@@ -139,24 +204,19 @@ std::vector<FacePair> selfIntersectionsOf(const ToothMesh& mesh, const std::vect
 
 std::vector<ToothMesh::FaceHandle> facesCrossing(const ToothMesh& inner, const std::vector<ToothMesh::FaceHandle>& faces,
                                                  const ToothMesh& outer) {
-    std::vector<Box> inner_boxes = faceBoxes(inner, faces);
+    const std::vector<Box> inner_boxes = faceBoxes(inner, faces);
     if (inner_boxes.empty()) return {};
-    // Only the outer faces near the inner ones take part: after a local repair those are few.
-    CGAL::Bbox_3 near = inner_boxes.front().bbox();
-    for (const Box& box : inner_boxes) near += box.bbox();
-    std::vector<Box> outer_boxes;
-    for (const auto f : outer.faces()) {
-        const CGAL::Bbox_3 box = triangle(outer, f).bbox();
-        if (CGAL::do_overlap(box, near)) outer_boxes.emplace_back(box, f.idx());
-    }
+    // The outer faces meet the inner ones on a hash grid of the inner boxes: after a local repair
+    // those are few, and scattered over the tooth.
+    const BoxGrid grid(inner_boxes);
     std::vector<char> crossing(inner.n_faces(), 0);
-    CGAL::box_intersection_d(inner_boxes.begin(), inner_boxes.end(), outer_boxes.begin(), outer_boxes.end(),
-                             [&](const Box& a, const Box& b) {
-                                 if (crossing[a.info()]) return;
-                                 if (CGAL::do_intersect(triangle(inner, ToothMesh::FaceHandle(a.info())),
-                                                        triangle(outer, ToothMesh::FaceHandle(b.info()))))
-                                     crossing[a.info()] = 1;
-                             });
+    for (const auto g : outer.faces()) {
+        const Kernel::Triangle_3 outer_triangle = triangle(outer, g);
+        grid.forEachOverlap(outer_triangle.bbox(), [&](int k) {
+            const int f = inner_boxes[std::size_t(k)].info();
+            if (!crossing[f] && CGAL::do_intersect(triangle(inner, ToothMesh::FaceHandle(f)), outer_triangle)) crossing[f] = 1;
+        });
+    }
     std::vector<ToothMesh::FaceHandle> crossing_faces;
     for (std::size_t i = 0; i < crossing.size(); ++i)
         if (crossing[i]) crossing_faces.emplace_back(int(i));

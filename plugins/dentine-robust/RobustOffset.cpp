@@ -456,6 +456,28 @@ private:
         });
     }
 
+    // The faces among `faces` that may touch the enamel: all but those whose corners were all
+    // found clear of it by more than any point of the face lies from its nearest corner (the
+    // longest edge over √3), less how far they have moved since.
+    std::vector<FaceHandle> mayTouchTheEnamel(const std::vector<FaceHandle>& faces) const {
+        // The dentine's corners are stored in floats: a margin for their rounding.
+        const double rounding = 1e-6 * boundingBox(enamel_).diagonal();
+        std::vector<FaceHandle> left;
+        for (const auto f : faces) {
+            std::array<glm::dvec3, 3> p;
+            double clearance = std::numeric_limits<double>::infinity();
+            int k = 0;
+            for (const auto v : enamel_.fv_range(f)) {
+                const std::size_t i = v.idx();
+                p[k++] = position_[i];
+                clearance = std::min(clearance, clear_by_[i] - glm::length(position_[i] - clear_at_[i]));
+            }
+            const double longest = std::max({glm::length(p[1] - p[0]), glm::length(p[2] - p[1]), glm::length(p[0] - p[2])});
+            if (!(clearance > longest / std::sqrt(3.0) + rounding)) left.push_back(f);
+        }
+        return left;
+    }
+
     // The last resort of the repair: around the crossings it could not undo (with itself, or
     // through the enamel where a wall is thinner than its triangles) the dentine goes to a hair's
     // breadth under the enamel, along each vertex's own normal, round after round while faces
@@ -555,7 +577,7 @@ private:
         for (;;) {
             // The two checks read the same meshes and nothing else: one on each core.
             std::future<std::vector<FaceHandle>> through_future = std::async(std::launch::async, [&] {
-                return closable_ ? facesCrossing(dentine, checked, enamel_) : std::vector<FaceHandle>();
+                return closable_ ? facesCrossing(dentine, mayTouchTheEnamel(checked), enamel_) : std::vector<FaceHandle>();
             });
             std::vector<FacePair> crossings =
                 checking_all ? selfIntersections(dentine, checked) : selfIntersectionsOf(dentine, checked, all_faces);
