@@ -1,5 +1,7 @@
 #include "EditReach.h"
 
+#include <glm/common.hpp>
+
 #include <algorithm>
 #include <cmath>
 
@@ -8,8 +10,15 @@ namespace opal::dentine {
 EditReach::EditReach(const std::vector<glm::dvec3>& seeds, double distance, const glm::dvec3& box_min,
                      const glm::dvec3& box_max)
     : cell_(std::max(distance / 6.0, 1e-9)) {
-    origin_ = box_min - glm::dvec3(cell_);
-    for (int a = 0; a < 3; ++a) size_[a] = std::max(1, int(std::ceil((box_max[a] - origin_[a]) / cell_)) + 2);
+    // The grid covers the seeds and the distance around them (within the box): nothing beyond
+    // is reached, and a local edit's grid stays small however large the tooth.
+    glm::dvec3 low = box_max, high = box_min;
+    for (const glm::dvec3& seed : seeds) low = glm::min(low, seed), high = glm::max(high, seed);
+    low = glm::max(low - glm::dvec3(distance), box_min), high = glm::min(high + glm::dvec3(distance), box_max);
+    if (seeds.empty()) low = high = box_min;
+    origin_ = low - glm::dvec3(cell_);
+    for (int a = 0; a < 3; ++a) size_[a] = std::max(1, int(std::ceil((high[a] - origin_[a]) / cell_)) + 2);
+    end_ = origin_ + glm::dvec3(size_[0], size_[1], size_[2]) * cell_;
     reached_.assign(std::size_t(size_[0]) * size_[1] * size_[2], 0);
     std::vector<char> seeded(reached_.size(), 0);
     auto index = [&](int x, int y, int z) { return (std::size_t(z) * size_[1] + y) * size_[0] + x; };
@@ -43,6 +52,8 @@ std::array<int, 3> EditReach::cellOf(const glm::dvec3& p) const {
 }
 
 bool EditReach::reaches(const glm::dvec3& p) const {
+    for (int a = 0; a < 3; ++a)
+        if (p[a] < origin_[a] || p[a] >= end_[a]) return false;
     const auto c = cellOf(p);
     return reached_[(std::size_t(c[2]) * size_[1] + c[1]) * size_[0] + c[0]] != 0;
 }

@@ -22,7 +22,7 @@ public:
 private:
     std::array<int, 3> cellOf(const glm::dvec3& p) const;
 
-    glm::dvec3 origin_{0.0};
+    glm::dvec3 origin_{0.0}, end_{0.0};  // the grid's corners
     double cell_ = 1.0;
     std::array<int, 3> size_{};
     std::vector<char> reached_;

@@ -36,10 +36,10 @@ Result<ToothMesh> RobustDentineBuilder::doBuild(const Tooth& tooth, const Enamel
     // OPAL_DENTINE_STEPS=1: the time of each step, for profiling (docs/performance.md).
     if (qEnvironmentVariableIsSet("OPAL_DENTINE_STEPS")) {
         const auto& ms = report.ms;
-        qInfo("%s: %zu of %zu vertices; ms: directions %.1f, trees %.1f, room %.1f, offsets %.1f, onto offset %.1f, "
-              "untangle %.1f, repair %.1f (%d rounds)",
-              tooth.name().c_str(), report.recomputed_vertices, tooth.enamel().n_vertices(), ms.directions, ms.trees,
-              ms.room, ms.offsets, ms.onto_offset, ms.untangle, ms.repair, report.repair_rounds);
+        qInfo("%s: %zu of %zu vertices; ms: reach %.1f, directions %.1f, trees %.1f, room %.1f, offsets %.1f, "
+              "onto offset %.1f, untangle %.1f, repair %.1f (%d rounds)",
+              tooth.name().c_str(), report.recomputed_vertices, tooth.enamel().n_vertices(), ms.reach, ms.directions,
+              ms.trees, ms.room, ms.offsets, ms.onto_offset, ms.untangle, ms.repair, report.repair_rounds);
     }
     if (report.scan_crossings > 0)
         qWarning("%s: the scan intersects itself in %zu places; its dentine keeps %zu crossings", tooth.name().c_str(),

@@ -128,8 +128,9 @@ public:
     }
 
     Result<ToothMesh> run() {
-        if (Status reach = findWhatTheEditReaches(); !reach) return makeError(reach.error());
         Stopwatch clock;
+        if (Status reach = findWhatTheEditReaches(); !reach) return makeError(reach.error());
+        out_.ms.reach = clock.lap();
         findDirections();
         out_.ms.directions = clock.lap();
         findRoom();

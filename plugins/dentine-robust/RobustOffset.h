@@ -46,9 +46,10 @@ struct RobustOffsetReport {
     // Vertices the repair's last resort put just under the enamel, around crossings it could not
     // undo otherwise.
     std::size_t collapsed_vertices = 0;
-    // Wall-clock time of each step, in ms (steps 1-6 of the list above; trees: the AABB trees).
+    // Wall-clock time of each step, in ms (steps 1-6 of the list above; reach: what an edit
+    // reaches; trees: the hierarchies over the enamel's triangles).
     struct StepTimes {
-        double directions = 0, trees = 0, room = 0, offsets = 0, onto_offset = 0, untangle = 0, repair = 0;
+        double reach = 0, directions = 0, trees = 0, room = 0, offsets = 0, onto_offset = 0, untangle = 0, repair = 0;
     } ms;
 };
 
