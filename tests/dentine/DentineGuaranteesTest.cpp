@@ -327,7 +327,8 @@ TEST_F(DentineGuarantees, AnEditIsUpdatedWhereItReachesAndKeepsTheGuarantees) {
                             t[std::size_t(v.idx())]);
     std::sort(deviation.begin(), deviation.end());
     const double p95 = deviation[deviation.size() * 95 / 100], p99 = deviation[deviation.size() * 99 / 100];
-    // (On this stroke: 1.2% of t at the 95th percentile, 5.7% at the 99th, 18% at most.)
+    std::printf("local update against a full build: p95 %.4f, p99 %.4f, max %.4f of t\n", p95, p99, deviation.back());
+    // (On this stroke: 1.2% of t at the 95th percentile, 6.7% at the 99th, 38% at most.)
     EXPECT_LT(p95, 0.05);
     EXPECT_LT(p99, 0.15);
     EXPECT_LT(deviation.back(), 0.5);
