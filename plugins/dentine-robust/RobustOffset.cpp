@@ -554,6 +554,32 @@ private:
     Result<ToothMesh> repair() {
         ToothMesh dentine = enamel_;
         for (std::size_t i = 0; i < n_; ++i) dentine.set_point(VertexHandle(int(i)), toVec3f(position_[i]));
+        // After an edit, a recomputed point within a thousandth of t of where it was goes back
+        // there exactly (the recomputation differs by the rounding of its grids and trees): a face
+        // whose corners all did is the face checked when the dentine was built, and is checked
+        // again only against the enamel, which the edit moved.
+        std::vector<FaceHandle> moved_faces = changed_faces_;
+        if (edit_) {
+            std::vector<char> moved(n_, 0);
+            for (std::size_t i = 0; i < n_; ++i) {
+                if (!active_[i]) continue;
+                const VertexHandle v{int(i)};
+                const auto& before = edit_->previous_dentine.point(v);
+                if (glm::length(position_[i] - toGlm(before)) < 1e-3 * target_[i]) {
+                    position_[i] = toGlm(before);
+                    dentine.set_point(v, before);
+                } else {
+                    moved[i] = 1;
+                }
+            }
+            moved_faces.clear();
+            for (const auto f : changed_faces_)
+                for (const auto v : dentine.fv_range(f))
+                    if (moved[v.idx()]) {
+                        moved_faces.push_back(f);
+                        break;
+                    }
+        }
 
         std::vector<char> repaired(n_, 0);
         // The faces a crossing can involve: all, or after an edit those near it (a crossing needs a
@@ -561,7 +587,8 @@ private:
         std::vector<FaceHandle> all_faces = edit_ ? query_faces_ : std::vector<FaceHandle>(dentine.faces_begin(), dentine.faces_end());
         // First all of them (after an edit, the recomputed ones: the others kept a dentine that
         // was checked when it was built).
-        std::vector<FaceHandle> checked = edit_ ? changed_faces_ : all_faces;
+        std::vector<FaceHandle> checked = edit_ ? moved_faces : all_faces;
+        std::vector<FaceHandle> checked_against_enamel = edit_ ? changed_faces_ : all_faces;
         bool checking_all = !edit_;
         int round = 0;
         // Where the scan crosses itself (a cast's broken base, a flap of scanner noise) its offset
@@ -578,7 +605,8 @@ private:
         for (;;) {
             // The two checks read the same meshes and nothing else: one on each core.
             std::future<std::vector<FaceHandle>> through_future = std::async(std::launch::async, [&] {
-                return closable_ ? facesCrossing(dentine, mayTouchTheEnamel(checked), enamel_) : std::vector<FaceHandle>();
+                return closable_ ? facesCrossing(dentine, mayTouchTheEnamel(checked_against_enamel), enamel_)
+                                 : std::vector<FaceHandle>();
             });
             std::vector<FacePair> crossings =
                 checking_all ? selfIntersections(dentine, checked) : selfIntersectionsOf(dentine, checked, all_faces);
@@ -659,6 +687,7 @@ private:
                 for (const auto f : dentine.vf_range(v)) check(f);
             for (const auto& [f, g] : crossings) check(f), check(g);
             for (const auto f : through_enamel) check(f);
+            checked_against_enamel = checked;
             checking_all = false;
         }
         if (!scan_crossing_zone.empty()) {
