@@ -19,16 +19,16 @@ public:
         origin_ = box.min - 2.0 * spacing;
         const glm::dvec3 extent = box.extent() + 4.0 * spacing;
         for (int a = 0; a < 3; ++a) size_[a] = std::max(2, int(std::ceil(extent[a] / spacing)) + 1);
-        cells_.assign(std::size_t(size_[0]) * size_[1] * size_[2], glm::dvec3(0.0));
+        cells_.assign(std::size_t(size_[0]) * size_[1] * size_[2], glm::vec3(0.0f));
     }
 
     void splat(const glm::dvec3& p, const glm::dvec3& value) {
-        visit(p, [&](std::size_t index, double weight) { cells_[index] += weight * value; });
+        visit(p, [&](std::size_t index, double weight) { cells_[index] += glm::vec3(weight * value); });
     }
 
     glm::dvec3 read(const glm::dvec3& p) const {
         glm::dvec3 sum(0.0);
-        visit(p, [&](std::size_t index, double weight) { sum += weight * cells_[index]; });
+        visit(p, [&](std::size_t index, double weight) { sum += weight * glm::dvec3(cells_[index]); });
         return sum;
     }
 
@@ -36,9 +36,9 @@ public:
     // [1 2 1]/4 in one. Through the cells in memory order (a line along the slowest axis would
     // miss the cache at every cell), cells outside the grid counting as zero.
     void blur() {
-        static constexpr std::array<double, 9> kWeights = {1 / 256.0,  8 / 256.0,  28 / 256.0, 56 / 256.0, 70 / 256.0,
-                                                           56 / 256.0, 28 / 256.0, 8 / 256.0,  1 / 256.0};
-        std::vector<glm::dvec3> source;
+        static constexpr std::array<float, 9> kWeights = {1 / 256.f,  8 / 256.f,  28 / 256.f, 56 / 256.f, 70 / 256.f,
+                                                          56 / 256.f, 28 / 256.f, 8 / 256.f,  1 / 256.f};
+        std::vector<glm::vec3> source;
         const std::array<std::ptrdiff_t, 3> stride = {1, size_[0], std::ptrdiff_t(size_[0]) * size_[1]};
         for (int a = 0; a < 3; ++a) {
             source = cells_;
@@ -48,7 +48,7 @@ public:
                     for (int x = 0; x < size_[0]; ++x, ++i) {
                         const int along = a == 0 ? x : a == 1 ? y : z;
                         const int first = std::max(0, along - 4), last = std::min(size_[a] - 1, along + 4);
-                        glm::dvec3 sum(0.0);
+                        glm::vec3 sum(0.0f);
                         for (int j = first; j <= last; ++j) sum += kWeights[j - along + 4] * source[i + (j - along) * stride[a]];
                         cells_[i] = sum;
                     }
@@ -84,7 +84,7 @@ private:
     double spacing_;
     glm::dvec3 origin_{0.0};
     std::array<int, 3> size_{};
-    std::vector<glm::dvec3> cells_;
+    std::vector<glm::vec3> cells_;  // floats: the blur is bound by memory, and normals need no more
 };
 double meanEdgeLength(const ToothMesh& mesh) {
     double sum = 0.0;
