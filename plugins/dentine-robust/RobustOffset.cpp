@@ -391,8 +391,12 @@ private:
                     if (!in_region[v.idx()]) in_region[v.idx()] = 1, region.push_back(v);
             keepActive(region);
             if (region.empty()) break;
-            stalled = region.size() < fewest_folded ? 0 : stalled + 1;
-            fewest_folded = std::min(fewest_folded, region.size());
+            // Progress is 2% fewer than when it last progressed: a region that hovers about one
+            // size is stuck.
+            if (double(region.size()) < 0.98 * double(fewest_folded))
+                fewest_folded = region.size(), stalled = 0;
+            else
+                ++stalled;
             growRegion(enamel_, 2, in_region, region);
             keepActive(region);
             smoothRegion(enamel_, region, margin_, axis_, 2, position_);
