@@ -34,14 +34,16 @@ EditReach::EditReach(const std::vector<glm::dvec3>& seeds, double distance, cons
         for (int y = 0; y < size_[1]; ++y)
             for (int x = 0; x < size_[0]; ++x) {
                 if (!seeded[index(x, y, z)]) continue;
+                // The ball as runs along x, one per (y, z).
                 for (int dz = -k; dz <= k; ++dz)
-                    for (int dy = -k; dy <= k; ++dy)
-                        for (int dx = -k; dx <= k; ++dx) {
-                            if (dx * dx + dy * dy + dz * dz > radius * radius) continue;
-                            const int cx = x + dx, cy = y + dy, cz = z + dz;
-                            if (cx < 0 || cy < 0 || cz < 0 || cx >= size_[0] || cy >= size_[1] || cz >= size_[2]) continue;
-                            reached_[index(cx, cy, cz)] = 1;
-                        }
+                    for (int dy = -k; dy <= k; ++dy) {
+                        const double left = radius * radius - double(dy * dy + dz * dz);
+                        const int cy = y + dy, cz = z + dz;
+                        if (left < 0.0 || cy < 0 || cz < 0 || cy >= size_[1] || cz >= size_[2]) continue;
+                        const int half = int(std::floor(std::sqrt(left)));
+                        const int from = std::max(0, x - half), to = std::min(size_[0] - 1, x + half);
+                        if (from <= to) std::fill_n(reached_.begin() + std::ptrdiff_t(index(from, cy, cz)), to - from + 1, char(1));
+                    }
             }
 }
 

@@ -117,7 +117,7 @@ public:
                   const RobustOffsetOptions& options, RobustOffsetReport& out, const LocalEdit* edit)
         : enamel_(enamel), options_(options), out_(out), edit_(edit), n_(enamel.n_vertices()),
           frame_(layers::toothFrame(enamel, height_axis)), target_(layers::enamelThickness(enamel, frame_, thickness)),
-          axis_(glm::normalize(height_axis)), enamel_point_(n_), margin_(n_, 0), active_(n_, 1), position_(n_), inward_(n_),
+          axis_(glm::normalize(height_axis)), enamel_point_(n_), margin_(n_, 0), active_(n_, 1), warm_(n_, 0), position_(n_), inward_(n_),
           room_(n_, std::numeric_limits<double>::infinity()), offset_(n_),           clear_at_(n_), clear_by_(n_, -std::numeric_limits<double>::infinity()) {
         for (const auto v : enamel.vertices()) {
             enamel_point_[v.idx()] = toGlm(enamel.point(v));
@@ -166,8 +166,21 @@ private:
             std::vector<char> asked(n_, 0);
             for (std::size_t i = 0; i < n_; ++i) {
                 active_[i] = recompute.reaches(enamel_point_[i]);
+                warm_[i] = active_[i];
                 asked[i] = ask.reaches(enamel_point_[i]);
                 position_[i] = toGlm(edit_->previous_dentine.point(VertexHandle(int(i))));
+            }
+            // Those within t of a moved vertex, over the surface from it, start afresh.
+            std::vector<int> source(n_, -1);
+            std::vector<int> front;
+            for (const int i : edit_->moved) source[i] = i, front.push_back(i);
+            while (!front.empty()) {
+                const int i = front.back();
+                front.pop_back();
+                warm_[i] = 0;
+                for (const auto w : enamel_.vv_range(VertexHandle(i)))
+                    if (source[w.idx()] < 0 && glm::length(enamel_point_[w.idx()] - enamel_point_[source[i]]) < t_high_)
+                        source[w.idx()] = source[i], front.push_back(w.idx());
             }
             for (const auto f : enamel_.faces())
                 for (const auto v : enamel_.fv_range(f))
@@ -332,7 +345,10 @@ private:
         parallelFor(n_, [&](std::size_t begin, std::size_t end) {
             for (std::size_t i = begin; i < end; ++i) {
                 if (!active_[i]) continue;
-                position_[i] = enamel_point_[i] + offset_[i] * inward_[i];
+                // After an edit, a point farther than t from it starts from where it was, which is
+                // where a new start would lead it (its enamel around it is as it was): one query
+                // says so. Nearer ones start afresh.
+                if (!warm_[i]) position_[i] = enamel_point_[i] + offset_[i] * inward_[i];
                 if (!margin_[i] && offset_[i] > 0.0) position_[i] = toOffset(i, position_[i]);
             }
         });
@@ -718,6 +734,7 @@ private:
     std::vector<glm::dvec3> enamel_point_;
     std::vector<char> margin_;
     std::vector<char> active_;               // recomputed (all, but after an edit)
+    std::vector<char> warm_;                 // recomputed from where it was (after an edit, away from it)
     std::vector<FaceHandle> query_faces_;    // the enamel asked about (empty: all)
     std::vector<FaceHandle> changed_faces_;  // with a recomputed corner
     std::vector<glm::dvec3> position_;       // the dentine's points
