@@ -20,7 +20,7 @@ std::optional<RecentDentines::Match> RecentDentines::find(const Tooth& tooth, st
         if (entry->connectivity != connectivity || entry->height_axis != tooth.heightAxis() ||
             entry->thickness.t_min_mm != thickness.t_min_mm || entry->thickness.t_max_mm != thickness.t_max_mm)
             continue;
-        Match match{entry->enamel, entry->dentine, {}};
+        Match match{entry->enamel, entry->dentine, entry->state, {}};
         const auto limit = std::size_t(max_moved_fraction * double(enamel.n_vertices()));
         for (const auto v : enamel.vertices()) {
             if (enamel.point(v) == entry->enamel->point(v)) continue;
@@ -33,8 +33,8 @@ std::optional<RecentDentines::Match> RecentDentines::find(const Tooth& tooth, st
 }
 
 void RecentDentines::remember(const Tooth& tooth, std::uint64_t connectivity, const EnamelThickness& thickness,
-                              std::shared_ptr<const ToothMesh> dentine) {
-    Entry entry{tooth.enamelShared(), std::move(dentine), connectivity, tooth.heightAxis(), thickness};
+                              std::shared_ptr<const ToothMesh> dentine, std::shared_ptr<const OffsetState> state) {
+    Entry entry{tooth.enamelShared(), std::move(dentine), std::move(state), connectivity, tooth.heightAxis(), thickness};
     std::lock_guard lock(mutex_);
     entries_.push_back(std::move(entry));
     if (entries_.size() > kKept) entries_.pop_front();

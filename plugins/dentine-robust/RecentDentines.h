@@ -3,6 +3,8 @@
 // some of its vertices moved (an edit) is updated where the edit reaches instead of built anew.
 // Safe to use from several threads (the GUI builds off its UI thread).
 
+#include "RobustOffset.h"
+
 #include "opal/mesh/ToothMesh.h"
 #include "opal/scene/Tooth.h"
 
@@ -19,6 +21,7 @@ class RecentDentines {
 public:
     struct Match {
         std::shared_ptr<const ToothMesh> enamel, dentine;  // as they were built
+        std::shared_ptr<const OffsetState> state;           // what the build found at each vertex
         std::vector<int> moved;                            // vertices the enamel has moved since
     };
 
@@ -30,11 +33,12 @@ public:
     std::optional<Match> find(const Tooth& tooth, std::uint64_t connectivity, const EnamelThickness& thickness,
                               double max_moved_fraction) const;
     void remember(const Tooth& tooth, std::uint64_t connectivity, const EnamelThickness& thickness,
-                  std::shared_ptr<const ToothMesh> dentine);
+                  std::shared_ptr<const ToothMesh> dentine, std::shared_ptr<const OffsetState> state);
 
 private:
     struct Entry {
         std::shared_ptr<const ToothMesh> enamel, dentine;
+        std::shared_ptr<const OffsetState> state;
         std::uint64_t connectivity = 0;
         glm::dvec3 height_axis{0.0};
         EnamelThickness thickness;

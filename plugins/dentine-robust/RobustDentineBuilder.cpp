@@ -24,13 +24,20 @@ Result<ToothMesh> RobustDentineBuilder::doBuild(const Tooth& tooth, const Enamel
     // it reaches.
     const std::uint64_t connectivity = RecentDentines::connectivityOf(tooth.enamel());
     const auto previous = recent_.find(tooth, connectivity, thickness, 0.25);
+    // What the build finds at each vertex is kept with its dentine, for the next edit.
+    std::shared_ptr<const OffsetState> kept_state;
     if (previous && previous->moved.empty()) {
         dentine = ToothMesh(*previous->dentine);
-    } else if (previous && sameHeightRange(*previous->enamel, tooth.enamel(), tooth.heightAxis())) {
-        const LocalEdit edit{*previous->enamel, *previous->dentine, previous->moved};
-        dentine = offsetDentine(tooth.enamel(), tooth.heightAxis(), thickness, {}, &report, &edit);
+        kept_state = previous->state;
     } else {
-        dentine = offsetDentine(tooth.enamel(), tooth.heightAxis(), thickness, {}, &report);
+        auto state = std::make_shared<OffsetState>();
+        if (previous && sameHeightRange(*previous->enamel, tooth.enamel(), tooth.heightAxis())) {
+            const LocalEdit edit{*previous->enamel, *previous->dentine, previous->moved, previous->state.get()};
+            dentine = offsetDentine(tooth.enamel(), tooth.heightAxis(), thickness, {}, &report, &edit, state.get());
+        } else {
+            dentine = offsetDentine(tooth.enamel(), tooth.heightAxis(), thickness, {}, &report, nullptr, state.get());
+        }
+        kept_state = std::move(state);
     }
     if (!dentine) return dentine;
     // OPAL_DENTINE_STEPS=1: the time of each step, for profiling (docs/performance.md).
@@ -53,7 +60,8 @@ Result<ToothMesh> RobustDentineBuilder::doBuild(const Tooth& tooth, const Enamel
                  !report.enamel_closable   ? "an open sheet, whose holes do not close: it has no inside"
                  : report.scan_crossings > 0 ? "where the scan crosses itself, the repair could not separate them"
                                              : "the repair stopped when it no longer reduced them");
-    recent_.remember(tooth, connectivity, thickness, std::make_shared<const ToothMesh>(*dentine));
+    recent_.remember(tooth, connectivity, thickness, std::make_shared<const ToothMesh>(*dentine),
+                     std::move(kept_state));
     return dentine;
 }
 

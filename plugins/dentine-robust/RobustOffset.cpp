@@ -115,7 +115,8 @@ class DentineOffset {
 public:
     DentineOffset(const ToothMesh& enamel, const glm::dvec3& height_axis, const EnamelThickness& thickness,
                   const RobustOffsetOptions& options, RobustOffsetReport& out, const LocalEdit* edit)
-        : enamel_(enamel), options_(options), out_(out), edit_(edit), n_(enamel.n_vertices()),
+        : enamel_(enamel), options_(options), out_(out), edit_(edit),
+          kept_(edit && edit->previous_state ? edit->previous_state : nullptr), n_(enamel.n_vertices()),
           frame_(layers::toothFrame(enamel, height_axis)), target_(layers::enamelThickness(enamel, frame_, thickness)),
           axis_(glm::normalize(height_axis)), enamel_point_(n_), margin_(n_, 0), active_(n_, 1), warm_(n_, 0), position_(n_), inward_(n_),
           room_(n_, std::numeric_limits<double>::infinity()), offset_(n_),           clear_at_(n_), clear_by_(n_, -std::numeric_limits<double>::infinity()) {
@@ -126,6 +127,9 @@ public:
         t_low_ = *std::min_element(target_.begin(), target_.end());
         t_high_ = *std::max_element(target_.begin(), target_.end());
     }
+
+    // What this build found at each vertex, for the next edit.
+    OffsetState state() const { return {inward_, room_, offset_}; }
 
     Result<ToothMesh> run() {
         Stopwatch clock;
@@ -205,17 +209,25 @@ private:
     // along the height axis: the normals are smoothed at the thinnest and at the thickest enamel
     // and blended between by each vertex's own t.
     void findDirections() {
+        // After an edit, with the last build's directions: only the vertices near it are asked.
+        std::vector<char> wanted = active_;
+        if (kept_)
+            for (std::size_t i = 0; i < n_; ++i) wanted[i] = active_[i] && !warm_[i];
         // The two scales side by side, one on each core.
         std::future<std::vector<glm::dvec3>> high_future;
         if (t_high_ > 1.05 * t_low_)
             high_future = std::async(std::launch::async, [&] {
-                return smoothedNormals(enamel_, options_.direction_scale * t_high_, query_faces_, active_);
+                return smoothedNormals(enamel_, options_.direction_scale * t_high_, query_faces_, wanted);
             });
         const std::vector<glm::dvec3> smooth_low =
-            smoothedNormals(enamel_, options_.direction_scale * t_low_, query_faces_, active_);
+            smoothedNormals(enamel_, options_.direction_scale * t_low_, query_faces_, wanted);
         const std::vector<glm::dvec3> smooth_high = high_future.valid() ? high_future.get() : smooth_low;
         for (const auto v : enamel_.vertices()) {
             const std::size_t i = v.idx();
+            if (kept_ && !wanted[i]) {
+                inward_[i] = kept_->inward[i];
+                continue;
+            }
             const double w = t_high_ > t_low_ ? (target_[i] - t_low_) / (t_high_ - t_low_) : 0.0;
             const glm::dvec3 blend = (1.0 - w) * smooth_low[i] + w * smooth_high[i];
             const glm::dvec3 smooth = glm::length(blend) > 0.0 ? glm::normalize(blend) : smooth_low[i];
@@ -253,6 +265,10 @@ private:
         const double start = 1e-5 * boundingBox(enamel_).diagonal();
         parallelFor(n_, [&](std::size_t begin, std::size_t end) {
             for (std::size_t i = begin; i < end; ++i) {
+                if (kept_ && (!active_[i] || warm_[i])) {
+                    room_[i] = kept_->room[i];
+                    continue;
+                }
                 if (!active_[i] || glm::length(inward_[i]) == 0.0) continue;
                 // Room beyond 4 t changes nothing (the offset is t, the reach 2 t): it is not sought.
                 if (const auto hit = queries_->room(enamel_point_[i] + start * inward_[i], inward_[i], 4.0 * target_[i]))
@@ -264,19 +280,23 @@ private:
     // 3. The offsets o = min(t, κ·room), the thinned ones smoothed under that limit.
     void findOffsets() {
         std::vector<double> limit(n_), smoothed(n_);
+        // Vertices whose offset is kept: those the edit does not reach and, with the last build's
+        // state, those far from it.
+        auto kept = [&](std::size_t i) { return !active_[i] || (kept_ && warm_[i]); };
         for (std::size_t i = 0; i < n_; ++i) {
             // A vertex the edit does not reach keeps its offset, as far as its dentine lies.
-            limit[i] = active_[i] ? std::min(target_[i], options_.room_fraction * room_[i])
-                                  : glm::length(position_[i] - enamel_point_[i]);
+            limit[i] = !kept(i) ? std::min(target_[i], options_.room_fraction * room_[i])
+                       : kept_  ? kept_->offset[i]
+                                : glm::length(position_[i] - enamel_point_[i]);
             offset_[i] = limit[i];
-            if (active_[i] && limit[i] < target_[i]) ++out_.thinned_vertices;
+            if (!kept(i) && limit[i] < target_[i]) ++out_.thinned_vertices;
         }
         for (int round = 0; round < options_.smoothing_rounds; ++round) {
             for (const auto v : enamel_.vertices()) {
                 // Where there is room for t the offset is t, already smooth (eq. 5 is linear);
                 // only the thinned vertices, whose room follows the scan's noise, are smoothed.
                 smoothed[v.idx()] = offset_[v.idx()];
-                if (!active_[v.idx()] || limit[v.idx()] >= target_[v.idx()]) continue;
+                if (kept(v.idx()) || limit[v.idx()] >= target_[v.idx()]) continue;
                 double sum = 0.0;
                 int count = 0;
                 for (const auto w : enamel_.vv_range(v)) sum += offset_[w.idx()], ++count;
@@ -726,6 +746,7 @@ private:
     const RobustOffsetOptions& options_;
     RobustOffsetReport& out_;
     const LocalEdit* edit_;
+    const OffsetState* kept_;  // the last build's directions, rooms and offsets (after an edit)
     const std::size_t n_;
     const layers::ToothFrame frame_;
     const std::vector<double> target_;  // t(v), eq. 5
@@ -749,7 +770,8 @@ private:
 }  // namespace
 
 Result<ToothMesh> offsetDentine(const ToothMesh& enamel, const glm::dvec3& height_axis, const EnamelThickness& thickness,
-                                const RobustOffsetOptions& options, RobustOffsetReport* report, const LocalEdit* edit) {
+                                const RobustOffsetOptions& options, RobustOffsetReport* report, const LocalEdit* edit,
+                                OffsetState* state) {
     const std::size_t n = enamel.n_vertices();
     if (n == 0 || enamel.n_faces() == 0) return makeError("the enamel surface has no faces");
     if (edit && (edit->previous_dentine.n_vertices() != n || edit->previous_enamel.n_vertices() != n))
@@ -757,7 +779,14 @@ Result<ToothMesh> offsetDentine(const ToothMesh& enamel, const glm::dvec3& heigh
     RobustOffsetReport local_report;
     RobustOffsetReport& out = report ? *report : local_report;
     out = {};
-    return DentineOffset(enamel, height_axis, thickness, options, out, edit).run();
+    if (edit && edit->previous_state &&
+        (edit->previous_state->inward.size() != n || edit->previous_state->room.size() != n ||
+         edit->previous_state->offset.size() != n))
+        return makeError("the edit's previous state does not match the enamel");
+    DentineOffset offset(enamel, height_axis, thickness, options, out, edit);
+    Result<ToothMesh> dentine = offset.run();
+    if (dentine && state) *state = offset.state();
+    return dentine;
 }
 
 }  // namespace opal::dentine

@@ -66,19 +66,30 @@ struct RobustOffsetOptions {
     int max_repair_rounds = 40;
 };
 
+// What a build found at each vertex, kept for the next edit of the tooth: the points farther
+// than t from the edit keep their directions, rooms and offsets (an edit changes them there by
+// less than the smoothing of the directions does).
+struct OffsetState {
+    std::vector<glm::dvec3> inward;
+    std::vector<double> room, offset;
+};
+
 // An edit that moved some of the enamel's vertices (the mesh is otherwise the same): the
 // dentine is recomputed where the edit can reach (about 2.5 t around the moved vertices, where
-// they are and where they were) and kept from `previous_dentine` elsewhere.
+// they are and where they were) and kept from `previous_dentine` elsewhere; farther than t from
+// the edit, from where it was and, with `previous_state`, along its directions.
 struct LocalEdit {
     const ToothMesh& previous_enamel;
     const ToothMesh& previous_dentine;
     std::vector<int> moved;  // vertex indices
+    const OffsetState* previous_state = nullptr;
 };
 
 // Fails if the repair cannot remove every self-intersection of the offset away from the scan's
 // own crossings; those near them are reported instead.
+// `state`, if given, receives what this build found at each vertex, for the next edit.
 Result<ToothMesh> offsetDentine(const ToothMesh& enamel, const glm::dvec3& height_axis, const EnamelThickness& thickness,
                                 const RobustOffsetOptions& options = {}, RobustOffsetReport* report = nullptr,
-                                const LocalEdit* edit = nullptr);
+                                const LocalEdit* edit = nullptr, OffsetState* state = nullptr);
 
 }  // namespace opal::dentine

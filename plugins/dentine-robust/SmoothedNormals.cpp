@@ -2,7 +2,9 @@
 
 #include "opal/mesh/MeshGeometry.h"
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
+#include <glm/vector_relational.hpp>
 
 #include <algorithm>
 #include <array>
@@ -110,13 +112,29 @@ std::vector<glm::dvec3> smoothedNormals(const ToothMesh& mesh, double scale, con
     const glm::dvec3 extent = box.extent();
     const double cells = (extent.x / spacing + 5) * (extent.y / spacing + 5) * (extent.z / spacing + 5);
     if (cells > 1e6) spacing *= std::cbrt(cells / 1e6);
+    // Only some vertices wanted (near an edit): the grid covers them and the six cells around
+    // them from which a face can reach them (splat, blur and read), nothing more.
+    if (!wanted.empty()) {
+        Aabb around;
+        for (const auto v : mesh.vertices())
+            if (wanted[v.idx()]) around.extend(toGlm(mesh.point(v)));
+        if (around.empty()) {  // none: each vertex keeps its own normal
+            std::vector<glm::dvec3> own(mesh.n_vertices());
+            for (const auto v : mesh.vertices()) own[v.idx()] = glm::normalize(toGlm(mesh.normal(v)));
+            return own;
+        }
+        box.min = glm::max(box.min, around.min - glm::dvec3(6.0 * spacing));
+        box.max = glm::min(box.max, around.max + glm::dvec3(6.0 * spacing));
+    }
     VectorGrid grid(box, spacing);
     for (const auto f : used) {
         std::array<glm::dvec3, 3> p;
         int k = 0;
         for (const auto v : mesh.fv_range(f)) p[k++] = toGlm(mesh.point(v));
+        const glm::dvec3 centre = (p[0] + p[1] + p[2]) / 3.0;
+        if (glm::any(glm::lessThan(centre, box.min)) || glm::any(glm::greaterThan(centre, box.max))) continue;
         // Half the cross product: the face's area times its unit normal.
-        grid.splat((p[0] + p[1] + p[2]) / 3.0, 0.5 * glm::cross(p[1] - p[0], p[2] - p[0]));
+        grid.splat(centre, 0.5 * glm::cross(p[1] - p[0], p[2] - p[0]));
     }
     grid.blur();
     std::vector<glm::dvec3> normals(mesh.n_vertices());
