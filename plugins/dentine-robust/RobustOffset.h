@@ -15,10 +15,11 @@
 //    fissure, in a furcation or across a convex edge, o along the direction is nearer than o):
 //    along its direction where that leads away from the enamel, else straight away from it.
 // 5. Untangling: triangles that folded over a cusp or ridge sharper than t are smoothed with
-//    their surroundings.
+//    their surroundings, until the folds stop shrinking.
 // 6. Repair (CGAL, exact predicates): where the offset still crosses itself or the enamel, the
 //    region is smoothed and, after a few rounds, its displacements shrunk, until no crossing is
-//    left.
+//    left or the crossings stop getting fewer; the dentine with the fewest is kept, and what
+//    still crosses then goes, as a last resort, just under the enamel (all enamel there).
 // Vertices of a margin (boundary) move in the margin's plane, perpendicular to the height axis,
 // so that the dentine's margin stays aligned with the enamel's.
 
