@@ -6,13 +6,13 @@
 #include <CGAL/boost/graph/graph_traits_TriMesh_ArrayKernelT.h>
 
 #include <algorithm>
-#include <future>
-#include <limits>
-#include <thread>
 #include <cmath>
 #include <cstdint>
-#include <unordered_map>
+#include <future>
 #include <iterator>
+#include <limits>
+#include <thread>
+#include <unordered_map>
 
 namespace opal::dentine {
 
@@ -36,6 +36,7 @@ std::vector<Box> faceBoxes(const ToothMesh& mesh, const Faces& faces) {
     for (const auto f : faces) boxes.emplace_back(triangle(mesh, f).bbox(), f.idx());
     return boxes;
 }
+
 // Boxes on a uniform hash grid whose cells are about as large as the typical box: whether a box
 // overlaps any of them costs a few cell lookups.
 class BoxGrid {
@@ -59,35 +60,25 @@ public:
     }
 
     bool overlaps(const CGAL::Bbox_3& box) const {
-        for (const int k : oversized_)
-            if (CGAL::do_overlap(box, boxes_[k].bbox())) return true;
-        if (cellsOf(box) > 64)  // a box larger than the cells: against each box
-            return std::any_of(boxes_.begin(), boxes_.end(), [&](const Box& b) { return CGAL::do_overlap(box, b.bbox()); });
-        return forCells(box, [&](std::uint64_t key) {
-            const auto found = cells_.find(key);
-            if (found == cells_.end()) return false;
-            for (const int k : found->second)
-                if (CGAL::do_overlap(box, boxes_[k].bbox())) return true;
-            return false;
-        });
+        return forEachOverlap(box, [](int) { return true; });
     }
 
     // Calls `visit(k)` for each box k that overlaps `box` (a box in several cells may come more
-    // than once).
+    // than once), until it returns true; whether it did.
     template <class Visit>
-    void forEachOverlap(const CGAL::Bbox_3& box, Visit visit) const {
+    bool forEachOverlap(const CGAL::Bbox_3& box, Visit visit) const {
         for (const int k : oversized_)
-            if (CGAL::do_overlap(box, boxes_[k].bbox())) visit(k);
+            if (CGAL::do_overlap(box, boxes_[k].bbox()) && visit(k)) return true;
         if (cellsOf(box) > 64) {  // a box larger than the cells: against each box
             for (std::size_t k = 0; k < boxes_.size(); ++k)
-                if (CGAL::do_overlap(box, boxes_[k].bbox())) visit(int(k));
-            return;
+                if (CGAL::do_overlap(box, boxes_[k].bbox()) && visit(int(k))) return true;
+            return false;
         }
-        forCells(box, [&](std::uint64_t key) {
+        return forCells(box, [&](std::uint64_t key) {
             const auto found = cells_.find(key);
             if (found != cells_.end())
                 for (const int k : found->second)
-                    if (CGAL::do_overlap(box, boxes_[k].bbox())) visit(k);
+                    if (CGAL::do_overlap(box, boxes_[k].bbox()) && visit(k)) return true;
             return false;
         });
     }
@@ -121,9 +112,7 @@ private:
     std::unordered_map<std::uint64_t, std::vector<int>> cells_;
     std::vector<int> oversized_;
 };
-}  // namespace
 
-namespace {
 std::vector<FacePair> selfIntersectionsOnOneCore(const ToothMesh& mesh, const std::vector<ToothMesh::FaceHandle>& faces) {
     std::vector<FacePair> pairs;
     CGAL::Polygon_mesh_processing::self_intersections(faces, mesh, std::back_inserter(pairs));
@@ -215,6 +204,7 @@ std::vector<ToothMesh::FaceHandle> facesCrossing(const ToothMesh& inner, const s
         grid.forEachOverlap(outer_triangle.bbox(), [&](int k) {
             const int f = inner_boxes[std::size_t(k)].info();
             if (!crossing[f] && CGAL::do_intersect(triangle(inner, ToothMesh::FaceHandle(f)), outer_triangle)) crossing[f] = 1;
+            return false;
         });
     }
     std::vector<ToothMesh::FaceHandle> crossing_faces;

@@ -85,6 +85,30 @@ void growRegion(const ToothMesh& mesh, int rings, std::vector<char>& in_region, 
     }
 }
 
+// The faces with a corner in `region`, and the faces `also`, each once.
+std::vector<FaceHandle> facesTouching(const ToothMesh& mesh, const std::vector<VertexHandle>& region,
+                                      const std::vector<FaceHandle>& also) {
+    std::vector<char> seen(mesh.n_faces(), 0);
+    std::vector<FaceHandle> faces;
+    auto add = [&](FaceHandle f) {
+        if (!seen[f.idx()]) seen[f.idx()] = 1, faces.push_back(f);
+    };
+    for (const auto v : region)
+        for (const auto f : mesh.vf_range(v)) add(f);
+    for (const auto f : also) add(f);
+    return faces;
+}
+
+// Drops the crossings between two faces `inherited` from the scan's own, and the faces through
+// the enamel that are.
+template <class Inherited>
+void dropInherited(std::vector<FacePair>& crossings, std::vector<FaceHandle>& through, const Inherited& inherited) {
+    crossings.erase(std::remove_if(crossings.begin(), crossings.end(),
+                                   [&](const FacePair& pair) { return inherited(pair.first) && inherited(pair.second); }),
+                    crossings.end());
+    through.erase(std::remove_if(through.begin(), through.end(), inherited), through.end());
+}
+
 // The faces with a corner within `reach` of a corner of one of the `pairs`' faces, as a mask.
 std::vector<char> facesNear(const ToothMesh& mesh, const std::vector<glm::dvec3>& point, const std::vector<FacePair>& pairs,
                             double reach) {
@@ -118,8 +142,9 @@ public:
         : enamel_(enamel), options_(options), out_(out), edit_(edit),
           kept_(edit && edit->previous_state ? edit->previous_state : nullptr), n_(enamel.n_vertices()),
           frame_(layers::toothFrame(enamel, height_axis)), target_(layers::enamelThickness(enamel, frame_, thickness)),
-          axis_(glm::normalize(height_axis)), enamel_point_(n_), margin_(n_, 0), active_(n_, 1), warm_(n_, 0), position_(n_), inward_(n_),
-          room_(n_, std::numeric_limits<double>::infinity()), offset_(n_),           clear_at_(n_), clear_by_(n_, -std::numeric_limits<double>::infinity()) {
+          axis_(glm::normalize(height_axis)), enamel_point_(n_), margin_(n_, 0), active_(n_, 1), warm_(n_, 0),
+          position_(n_), inward_(n_), room_(n_, std::numeric_limits<double>::infinity()), offset_(n_), clear_at_(n_),
+          clear_by_(n_, -std::numeric_limits<double>::infinity()) {
         for (const auto v : enamel.vertices()) {
             enamel_point_[v.idx()] = toGlm(enamel.point(v));
             margin_[v.idx()] = enamel.is_boundary(v);
@@ -519,6 +544,11 @@ private:
         return left;
     }
 
+    // The faces among `faces` through the enamel; none where it has no inside.
+    std::vector<FaceHandle> throughTheEnamel(const ToothMesh& dentine, const std::vector<FaceHandle>& faces) const {
+        return closable_ ? facesCrossing(dentine, mayTouchTheEnamel(faces), enamel_) : std::vector<FaceHandle>();
+    }
+
     // The last resort of the repair: around the crossings it could not undo (with itself, or
     // through the enamel where a wall is thinner than its triangles) the dentine goes to a hair's
     // breadth under the enamel, along each vertex's own normal, round after round while faces
@@ -529,14 +559,8 @@ private:
     std::size_t collapseWhereItCrosses(ToothMesh& dentine, const Inherited& inherited) {
         const std::vector<FaceHandle> all(dentine.faces_begin(), dentine.faces_end());
         std::vector<FacePair> crossings = selfIntersections(dentine);
-        std::vector<FaceHandle> through = closable_ ? facesCrossing(dentine, all, enamel_) : std::vector<FaceHandle>();
-        auto keepOwn = [&] {
-            crossings.erase(std::remove_if(crossings.begin(), crossings.end(),
-                                           [&](const FacePair& pair) { return inherited(pair.first) && inherited(pair.second); }),
-                            crossings.end());
-            through.erase(std::remove_if(through.begin(), through.end(), inherited), through.end());
-        };
-        keepOwn();
+        std::vector<FaceHandle> through = throughTheEnamel(dentine, all);
+        dropInherited(crossings, through, inherited);
         // Kept only if it leaves fewer crossings (with itself first): next to a crease a dentine
         // this near the enamel can cross it where the offset did not.
         const std::size_t self_before = crossings.size(), through_before = through.size();
@@ -563,17 +587,10 @@ private:
                 collapsed[i] = 1;
             }
             // Checked again: the faces that moved, and those that crossed.
-            std::vector<char> face_seen(dentine.n_faces(), 0);
-            std::vector<FaceHandle> checked;
-            auto check = [&](FaceHandle f) {
-                if (!face_seen[f.idx()]) face_seen[f.idx()] = 1, checked.push_back(f);
-            };
-            for (const auto v : region)
-                for (const auto f : dentine.vf_range(v)) check(f);
-            for (const auto f : crossing_faces) check(f);
+            const std::vector<FaceHandle> checked = facesTouching(dentine, region, crossing_faces);
             crossings = selfIntersectionsOf(dentine, checked, all);
-            through = closable_ ? facesCrossing(dentine, checked, enamel_) : std::vector<FaceHandle>();
-            keepOwn();
+            through = throughTheEnamel(dentine, checked);
+            dropInherited(crossings, through, inherited);
         }
         if (crossings.size() > self_before || (crossings.size() == self_before && through.size() >= through_before)) {
             position_ = before;
@@ -644,10 +661,8 @@ private:
         } best;
         for (;;) {
             // The two checks read the same meshes and nothing else: one on each core.
-            std::future<std::vector<FaceHandle>> through_future = std::async(std::launch::async, [&] {
-                return closable_ ? facesCrossing(dentine, mayTouchTheEnamel(checked_against_enamel), enamel_)
-                                 : std::vector<FaceHandle>();
-            });
+            std::future<std::vector<FaceHandle>> through_future =
+                std::async(std::launch::async, [&] { return throughTheEnamel(dentine, checked_against_enamel); });
             std::vector<FacePair> crossings =
                 checking_all ? selfIntersections(dentine, checked) : selfIntersectionsOf(dentine, checked, all_faces);
             std::vector<FaceHandle> through_enamel = through_future.get();
@@ -657,12 +672,7 @@ private:
                 out_.scan_crossings = own.size();
                 if (!own.empty()) scan_crossing_zone = facesNear(enamel_, enamel_point_, own, 2.0 * t_high_), zone_found_now = true;
             }
-            if (!scan_crossing_zone.empty()) {
-                crossings.erase(std::remove_if(crossings.begin(), crossings.end(),
-                                               [&](const FacePair& pair) { return inherited(pair.first) && inherited(pair.second); }),
-                                crossings.end());
-                through_enamel.erase(std::remove_if(through_enamel.begin(), through_enamel.end(), inherited), through_enamel.end());
-            }
+            if (!scan_crossing_zone.empty()) dropInherited(crossings, through_enamel, inherited);
             if (crossings.empty() && through_enamel.empty()) break;
             // The checked faces hold every crossing left (those of the last round were checked
             // again), so these counts are the dentine's. Where the repair stalls it can also
@@ -718,15 +728,9 @@ private:
             for (const auto v : region) repaired[v.idx()] = 1;
             // Check again the faces that moved, and those that crossed (a crossing the region
             // could not move, after an edit, stays in sight).
-            std::vector<char> face_seen(dentine.n_faces(), 0);
-            checked.clear();
-            auto check = [&](FaceHandle f) {
-                if (!face_seen[f.idx()]) face_seen[f.idx()] = 1, checked.push_back(f);
-            };
-            for (const auto v : region)
-                for (const auto f : dentine.vf_range(v)) check(f);
-            for (const auto& [f, g] : crossings) check(f), check(g);
-            for (const auto f : through_enamel) check(f);
+            std::vector<FaceHandle> crossed = through_enamel;
+            for (const auto& [f, g] : crossings) crossed.push_back(f), crossed.push_back(g);
+            checked = facesTouching(dentine, region, crossed);
             checked_against_enamel = checked;
             checking_all = false;
         }
