@@ -95,9 +95,10 @@ int main(int argc, char** argv) {
             for (const opal::Tooth* tooth : reported) {
                 const opal::checks::DentineChecks g = opal::checks::checkDentine(*tooth, *tooth->dentineShared(), true);
                 const std::string name = split_labels ? scan.filename().string() + " " + tooth->name() : scan.filename().string();
+                const std::string crosses = g.crosses_enamel ? "yes (" + std::to_string(g.enamel_crossing_faces) + ")" : "no";
                 std::printf("| %s | %zu | %s | %zu | %s / %zu%s | %.1f%% of %zu | %.3f / %.3f / %.3f | %.0f |\n",
                             name.c_str(), tooth->enamel().n_faces(), method, g.self_intersections,
-                            g.crosses_enamel ? "yes" : "no", g.outside, g.enamel_has_inside ? "" : " (sheet)",
+                            crosses.c_str(), g.outside, g.enamel_has_inside ? "" : " (sheet)",
                             100.0 * g.within_quarter_fraction, g.checked_for_distance, g.error_p50, g.error_p95,
                             g.error_p99, times[times.size() / 2]);
             }

@@ -145,10 +145,8 @@ public:
           axis_(glm::normalize(height_axis)), enamel_point_(n_), margin_(n_, 0), active_(n_, 1), warm_(n_, 0),
           position_(n_), inward_(n_), room_(n_, std::numeric_limits<double>::infinity()), offset_(n_), clear_at_(n_),
           clear_by_(n_, -std::numeric_limits<double>::infinity()) {
-        for (const auto v : enamel.vertices()) {
-            enamel_point_[v.idx()] = toGlm(enamel.point(v));
-            margin_[v.idx()] = enamel.is_boundary(v);
-        }
+        for (const auto v : enamel.vertices()) enamel_point_[v.idx()] = toGlm(enamel.point(v));
+        for (const auto v : enamel.vertices()) margin_[v.idx()] = enamel.is_boundary(v) && marginPlaneLeadsInward(v);
         t_low_ = *std::min_element(target_.begin(), target_.end());
         t_high_ = *std::max_element(target_.begin(), target_.end());
     }
@@ -177,6 +175,62 @@ public:
     }
 
 private:
+    // A boundary vertex keeps to the margin's plane (a crown shell's cervical line, which the
+    // dentine's follows) only where that plane leads into the tooth under each face around it.
+    // Where it does not (an intraoral scan's ragged gum cut, which runs over the lingual floor and
+    // up the sides of the teeth) the plane's direction runs along or out of a face, and the
+    // dentine face there crosses the enamel face at any offset, however small.
+    bool marginPlaneLeadsInward(VertexHandle v) const {
+        const glm::dvec3 own = -toGlm(enamel_.normal(v));
+        const glm::dvec3 in_plane = inMarginPlane(own, axis_);
+        for (const glm::dvec3& normal : inwardFaceNormals(v))
+            if (glm::dot(in_plane, normal) < 0.5) return false;
+        return true;
+    }
+
+    // The inward unit normal of each face around `v`.
+    std::vector<glm::dvec3> inwardFaceNormals(VertexHandle v) const {
+        std::vector<glm::dvec3> normals;
+        for (const auto f : enamel_.vf_range(v)) {
+            std::array<glm::dvec3, 3> p;
+            int k = 0;
+            for (const auto w : enamel_.fv_range(f)) p[k++] = enamel_point_[w.idx()];
+            const glm::dvec3 normal = glm::cross(p[1] - p[0], p[2] - p[0]);
+            if (const double length = glm::length(normal); length > 0.0) normals.push_back(-normal / length);
+        }
+        return normals;
+    }
+
+    // The direction from `v` that leads farthest into the least favourable of the faces around it
+    // (for a margin vertex, within the margin's plane): among the faces' own normals, their mean
+    // and the bisectors of each two of them. The vertex normal, a mean, can lead out of one face
+    // where they spread over more than a hemisphere's side (a flap of a scan's cut edge), and a
+    // point moved along it, however little, lies outside that face.
+    glm::dvec3 intoEveryFace(VertexHandle v) const {
+        const std::vector<glm::dvec3> normals = inwardFaceNormals(v);
+        std::vector<glm::dvec3> candidates = normals;
+        glm::dvec3 mean(0.0);
+        for (std::size_t a = 0; a < normals.size(); ++a) {
+            mean += normals[a];
+            for (std::size_t b = a + 1; b < normals.size(); ++b) candidates.push_back(normals[a] + normals[b]);
+        }
+        candidates.push_back(mean);
+        const bool in_plane = margin_[v.idx()];
+        glm::dvec3 best = -glm::normalize(toGlm(enamel_.normal(v)));
+        if (in_plane) best = inMarginPlane(best, axis_);
+        double best_worst = -2.0;
+        for (glm::dvec3 d : candidates) {
+            if (in_plane) d = inMarginPlane(d, axis_);
+            const double length = glm::length(d);
+            if (!(length > 1e-9)) continue;
+            d /= length;
+            double worst = 2.0;
+            for (const glm::dvec3& n : normals) worst = std::min(worst, glm::dot(d, n));
+            if (worst > best_worst) best_worst = worst, best = d;
+        }
+        return best;
+    }
+
     // After an edit: the vertices it can reach are recomputed (active), the others keep their
     // dentine; the enamel asked about is the part within reach of the active vertices' queries
     // (rays that matter end within 2.5 t, points lie within 3 t of their vertex).
@@ -544,9 +598,10 @@ private:
         return left;
     }
 
-    // The faces among `faces` through the enamel; none where it has no inside.
+    // The faces among `faces` through the enamel (on an open sheet too: it has no inside, but its
+    // faces are still not to be crossed).
     std::vector<FaceHandle> throughTheEnamel(const ToothMesh& dentine, const std::vector<FaceHandle>& faces) const {
-        return closable_ ? facesCrossing(dentine, mayTouchTheEnamel(faces), enamel_) : std::vector<FaceHandle>();
+        return facesCrossing(dentine, mayTouchTheEnamel(faces), enamel_);
     }
 
     // The last resort of the repair: around the crossings it could not undo (with itself, or
@@ -566,25 +621,32 @@ private:
         const std::size_t self_before = crossings.size(), through_before = through.size();
         const std::vector<glm::dvec3> before = position_;
         std::vector<char> collapsed(n_, 0);
-        for (int round = 0; round < 8 && (!crossings.empty() || !through.empty()); ++round) {
+        for (int round = 0; round < 10 && (!crossings.empty() || !through.empty()); ++round) {
             std::vector<char> in_region(n_, 0);
             std::vector<VertexHandle> region;
             std::vector<FaceHandle> crossing_faces(through);
             for (const auto& [f, g] : crossings) crossing_faces.push_back(f), crossing_faces.push_back(g);
             for (const auto face : crossing_faces)
                 for (const auto v : dentine.fv_range(face))
-                    if (!in_region[v.idx()]) in_region[v.idx()] = 1, region.push_back(v);
+                    if (!in_region[v.idx()]) in_region[v.idx()] = 2, region.push_back(v);
             growRegion(dentine, 1, in_region, region);
             keepActive(region);
-            region.erase(std::remove_if(region.begin(), region.end(), [&](VertexHandle v) { return collapsed[v.idx()]; }),
+            // The ring grown around the crossing goes under the enamel once; a corner of a face
+            // still crossing goes ten times nearer to it (next to a fold of the scan's cut edge,
+            // whose faces nearly lie on one another), as far as a ten-thousandth of t.
+            region.erase(std::remove_if(region.begin(), region.end(),
+                                        [&](VertexHandle v) {
+                                            const std::size_t i = v.idx();
+                                            return collapsed[i] >= 3 || (collapsed[i] && in_region[i] != 2);
+                                        }),
                          region.end());
             if (region.empty()) break;
             for (const auto v : region) {
                 const std::size_t i = v.idx();
-                const glm::dvec3 own = -glm::normalize(toGlm(enamel_.normal(v)));
-                position_[i] = enamel_point_[i] + 0.01 * t_low_ * (margin_[i] ? inMarginPlane(own, axis_) : own);
+                const double depth = 0.01 * t_low_ * std::pow(0.1, collapsed[i]);
+                position_[i] = enamel_point_[i] + depth * intoEveryFace(v);
                 dentine.set_point(v, toVec3f(position_[i]));
-                collapsed[i] = 1;
+                ++collapsed[i];
             }
             // Checked again: the faces that moved, and those that crossed.
             const std::vector<FaceHandle> checked = facesTouching(dentine, region, crossing_faces);
@@ -598,8 +660,9 @@ private:
                 if (collapsed[i]) dentine.set_point(VertexHandle(int(i)), toVec3f(position_[i]));
             return self_before;
         }
-        out_.collapsed_vertices = static_cast<std::size_t>(std::count(collapsed.begin(), collapsed.end(), 1));
-        if (closable_) out_.enamel_crossings = through.size();
+        out_.collapsed_vertices =
+            static_cast<std::size_t>(std::count_if(collapsed.begin(), collapsed.end(), [](char depth) { return depth > 0; }));
+        out_.enamel_crossings = through.size();
         return crossings.size();
     }
 
@@ -739,7 +802,7 @@ private:
             if (closable_) out_.enamel_crossings = facesCrossing(dentine, all_faces, enamel_).size();
         }
         // An enamel without an inside (an open sheet: an intraoral scan's teeth and gums in one
-        // surface) is not repaired against: the dentine faces through it are counted only.
+        // surface): the dentine faces left through it are counted over all of them.
         if (!closable_) out_.enamel_crossings = facesCrossing(dentine, all_faces, enamel_).size();
         out_.repaired_vertices = static_cast<std::size_t>(std::count(repaired.begin(), repaired.end(), 1));
         recomputeNormals(dentine);

@@ -21,7 +21,8 @@
 //    left or the crossings stop getting fewer; the dentine with the fewest is kept, and what
 //    still crosses then goes, as a last resort, just under the enamel (all enamel there).
 // Vertices of a margin (boundary) move in the margin's plane, perpendicular to the height axis,
-// so that the dentine's margin stays aligned with the enamel's.
+// so that the dentine's margin stays aligned with the enamel's, where that plane leads into the
+// tooth (not along a ragged gum cut that runs over the lingual floor).
 
 #include "opal/mesh/ToothMesh.h"
 #include "opal/scene/Tooth.h"

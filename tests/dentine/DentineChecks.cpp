@@ -87,6 +87,16 @@ DentineChecks checkDentine(const Tooth& tooth, const ToothMesh& dentine, bool co
         g.self_intersections = CGAL::Polygon_mesh_processing::does_self_intersect(dentine) ? 1 : 0;
     }
     g.crosses_enamel = CGAL::Polygon_mesh_processing::do_intersect(dentine, enamel);
+    Tree enamel_surface(faces(enamel).first, faces(enamel).second, enamel);
+    if (g.crosses_enamel)
+        for (const auto f : dentine.faces()) {
+            std::vector<Kernel::Point_3> corners;
+            for (const auto v : dentine.fv_range(f)) {
+                const auto& p = dentine.point(v);
+                corners.emplace_back(p[0], p[1], p[2]);
+            }
+            if (enamel_surface.do_intersect(Kernel::Triangle_3(corners[0], corners[1], corners[2]))) ++g.enamel_crossing_faces;
+        }
 
     const ToothMesh closed = capped(enamel);
     // A sheet whose holes do not cap into a closed surface (an intraoral scan's ragged gum line
@@ -129,7 +139,6 @@ DentineChecks checkDentine(const Tooth& tooth, const ToothMesh& dentine, bool co
     // The room is found against the capped enamel; the distance is to the enamel itself (a cap
     // over a crown's margin is no enamel).
     Tree surface(faces(closed).first, faces(closed).second, closed);
-    Tree enamel_surface(faces(enamel).first, faces(enamel).second, enamel);
     enamel_surface.accelerate_distance_queries();
     std::size_t within = 0;
     std::vector<double> errors;

@@ -14,6 +14,7 @@ namespace opal::checks {
 struct DentineChecks {
     std::size_t self_intersections = 0;   // (a): pairs of dentine faces that intersect
     bool crosses_enamel = true;           // (b)
+    std::size_t enamel_crossing_faces = 0; // (b): dentine faces that intersect or touch the enamel
     std::size_t outside = 0;              // (b): dentine vertices outside the (capped) enamel
     bool enamel_has_inside = true;        // (b): its holes cap into a closed surface
     std::size_t checked_for_distance = 0; // (c): vertices where the tooth is thicker than 2t

@@ -141,12 +141,14 @@ protected:
 };
 
 // What is asserted: (a) and (d) everywhere; (b) where the enamel has an inside (`inside`), and on
-// an open sheet at most `sheet_outside` vertices outside; (c) at least `within` of the vertices
-// within ±25% of t (95% is the goal; docs/dentine.md says where it is not met yet).
+// an open sheet at most `sheet_outside` vertices outside and `sheet_crossing_faces` dentine faces
+// through it; (c) at least `within` of the vertices within ±25% of t (95% is the goal;
+// docs/dentine.md says where it is not met yet).
 struct Expected {
     bool inside = true;
     double within = 0.95;
     std::size_t sheet_outside = 0;
+    std::size_t sheet_crossing_faces = 0;
 };
 
 void expectGuarantees(const Tooth& tooth, const Expected& expected) {
@@ -158,6 +160,7 @@ void expectGuarantees(const Tooth& tooth, const Expected& expected) {
         EXPECT_EQ(g.outside, 0u) << tooth.name() << " (b)";
     } else {
         EXPECT_LE(g.outside, expected.sheet_outside) << tooth.name() << " (b)";
+        EXPECT_LE(g.enamel_crossing_faces, expected.sheet_crossing_faces) << tooth.name() << " (b)";
     }
     EXPECT_GE(g.within_quarter_fraction, expected.within) << tooth.name() << " (c)";
     EXPECT_GT(g.checked_for_distance, tooth.enamel().n_vertices() / 4) << tooth.name() << " (c) checks too few vertices";
@@ -180,12 +183,13 @@ TEST_F(DentineGuarantees, RobustDentineOfTheSharedScansStaysInsideAtTheIntendedT
     if (!std::filesystem::exists(sharedScans())) GTEST_SKIP() << "no shared scans at " << sharedScans();
     // The stone-model arch has a test of its own (below). The intraoral arch is an open
     // sheet of teeth and gums without an inside: a few of its dentine's vertices lie on the outer
-    // side of the sheet, between the teeth.
+    // side of the sheet, between the teeth, and one face crosses it, at a flap of its gum cut
+    // (two faces folded onto each other, with no room between them for any offset).
     const std::pair<const char*, Expected> scans[] = {
         {"molar_upper_first_crown_U3_bluesky.stl", {}},
         {"incisor_upper_central_crown_U8_bluesky.stl", {}},
         {"molar_mandibular_with_roots_sgldbench.ply", {}},
-        {"arch_lower_intraoral_iosseg_027_L_16k.ply", {false, 0.95, 20}},
+        {"arch_lower_intraoral_iosseg_027_L_16k.ply", {false, 0.95, 10, 2}},
         {"incisor_upper_central_crown_lowpoly_molars_t8.obj", {}},
     };
     for (const auto& [scan, expected] : scans) {
@@ -216,8 +220,9 @@ TEST_F(DentineGuarantees, OnAStoneArchThatCrossesItselfTheDentineKeepsFewCrossin
 }
 
 // The intraoral arch split by its label colours: 13 crowns, open at the gum line and, where they
-// touched their neighbours, up their sides. None crosses itself; together they keep at most 1% of
-// their vertices outside their capped crowns; (c) holds on most and reaches 65% on every one.
+// touched their neighbours, up their sides. None crosses itself or its enamel; together they keep
+// at most 1% of their vertices outside their capped crowns (under the caps: the caps are no
+// enamel); (c) holds on most and reaches 65% on every one.
 TEST_F(DentineGuarantees, TheCrownsOfALabelledIntraoralArchKeepTheirDentineInside) {
     if (!std::filesystem::exists(sharedScans())) GTEST_SKIP() << "no shared scans at " << sharedScans();
     auto surfaces = import(sharedScans() / "arch_lower_intraoral_iosseg_027_L_16k.ply");
@@ -235,6 +240,7 @@ TEST_F(DentineGuarantees, TheCrownsOfALabelledIntraoralArchKeepTheirDentineInsid
         const DentineChecks g = checkDentine(crown, *crown.dentineShared(), /*count_self_intersections=*/true);
         EXPECT_EQ(g.self_intersections, 0u) << crown.name() << " (a)";
         EXPECT_TRUE(g.enamel_has_inside) << crown.name();
+        EXPECT_FALSE(g.crosses_enamel) << crown.name() << " (b)";
         EXPECT_TRUE(g.same_connectivity) << crown.name() << " (d)";
         outside += g.outside;
         vertices += crown.enamel().n_vertices();
