@@ -7,6 +7,7 @@
 #include "ToothEdits.h"
 
 #include "opal/app/SceneLoading.h"
+#include "opal/mesh/TriangleBvh.h"
 #include "opal/plugin/DentineBuilder.h"
 #include "opal/plugin/PluginRegistry.h"
 #include "opal/util/Paths.h"
@@ -106,11 +107,44 @@ void BM_RobustDentineAfterLocalEdit(benchmark::State& state) {
     state.counters["triangles"] = static_cast<double>(teeth.front().enamel().n_faces());
 }
 
+// The hierarchy over a scan's triangles that the robust builder's rays and closest points search,
+// built once per build (the "trees" step of OPAL_DENTINE_STEPS).
+void BM_TriangleBvhBuild(benchmark::State& state) {
+    const auto index = static_cast<std::size_t>(state.range(0));
+    if (index >= scans().size()) {
+        state.SkipWithError("no such scan here");
+        return;
+    }
+    std::vector<opal::Tooth> teeth;
+    if (auto imported = opal::importScans(plugins(), {scans()[index]}, teeth); !imported) {
+        state.SkipWithError(imported.error().c_str());
+        return;
+    }
+    std::vector<opal::TriangleBvh::Triangle> triangles;
+    for (const auto& tooth : teeth)
+        for (const auto f : tooth.enamel().faces()) {
+            opal::TriangleBvh::Triangle t;
+            int k = 0;
+            for (const auto v : tooth.enamel().fv_range(f)) {
+                const auto& p = tooth.enamel().point(v);
+                t[k++] = glm::dvec3(p[0], p[1], p[2]);
+            }
+            triangles.push_back(t);
+        }
+    state.SetLabel(scans()[index].filename().string());
+    for (auto _ : state) {
+        const opal::TriangleBvh tree(triangles);
+        benchmark::DoNotOptimize(tree.size());
+    }
+    state.counters["triangles"] = static_cast<double>(triangles.size());
+}
+
 void BM_RobustDentine(benchmark::State& state) { buildDentine(state, "robust"); }
 void BM_ScalingDentine(benchmark::State& state) { buildDentine(state, "scaling"); }
 
 BENCHMARK(BM_RobustDentine)->DenseRange(0, 5)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_RobustDentineAfterLocalEdit)->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->Iterations(6);
+BENCHMARK(BM_TriangleBvhBuild)->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ScalingDentine)->DenseRange(0, 5)->Unit(benchmark::kMillisecond)->Iterations(20);
 
 }  // namespace

@@ -5,7 +5,6 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
-#include <future>
 #include <memory>
 
 namespace opal::dentine {
@@ -14,34 +13,55 @@ namespace opal::dentine {
 // doubles serve. (The crossings, which are decisions, are found with CGAL's exact predicates:
 // MeshIntersections.cpp.)
 struct EnamelQueries::Trees {
-    std::unique_ptr<TriangleBvh> surface, caps;
+    std::shared_ptr<const TriangleBvh> surface;
+    std::unique_ptr<TriangleBvh> caps;
+    bool whole = false;  // the surface's hierarchy covers all of the enamel, in face order
 };
+
+namespace {
+TriangleBvh::Triangle triangleOf(const ToothMesh& enamel, ToothMesh::FaceHandle f) {
+    TriangleBvh::Triangle t;
+    int k = 0;
+    for (const auto v : enamel.fv_range(f)) {
+        const auto& q = enamel.point(v);
+        t[k++] = glm::dvec3(q[0], q[1], q[2]);
+    }
+    return t;
+}
+}  // namespace
 
 EnamelQueries::EnamelQueries(const ToothMesh& enamel, std::vector<std::array<glm::dvec3, 3>> caps,
                              const std::vector<ToothMesh::FaceHandle>& faces)
     : trees_(new Trees) {
     std::vector<TriangleBvh::Triangle> surface;
-    auto add = [&](ToothMesh::FaceHandle f) {
-        TriangleBvh::Triangle t;
-        int k = 0;
-        for (const auto v : enamel.fv_range(f)) {
-            const auto& q = enamel.point(v);
-            t[k++] = glm::dvec3(q[0], q[1], q[2]);
-        }
-        surface.push_back(t);
-    };
     if (faces.empty()) {
         surface.reserve(enamel.n_faces());
-        for (const auto f : enamel.faces()) add(f);
+        for (const auto f : enamel.faces()) surface.push_back(triangleOf(enamel, f));
     } else {
         surface.reserve(faces.size());
-        for (const auto f : faces) add(f);
+        for (const auto f : faces) surface.push_back(triangleOf(enamel, f));
     }
-    // The two hierarchies side by side, one on each core.
-    std::future<std::unique_ptr<TriangleBvh>> cap_tree =
-        std::async(std::launch::async, [&caps] { return std::make_unique<TriangleBvh>(std::move(caps)); });
-    trees_->surface = std::make_unique<TriangleBvh>(std::move(surface));
-    trees_->caps = cap_tree.get();
+    trees_->whole = faces.empty();
+    // (TriangleBvh builds a large hierarchy's two halves on two cores; the caps' is small.)
+    trees_->surface = std::make_shared<const TriangleBvh>(std::move(surface));
+    trees_->caps = std::make_unique<TriangleBvh>(std::move(caps));
+}
+
+EnamelQueries::EnamelQueries(const ToothMesh& enamel, std::vector<std::array<glm::dvec3, 3>> caps,
+                             const TriangleBvh& whole_enamel_before, const std::vector<ToothMesh::FaceHandle>& moved)
+    : trees_(new Trees) {
+    std::vector<std::pair<int, TriangleBvh::Triangle>> moved_triangles;
+    moved_triangles.reserve(moved.size());
+    for (const auto f : moved) moved_triangles.emplace_back(f.idx(), triangleOf(enamel, f));
+    auto surface = std::make_shared<TriangleBvh>(whole_enamel_before);
+    surface->moveTriangles(moved_triangles);
+    trees_->surface = std::move(surface);
+    trees_->whole = true;
+    trees_->caps = std::make_unique<TriangleBvh>(std::move(caps));
+}
+
+std::shared_ptr<const TriangleBvh> EnamelQueries::wholeEnamel() const {
+    return trees_->whole ? trees_->surface : nullptr;
 }
 
 EnamelQueries::~EnamelQueries() = default;

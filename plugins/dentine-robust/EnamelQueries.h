@@ -12,6 +12,10 @@
 #include <optional>
 #include <vector>
 
+namespace opal {
+class TriangleBvh;
+}
+
 namespace opal::dentine {
 
 class EnamelQueries {
@@ -20,6 +24,10 @@ public:
     // `faces`: the part of the enamel to ask about (around an edit); empty for all of it.
     EnamelQueries(const ToothMesh& enamel, std::vector<std::array<glm::dvec3, 3>> caps,
                   const std::vector<ToothMesh::FaceHandle>& faces = {});
+    // After an edit: the hierarchy over the whole enamel as it was before (`wholeEnamel` of the
+    // last build), refitted to the faces the edit `moved`, instead of one built anew.
+    EnamelQueries(const ToothMesh& enamel, std::vector<std::array<glm::dvec3, 3>> caps,
+                  const TriangleBvh& whole_enamel_before, const std::vector<ToothMesh::FaceHandle>& moved);
     ~EnamelQueries();
     EnamelQueries(const EnamelQueries&) = delete;
     EnamelQueries& operator=(const EnamelQueries&) = delete;
@@ -37,6 +45,10 @@ public:
     // `radius`; nullopt when none does. One search for both questions: is anything that near,
     // and where.
     std::optional<glm::dvec3> closestWithin(const glm::dvec3& p, double radius) const;
+
+    // The hierarchy over the whole enamel (its triangles in face order), for the next edit; null
+    // when it was built over a part of it.
+    std::shared_ptr<const TriangleBvh> wholeEnamel() const;
 
 private:
     struct Trees;

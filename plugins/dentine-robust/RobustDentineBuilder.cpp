@@ -6,6 +6,8 @@
 
 #include <QtGlobal>
 
+#include <chrono>
+
 namespace opal::dentine {
 
 namespace {
@@ -18,6 +20,7 @@ bool sameHeightRange(const ToothMesh& a, const ToothMesh& b, const glm::dvec3& a
 }  // namespace
 
 Result<ToothMesh> RobustDentineBuilder::doBuild(const Tooth& tooth, const EnamelThickness& thickness) const {
+    const auto start = std::chrono::steady_clock::now();
     RobustOffsetReport report;
     Result<ToothMesh> dentine = makeError("not built");
     // An edit of a tooth built lately (at most a quarter of its vertices moved) is updated where
@@ -40,14 +43,7 @@ Result<ToothMesh> RobustDentineBuilder::doBuild(const Tooth& tooth, const Enamel
         kept_state = std::move(state);
     }
     if (!dentine) return dentine;
-    // OPAL_DENTINE_STEPS=1: the time of each step, for profiling (docs/performance.md).
-    if (qEnvironmentVariableIsSet("OPAL_DENTINE_STEPS")) {
-        const auto& ms = report.ms;
-        qInfo("%s: %zu of %zu vertices; ms: reach %.1f, directions %.1f, trees %.1f, room %.1f, offsets %.1f, "
-              "onto offset %.1f, untangle %.1f, repair %.1f (%d rounds)",
-              tooth.name().c_str(), report.recomputed_vertices, tooth.enamel().n_vertices(), ms.reach, ms.directions,
-              ms.trees, ms.room, ms.offsets, ms.onto_offset, ms.untangle, ms.repair, report.repair_rounds);
-    }
+    const double offset_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     if (report.scan_crossings > 0)
         qWarning("%s: the scan intersects itself in %zu places; its dentine keeps %zu crossings", tooth.name().c_str(),
                  report.scan_crossings, report.inherited_crossings);
@@ -62,6 +58,17 @@ Result<ToothMesh> RobustDentineBuilder::doBuild(const Tooth& tooth, const Enamel
                                              : "the repair stopped when it no longer reduced them");
     recent_.remember(tooth, connectivity, thickness, std::make_shared<const ToothMesh>(*dentine),
                      std::move(kept_state));
+    // OPAL_DENTINE_STEPS=1: the time of each step, for profiling (docs/performance.md); total:
+    // the whole build, with finding the tooth among the recent ones and remembering it.
+    if (qEnvironmentVariableIsSet("OPAL_DENTINE_STEPS")) {
+        const auto& ms = report.ms;
+        const double total = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        qInfo("%s: %zu of %zu vertices; ms: setup %.1f, reach %.1f, directions %.1f, trees %.1f, room %.1f, offsets %.1f, "
+              "onto offset %.1f, untangle %.1f, repair %.1f (%d rounds); offset found after %.1f, total %.1f",
+              tooth.name().c_str(), report.recomputed_vertices, tooth.enamel().n_vertices(), ms.setup, ms.reach,
+              ms.directions, ms.trees, ms.room, ms.offsets, ms.onto_offset, ms.untangle, ms.repair, report.repair_rounds,
+              offset_ms, total);
+    }
     return dentine;
 }
 

@@ -9,6 +9,7 @@
 #include "opal/layers/ToothFrame.h"
 #include "opal/mesh/BoundaryLoops.h"
 #include "opal/mesh/MeshGeometry.h"
+#include "opal/mesh/TriangleBvh.h"
 #include "opal/util/ParallelFor.h"
 
 #include <glm/geometric.hpp>
@@ -152,7 +153,7 @@ public:
     }
 
     // What this build found at each vertex, for the next edit.
-    OffsetState state() const { return {inward_, room_, offset_}; }
+    OffsetState state() const { return {inward_, room_, offset_, queries_ ? queries_->wholeEnamel() : nullptr}; }
 
     Result<ToothMesh> run() {
         Stopwatch clock;
@@ -338,7 +339,18 @@ private:
                 caps.push_back({enamel_point_[loop.vertices[t[0]].idx()], enamel_point_[loop.vertices[t[1]].idx()],
                                 enamel_point_[loop.vertices[t[2]].idx()]});
         Stopwatch trees;
-        queries_ = std::make_unique<EnamelQueries>(enamel_, std::move(caps), query_faces_);
+        if (edit_ && kept_ && kept_->enamel_tree) {
+            // After an edit, the last build's hierarchy refitted to the faces around the vertices
+            // the edit moved.
+            std::vector<char> moved(enamel_.n_faces(), 0);
+            std::vector<FaceHandle> moved_faces;
+            for (const int i : edit_->moved)
+                for (const auto f : enamel_.vf_range(VertexHandle(i)))
+                    if (!moved[f.idx()]) moved[f.idx()] = 1, moved_faces.push_back(f);
+            queries_ = std::make_unique<EnamelQueries>(enamel_, std::move(caps), *kept_->enamel_tree, moved_faces);
+        } else {
+            queries_ = std::make_unique<EnamelQueries>(enamel_, std::move(caps), query_faces_);
+        }
         out_.ms.trees = trees.lap();
         // The ray starts a little inside, so that it does not hit the faces around its own vertex.
         const double start = 1e-5 * boundingBox(enamel_).diagonal();
@@ -848,9 +860,12 @@ Result<ToothMesh> offsetDentine(const ToothMesh& enamel, const glm::dvec3& heigh
     out = {};
     if (edit && edit->previous_state &&
         (edit->previous_state->inward.size() != n || edit->previous_state->room.size() != n ||
-         edit->previous_state->offset.size() != n))
+         edit->previous_state->offset.size() != n ||
+         (edit->previous_state->enamel_tree && edit->previous_state->enamel_tree->size() != enamel.n_faces())))
         return makeError("the edit's previous state does not match the enamel");
+    Stopwatch setup;
     DentineOffset offset(enamel, height_axis, thickness, options, out, edit);
+    out.ms.setup = setup.lap();
     Result<ToothMesh> dentine = offset.run();
     if (dentine && state) *state = offset.state();
     return dentine;

@@ -28,7 +28,12 @@
 #include "opal/scene/Tooth.h"
 #include "opal/util/Result.h"
 
+#include <memory>
 #include <vector>
+
+namespace opal {
+class TriangleBvh;
+}
 
 namespace opal::dentine {
 
@@ -48,10 +53,12 @@ struct RobustOffsetReport {
     // Vertices the repair's last resort put just under the enamel, around crossings it could not
     // undo otherwise.
     std::size_t collapsed_vertices = 0;
-    // Wall-clock time of each step, in ms (steps 1-6 of the list above; reach: what an edit
-    // reaches; trees: the hierarchies over the enamel's triangles).
+    // Wall-clock time of each step, in ms (steps 1-6 of the list above; setup: the tooth's frame
+    // and eq. 5 at each vertex; reach: what an edit reaches; trees: the hierarchies over the
+    // enamel's triangles).
     struct StepTimes {
-        double reach = 0, directions = 0, trees = 0, room = 0, offsets = 0, onto_offset = 0, untangle = 0, repair = 0;
+        double setup = 0, reach = 0, directions = 0, trees = 0, room = 0, offsets = 0, onto_offset = 0, untangle = 0,
+               repair = 0;
     } ms;
 };
 
@@ -70,10 +77,12 @@ struct RobustOffsetOptions {
 
 // What a build found at each vertex, kept for the next edit of the tooth: the points farther
 // than t from the edit keep their directions, rooms and offsets (an edit changes them there by
-// less than the smoothing of the directions does).
+// less than the smoothing of the directions does), and the enamel's hierarchy is refitted.
 struct OffsetState {
     std::vector<glm::dvec3> inward;
     std::vector<double> room, offset;
+    // The hierarchy over the enamel's triangles, refitted after the edit instead of built anew.
+    std::shared_ptr<const TriangleBvh> enamel_tree;
 };
 
 // An edit that moved some of the enamel's vertices (the mesh is otherwise the same): the

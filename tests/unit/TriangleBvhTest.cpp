@@ -131,6 +131,39 @@ TEST(TriangleBvh, ARayMeetsFirstTheTriangleThatSearchingEveryTriangleFindsFirst)
     EXPECT_LT(hits, 450);
 }
 
+// More triangles than one core builds alone (the root's halves are built side by side), a tenth
+// of them then moved as an edit moves a scan's vertices: the refitted hierarchy finds what
+// searching every moved triangle finds, for points and for rays aimed at moved triangles.
+TEST(TriangleBvh, AfterSomeTrianglesMoveItFindsWhatSearchingEveryTriangleFinds) {
+    std::mt19937 random(17);
+    auto triangles = scatteredTriangles(random, 12000);
+    TriangleBvh bvh(triangles);
+    std::uniform_real_distribution<double> shift(-3.0, 3.0), around(-12.0, 12.0);
+    std::vector<std::pair<int, TriangleBvh::Triangle>> moved;
+    for (std::size_t i = 0; i < triangles.size(); i += 10) {
+        const glm::dvec3 by(shift(random), shift(random), shift(random));
+        for (glm::dvec3& corner : triangles[i]) corner += by;
+        moved.emplace_back(int(i), triangles[i]);
+    }
+    bvh.moveTriangles(moved);
+    for (int query = 0; query < 300; ++query) {
+        // Half the points next to a moved triangle, where it was not before.
+        const auto& near_moved = triangles[std::size_t(query) * 10 % triangles.size()];
+        const glm::dvec3 p = query % 2 ? near_moved[0] + glm::dvec3(0.05, -0.03, 0.02)
+                                       : glm::dvec3(around(random), around(random), around(random));
+        const double truth = bruteForceSquaredDistance(triangles, p);
+        const TriangleBvh::Closest found = bvh.closest(p);
+        ASSERT_GE(found.triangle, 0);
+        EXPECT_NEAR(found.squared_distance, truth, 1e-12 * (1.0 + truth)) << "query " << query;
+        // A ray from afar at the centre of a moved triangle meets a triangle no farther than it.
+        const glm::dvec3 centre = (near_moved[0] + near_moved[1] + near_moved[2]) / 3.0;
+        const glm::dvec3 origin = centre + glm::dvec3(0.0, 0.0, 40.0);
+        const std::optional<double> hit = bvh.firstHit(origin, glm::dvec3(0.0, 0.0, -1.0), 100.0);
+        ASSERT_TRUE(hit.has_value()) << "query " << query;
+        EXPECT_LE(*hit, 40.0 + 1e-9);
+    }
+}
+
 TEST(TriangleBvh, AnEmptySetHasNothingNear) {
     const TriangleBvh bvh({});
     EXPECT_EQ(bvh.closest(glm::dvec3(0.0)).triangle, -1);

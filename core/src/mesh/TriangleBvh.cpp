@@ -3,11 +3,14 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <future>
 
 namespace opal {
 
 namespace {
 constexpr std::uint32_t kLeafSize = 4;
+// Fewer triangles than this are built on one core (a thread costs more than it saves).
+constexpr std::size_t kParallelBuild = 8192;
 
 // The squared distance from p to the box (0 inside it).
 double squaredDistanceToBox(const glm::dvec3& p, const glm::dvec3& min, const glm::dvec3& max) {
@@ -38,42 +41,110 @@ glm::dvec3 closestPointOnTriangle(const glm::dvec3& p, const glm::dvec3& a, cons
     return a + v * ab + w * ac;
 }
 
+// What the build sorts: each triangle's box and centroid, by index (the triangles themselves, nine
+// doubles each, are laid out once at the end in the order the build left their indices).
+struct TriangleBvh::Builder {
+    struct Box {
+        glm::dvec3 min, max;
+    };
+    std::vector<Box> boxes;
+    std::vector<glm::dvec3> centres;  // apart from the boxes: the sort reads only these
+    std::vector<std::uint32_t> order;
+
+    // The nodes of the subtree over order[begin, end), depth first, with their second children's
+    // indices local to `nodes` (they are offset when the subtree is appended to another).
+    void build(std::uint32_t begin, std::uint32_t end, std::vector<Node>& nodes) {
+        const std::uint32_t index = std::uint32_t(nodes.size());
+        nodes.emplace_back();
+        const std::uint32_t middle = split(begin, end, nodes[index]);
+        if (middle == begin) return;  // a leaf
+        build(begin, middle, nodes);  // the first child follows its parent
+        const std::uint32_t second = std::uint32_t(nodes.size());
+        build(middle, end, nodes);
+        nodes[index].first = second, nodes[index].count = 0;
+    }
+
+    // Bounds `node` over order[begin, end) and, unless it is small enough for a leaf (then it
+    // becomes one, and `begin` is returned), splits the range at the median along the longest
+    // axis of the centroids: order[begin, middle) lie below it.
+    std::uint32_t split(std::uint32_t begin, std::uint32_t end, Node& node) {
+        node.min = glm::dvec3(std::numeric_limits<double>::infinity());
+        node.max = -node.min;
+        glm::dvec3 low = node.min, high = node.max;
+        for (std::uint32_t i = begin; i < end; ++i) {
+            const Box& box = boxes[order[i]];
+            node.min = glm::min(node.min, box.min), node.max = glm::max(node.max, box.max);
+            low = glm::min(low, centres[order[i]]), high = glm::max(high, centres[order[i]]);
+        }
+        if (end - begin <= kLeafSize) {
+            node.first = begin, node.count = end - begin;
+            return begin;
+        }
+        const glm::dvec3 extent = high - low;
+        const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : extent.y >= extent.z ? 1 : 2;
+        const std::uint32_t middle = begin + (end - begin) / 2;
+        std::nth_element(order.begin() + begin, order.begin() + middle, order.begin() + end,
+                         [this, axis](std::uint32_t a, std::uint32_t b) { return centres[a][axis] < centres[b][axis]; });
+        return middle;
+    }
+};
+
 TriangleBvh::TriangleBvh(std::vector<Triangle> triangles) {
-    triangles_.reserve(triangles.size());
-    for (std::size_t i = 0; i < triangles.size(); ++i) triangles_.push_back({triangles[i], int(i)});
-    if (triangles_.empty()) return;
-    nodes_.reserve(2 * triangles_.size() / kLeafSize + 1);
-    build(0, std::uint32_t(triangles_.size()));
+    if (triangles.empty()) return;
+    const std::size_t n = triangles.size();
+    Builder builder;
+    builder.boxes.resize(n), builder.centres.resize(n), builder.order.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const Triangle& t = triangles[i];
+        builder.boxes[i] = {glm::min(glm::min(t[0], t[1]), t[2]), glm::max(glm::max(t[0], t[1]), t[2])};
+        builder.centres[i] = (t[0] + t[1] + t[2]) / 3.0;
+        builder.order[i] = std::uint32_t(i);
+    }
+    nodes_.reserve(2 * n / kLeafSize + 1);
+    const std::uint32_t count = std::uint32_t(n);
+    if (n <= kParallelBuild) {
+        builder.build(0, count, nodes_);
+    } else {
+        // The root's two subtrees side by side, one on each of two cores: they sort disjoint
+        // ranges of the indices. The second's nodes follow the first's, their links offset.
+        nodes_.emplace_back();
+        const std::uint32_t middle = builder.split(0, count, nodes_[0]);
+        std::vector<Node> second_nodes;
+        second_nodes.reserve(n / kLeafSize + 1);
+        std::future<void> second = std::async(std::launch::async, [&] { builder.build(middle, count, second_nodes); });
+        builder.build(0, middle, nodes_);
+        second.get();
+        const std::uint32_t offset = std::uint32_t(nodes_.size());
+        for (Node node : second_nodes) {
+            if (node.count == 0) node.first += offset;
+            nodes_.push_back(node);
+        }
+        nodes_[0].first = offset, nodes_[0].count = 0;
+    }
+    triangles_.reserve(n);
+    slot_.resize(n);
+    for (const std::uint32_t i : builder.order) {
+        slot_[i] = std::uint32_t(triangles_.size());
+        triangles_.push_back({triangles[i], int(i)});
+    }
 }
 
-std::uint32_t TriangleBvh::build(std::uint32_t begin, std::uint32_t end) {
-    const std::uint32_t index = std::uint32_t(nodes_.size());
-    nodes_.push_back({});
-    glm::dvec3 min(std::numeric_limits<double>::infinity()), max(-std::numeric_limits<double>::infinity());
-    glm::dvec3 centre_min = min, centre_max = max;
-    for (std::uint32_t i = begin; i < end; ++i) {
-        const Triangle& t = triangles_[i].corners;
-        for (const glm::dvec3& corner : t) min = glm::min(min, corner), max = glm::max(max, corner);
-        const glm::dvec3 centre = (t[0] + t[1] + t[2]) / 3.0;
-        centre_min = glm::min(centre_min, centre), centre_max = glm::max(centre_max, centre);
+void TriangleBvh::moveTriangles(const std::vector<std::pair<int, Triangle>>& moved) {
+    for (const auto& [original, corners] : moved) triangles_[slot_[std::size_t(original)]].corners = corners;
+    // Children follow their parents in the array: from the last node back, each box is the union
+    // of its triangles' (a leaf) or of its children's, which are refitted by then.
+    for (std::size_t k = nodes_.size(); k-- > 0;) {
+        Node& node = nodes_[k];
+        if (node.count > 0) {
+            node.min = glm::dvec3(std::numeric_limits<double>::infinity()), node.max = -node.min;
+            for (std::uint32_t i = node.first; i < node.first + node.count; ++i)
+                for (const glm::dvec3& corner : triangles_[i].corners)
+                    node.min = glm::min(node.min, corner), node.max = glm::max(node.max, corner);
+        } else {
+            const Node &first = nodes_[k + 1], &second = nodes_[node.first];
+            node.min = glm::min(first.min, second.min), node.max = glm::max(first.max, second.max);
+        }
     }
-    nodes_[index].min = min, nodes_[index].max = max;
-    if (end - begin <= kLeafSize) {
-        nodes_[index].first = begin, nodes_[index].count = end - begin;
-        return index;
-    }
-    const glm::dvec3 extent = centre_max - centre_min;
-    const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : extent.y >= extent.z ? 1 : 2;
-    const std::uint32_t middle = begin + (end - begin) / 2;
-    std::nth_element(triangles_.begin() + begin, triangles_.begin() + middle, triangles_.begin() + end,
-                     [axis](const Item& a, const Item& b) {
-                         return a.corners[0][axis] + a.corners[1][axis] + a.corners[2][axis] <
-                                b.corners[0][axis] + b.corners[1][axis] + b.corners[2][axis];
-                     });
-    build(begin, middle);  // the first child follows its parent
-    const std::uint32_t second = build(middle, end);
-    nodes_[index].first = second, nodes_[index].count = 0;
-    return index;
 }
 
 TriangleBvh::Closest TriangleBvh::closest(const glm::dvec3& p, double bound2) const {

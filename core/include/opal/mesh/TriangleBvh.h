@@ -4,8 +4,8 @@
 // within a given distance, and where a ray first meets them. Measurements, in plain doubles (the decisions
 // about crossings are CGAL's, with exact predicates).
 //
-// Built by median splits along the longest axis of the centroids, leaves of up to four
-// triangles, nodes in one array in depth-first order (the nearer child is searched first and a
+// Built by median splits along the longest axis of the centroids (the root's two halves on two
+// cores), leaves of up to four triangles, nodes in one array in depth-first order (the nearer child is searched first and a
 // subtree is skipped as soon as its box lies beyond the best distance so far). Read-only once
 // built: queries are safe from several threads.
 
@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <utility>
 #include <vector>
 
 namespace opal {
@@ -43,6 +44,12 @@ public:
 
     std::size_t size() const { return triangles_.size(); }
 
+    // Gives the triangles `moved` (indices into the triangles given) new corners and refits the
+    // boxes of the hierarchy to them, keeping its structure: after an edit that moved a few
+    // vertices, a fraction of the cost of building it again. Its queries stay exact; only their
+    // speed suffers if the triangles moved far.
+    void moveTriangles(const std::vector<std::pair<int, Triangle>>& moved);
+
 private:
     struct Node {
         glm::dvec3 min, max;
@@ -54,10 +61,11 @@ private:
         int original;
     };
 
-    std::uint32_t build(std::uint32_t begin, std::uint32_t end);
+    struct Builder;
 
     std::vector<Item> triangles_;
     std::vector<Node> nodes_;
+    std::vector<std::uint32_t> slot_;  // where each triangle given lies in triangles_
 };
 
 // The point of triangle abc closest to p (Ericson, Real-Time Collision Detection, 5.1.5).
