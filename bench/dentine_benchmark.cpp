@@ -139,12 +139,52 @@ void BM_TriangleBvhBuild(benchmark::State& state) {
     state.counters["triangles"] = static_cast<double>(triangles.size());
 }
 
+// The question the robust builder asks most: is any enamel within 0.9 t of a point t inside it
+// (t = 1 mm; "clear": no, the search ends where the sphere leaves the boxes), at each vertex.
+void BM_TriangleBvhClearance(benchmark::State& state) {
+    const auto index = static_cast<std::size_t>(state.range(0));
+    if (index >= scans().size()) {
+        state.SkipWithError("no such scan here");
+        return;
+    }
+    std::vector<opal::Tooth> teeth;
+    if (auto imported = opal::importScans(plugins(), {scans()[index]}, teeth); !imported) {
+        state.SkipWithError(imported.error().c_str());
+        return;
+    }
+    const opal::ToothMesh& enamel = teeth.front().enamel();
+    std::vector<opal::TriangleBvh::Triangle> triangles;
+    for (const auto f : enamel.faces()) {
+        opal::TriangleBvh::Triangle t;
+        int k = 0;
+        for (const auto v : enamel.fv_range(f)) {
+            const auto& p = enamel.point(v);
+            t[k++] = glm::dvec3(p[0], p[1], p[2]);
+        }
+        triangles.push_back(t);
+    }
+    const opal::TriangleBvh tree(std::move(triangles));
+    std::vector<glm::dvec3> points;
+    for (const auto v : enamel.vertices()) {
+        const auto& p = enamel.point(v);
+        const auto& n = enamel.normal(v);
+        points.emplace_back(p[0] - n[0], p[1] - n[1], p[2] - n[2]);
+    }
+    state.SetLabel(scans()[index].filename().string());
+    std::size_t clear = 0;
+    for (auto _ : state)
+        for (const glm::dvec3& p : points) clear += tree.closest(p, 0.81).triangle < 0;
+    state.counters["clear"] = double(clear) / double(state.iterations() * points.size());
+    state.counters["queries"] = benchmark::Counter(double(state.iterations() * points.size()), benchmark::Counter::kIsRate);
+}
+
 void BM_RobustDentine(benchmark::State& state) { buildDentine(state, "robust"); }
 void BM_ScalingDentine(benchmark::State& state) { buildDentine(state, "scaling"); }
 
 BENCHMARK(BM_RobustDentine)->DenseRange(0, 5)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_RobustDentineAfterLocalEdit)->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->Iterations(6);
 BENCHMARK(BM_TriangleBvhBuild)->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TriangleBvhClearance)->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ScalingDentine)->DenseRange(0, 5)->Unit(benchmark::kMillisecond)->Iterations(20);
 
 }  // namespace

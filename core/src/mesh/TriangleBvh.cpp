@@ -125,12 +125,12 @@ TriangleBvh::TriangleBvh(std::vector<Triangle> triangles) {
     slot_.resize(n);
     for (const std::uint32_t i : builder.order) {
         slot_[i] = std::uint32_t(triangles_.size());
-        triangles_.push_back({triangles[i], int(i)});
+        triangles_.push_back(item(triangles[i], int(i)));
     }
 }
 
 void TriangleBvh::moveTriangles(const std::vector<std::pair<int, Triangle>>& moved) {
-    for (const auto& [original, corners] : moved) triangles_[slot_[std::size_t(original)]].corners = corners;
+    for (const auto& [original, corners] : moved) triangles_[slot_[std::size_t(original)]] = item(corners, original);
     // Children follow their parents in the array: from the last node back, each box is the union
     // of its triangles' (a leaf) or of its children's, which are refitted by then.
     for (std::size_t k = nodes_.size(); k-- > 0;) {
@@ -147,6 +147,12 @@ void TriangleBvh::moveTriangles(const std::vector<std::pair<int, Triangle>>& mov
     }
 }
 
+TriangleBvh::Item TriangleBvh::item(const Triangle& corners, int original) {
+    const glm::dvec3 cross = glm::cross(corners[1] - corners[0], corners[2] - corners[0]);
+    const double length = glm::length(cross);
+    return {corners, length > 0.0 ? cross / length : glm::dvec3(0.0), original};
+}
+
 TriangleBvh::Closest TriangleBvh::closest(const glm::dvec3& p, double bound2) const {
     Closest best;
     best.squared_distance = bound2;
@@ -160,6 +166,8 @@ TriangleBvh::Closest TriangleBvh::closest(const glm::dvec3& p, double bound2) co
         if (node.count > 0) {
             for (std::uint32_t i = node.first; i < node.first + node.count; ++i) {
                 const Triangle& t = triangles_[i].corners;
+                const double to_plane = glm::dot(p - t[0], triangles_[i].normal);
+                if (to_plane * to_plane >= best.squared_distance) continue;
                 const glm::dvec3 q = closestPointOnTriangle(p, t[0], t[1], t[2]);
                 const double d2 = glm::dot(q - p, q - p);
                 if (d2 < best.squared_distance) best = {q, d2, triangles_[i].original};

@@ -6,7 +6,8 @@
 //
 // Built by median splits along the longest axis of the centroids (the root's two halves on two
 // cores), leaves of up to four triangles, nodes in one array in depth-first order (the nearer child is searched first and a
-// subtree is skipped as soon as its box lies beyond the best distance so far). Read-only once
+// subtree is skipped as soon as its box lies beyond the best distance so far; a triangle as
+// soon as its plane does, before its closest point is sought). Read-only once
 // built: queries are safe from several threads.
 
 #include <glm/vec3.hpp>
@@ -58,8 +59,12 @@ private:
     };
     struct Item {
         Triangle corners;
+        // The unit normal of its plane (zero for a degenerate triangle): the distance to the
+        // plane bounds the distance to the triangle from below, and rules most out at once.
+        glm::dvec3 normal;
         int original;
     };
+    static Item item(const Triangle& corners, int original);
 
     struct Builder;
 
