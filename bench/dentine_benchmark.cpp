@@ -90,12 +90,15 @@ void BM_RobustDentineAfterLocalEdit(benchmark::State& state) {
         return;
     }
     state.SetLabel(scans()[index].filename().string());
-    // Each stroke a little deeper than the last: an edit of the tooth built just before, never
-    // one the builder has seen.
-    double depth = 0.2;
+    // Each stroke 0.3 mm deeper or shallower than the last at its centre (a whole brush stroke
+    // over 5% of the vertices, as the GUI rebuilds at the end of one), and a micrometre deeper
+    // than the one before that: an edit of the tooth built just before, never one the builder has
+    // seen.
+    int stroke = 0;
     for (auto _ : state) {
         state.PauseTiming();
-        depth += 0.01;
+        ++stroke;
+        const double depth = (stroke % 2 ? 0.5 : 0.2) + 1e-3 * stroke;
         std::vector<opal::Tooth> edited = {opal::checks::stroked(teeth.front(), depth)};
         state.ResumeTiming();
         if (auto built = opal::buildDentine(plugins(), edited, "robust"); !built) {

@@ -11,6 +11,7 @@
 #include <future>
 #include <iterator>
 #include <limits>
+#include <optional>
 #include <thread>
 #include <unordered_map>
 
@@ -30,10 +31,21 @@ Kernel::Triangle_3 triangle(const ToothMesh& mesh, ToothMesh::FaceHandle f) {
     return {p[0], p[1], p[2]};
 }
 
+// The face's box, from its corners as they are stored (no triangle made).
+CGAL::Bbox_3 faceBox(const ToothMesh& mesh, ToothMesh::FaceHandle f) {
+    auto h = mesh.halfedge_handle(f);
+    const auto& a = mesh.point(mesh.to_vertex_handle(h));
+    h = mesh.next_halfedge_handle(h);
+    const auto& b = mesh.point(mesh.to_vertex_handle(h));
+    const auto& c = mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(h)));
+    return {std::min({a[0], b[0], c[0]}), std::min({a[1], b[1], c[1]}), std::min({a[2], b[2], c[2]}),
+            std::max({a[0], b[0], c[0]}), std::max({a[1], b[1], c[1]}), std::max({a[2], b[2], c[2]})};
+}
+
 template <class Faces>
 std::vector<Box> faceBoxes(const ToothMesh& mesh, const Faces& faces) {
     std::vector<Box> boxes;
-    for (const auto f : faces) boxes.emplace_back(triangle(mesh, f).bbox(), f.idx());
+    for (const auto f : faces) boxes.emplace_back(faceBox(mesh, f), f.idx());
     return boxes;
 }
 
@@ -47,6 +59,7 @@ public:
             for (int axis = 0; axis < 3; ++axis) extents.push_back(box.max_coord(axis) - box.min_coord(axis));
         std::nth_element(extents.begin(), extents.begin() + extents.size() / 2, extents.end());
         cell_ = std::max(2.0 * extents[extents.size() / 2], 1e-9);
+        for (const Box& box : boxes) all_ += box.bbox();
         for (std::size_t k = 0; k < boxes.size(); ++k) {
             // (A box over many cells, a long sliver's, is kept aside and tested against each box.)
             if (cellsOf(boxes[k].bbox()) > 64)
@@ -67,6 +80,7 @@ public:
     // than once), until it returns true; whether it did.
     template <class Visit>
     bool forEachOverlap(const CGAL::Bbox_3& box, Visit visit) const {
+        if (!CGAL::do_overlap(box, all_)) return false;  // most boxes, after a local edit
         for (const int k : oversized_)
             if (CGAL::do_overlap(box, boxes_[k].bbox()) && visit(k)) return true;
         if (cellsOf(box) > 64) {  // a box larger than the cells: against each box
@@ -108,6 +122,7 @@ private:
     }
 
     const std::vector<Box>& boxes_;
+    CGAL::Bbox_3 all_;  // around all of them
     double cell_ = 1.0;
     std::unordered_map<std::uint64_t, std::vector<int>> cells_;
     std::vector<int> oversized_;
@@ -182,7 +197,7 @@ std::vector<FacePair> selfIntersectionsOf(const ToothMesh& mesh, const std::vect
     const BoxGrid grid(moved_boxes);
     for (const auto f : scope) {
         if (in_set[f.idx()]) continue;
-        if (grid.overlaps(triangle(mesh, f).bbox())) in_set[f.idx()] = 1, set.push_back(f);
+        if (grid.overlaps(faceBox(mesh, f))) in_set[f.idx()] = 1, set.push_back(f);
     }
     std::vector<FacePair> pairs = selfIntersections(mesh, set);
     pairs.erase(std::remove_if(pairs.begin(), pairs.end(),
@@ -200,10 +215,12 @@ std::vector<ToothMesh::FaceHandle> facesCrossing(const ToothMesh& inner, const s
     const BoxGrid grid(inner_boxes);
     std::vector<char> crossing(inner.n_faces(), 0);
     for (const auto g : outer.faces()) {
-        const Kernel::Triangle_3 outer_triangle = triangle(outer, g);
-        grid.forEachOverlap(outer_triangle.bbox(), [&](int k) {
+        std::optional<Kernel::Triangle_3> outer_triangle;  // made for the first box it overlaps
+        grid.forEachOverlap(faceBox(outer, g), [&](int k) {
             const int f = inner_boxes[std::size_t(k)].info();
-            if (!crossing[f] && CGAL::do_intersect(triangle(inner, ToothMesh::FaceHandle(f)), outer_triangle)) crossing[f] = 1;
+            if (crossing[f]) return false;
+            if (!outer_triangle) outer_triangle = triangle(outer, g);
+            if (CGAL::do_intersect(triangle(inner, ToothMesh::FaceHandle(f)), *outer_triangle)) crossing[f] = 1;
             return false;
         });
     }

@@ -2,20 +2,34 @@
 
 #include "RobustOffset.h"
 
-#include "opal/layers/ToothFrame.h"
+#include "opal/mesh/MeshGeometry.h"
+
+#include <glm/geometric.hpp>
 
 #include <QtGlobal>
 
+#include <algorithm>
 #include <chrono>
+#include <limits>
+#include <utility>
 
 namespace opal::dentine {
 
 namespace {
-// Eq. 5 measures the height in the tooth's frame: an edit that moves the ends of the tooth along
-// its axis changes t everywhere, and the whole dentine is built anew.
+// Eq. 5 measures the height in the tooth's frame (its y axis the height axis): an edit that moves
+// the ends of the tooth along its axis changes t everywhere, and the whole dentine is built anew.
+std::pair<double, double> heightRange(const ToothMesh& mesh, const glm::dvec3& axis) {
+    const glm::dvec3 y = glm::normalize(axis);
+    double low = std::numeric_limits<double>::max(), high = std::numeric_limits<double>::lowest();
+    for (const auto v : mesh.vertices()) {
+        const double height = glm::dot(toGlm(mesh.point(v)), y);
+        low = std::min(low, height), high = std::max(high, height);
+    }
+    return {low, high};
+}
+
 bool sameHeightRange(const ToothMesh& a, const ToothMesh& b, const glm::dvec3& axis) {
-    const layers::ToothFrame fa = layers::toothFrame(a, axis), fb = layers::toothFrame(b, axis);
-    return fa.min.y == fb.min.y && fa.max.y == fb.max.y;
+    return heightRange(a, axis) == heightRange(b, axis);
 }
 }  // namespace
 

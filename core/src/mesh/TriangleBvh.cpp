@@ -13,7 +13,7 @@ constexpr std::uint32_t kLeafSize = 4;
 constexpr std::size_t kParallelBuild = 8192;
 
 // The squared distance from p to the box (0 inside it).
-double squaredDistanceToBox(const glm::dvec3& p, const glm::dvec3& min, const glm::dvec3& max) {
+inline __attribute__((always_inline)) double squaredDistanceToBox(const glm::dvec3& p, const glm::dvec3& min, const glm::dvec3& max) {
     const glm::dvec3 outside = glm::max(glm::max(min - p, p - max), glm::dvec3(0.0));
     return glm::dot(outside, outside);
 }
@@ -157,12 +157,19 @@ TriangleBvh::Closest TriangleBvh::closest(const glm::dvec3& p, double bound2) co
     Closest best;
     best.squared_distance = bound2;
     if (nodes_.empty()) return best;
-    std::uint32_t stack[64];
+    // Each node on the stack with its box's distance, found when its parent was opened: a node
+    // is dropped when it is popped if the best distance has come below it since.
+    struct Pending {
+        std::uint32_t node;
+        double squared_distance;
+    };
+    Pending stack[64];
     int top = 0;
-    stack[top++] = 0;
+    stack[top++] = {0, squaredDistanceToBox(p, nodes_[0].min, nodes_[0].max)};
     while (top > 0) {
-        const Node& node = nodes_[stack[--top]];
-        if (squaredDistanceToBox(p, node.min, node.max) >= best.squared_distance) continue;
+        const Pending pending = stack[--top];
+        if (pending.squared_distance >= best.squared_distance) continue;
+        const Node& node = nodes_[pending.node];
         if (node.count > 0) {
             for (std::uint32_t i = node.first; i < node.first + node.count; ++i) {
                 const Triangle& t = triangles_[i].corners;
@@ -174,16 +181,16 @@ TriangleBvh::Closest TriangleBvh::closest(const glm::dvec3& p, double bound2) co
             }
             continue;
         }
-        const std::uint32_t first = std::uint32_t(&node - nodes_.data()) + 1, second = node.first;
+        const std::uint32_t first = pending.node + 1, second = node.first;
         const double d_first = squaredDistanceToBox(p, nodes_[first].min, nodes_[first].max);
         const double d_second = squaredDistanceToBox(p, nodes_[second].min, nodes_[second].max);
         // The nearer child last on the stack, so that it is searched first.
         if (d_first <= d_second) {
-            if (d_second < best.squared_distance) stack[top++] = second;
-            if (d_first < best.squared_distance) stack[top++] = first;
+            if (d_second < best.squared_distance) stack[top++] = {second, d_second};
+            if (d_first < best.squared_distance) stack[top++] = {first, d_first};
         } else {
-            if (d_first < best.squared_distance) stack[top++] = first;
-            if (d_second < best.squared_distance) stack[top++] = second;
+            if (d_first < best.squared_distance) stack[top++] = {first, d_first};
+            if (d_second < best.squared_distance) stack[top++] = {second, d_second};
         }
     }
     return best;
@@ -202,13 +209,18 @@ std::optional<double> TriangleBvh::firstHit(const glm::dvec3& origin, const glm:
     };
     double best = farthest;
     bool found = false;
-    std::uint32_t stack[64];
+    // Each node on the stack with where the ray enters its box, found when its parent was opened.
+    struct Pending {
+        std::uint32_t node;
+        double enter;
+    };
+    Pending stack[64];
     int top = 0;
-    stack[top++] = 0;
+    if (double enter = 0.0; entry(nodes_[0], enter)) stack[top++] = {0, enter};
     while (top > 0) {
-        const Node& node = nodes_[stack[--top]];
-        double enter = 0.0;
-        if (!entry(node, enter) || enter > best) continue;
+        const Pending pending = stack[--top];
+        if (pending.enter > best) continue;
+        const Node& node = nodes_[pending.node];
         if (node.count > 0) {
             for (std::uint32_t i = node.first; i < node.first + node.count; ++i) {
                 const Triangle& t = triangles_[i].corners;
@@ -227,16 +239,17 @@ std::optional<double> TriangleBvh::firstHit(const glm::dvec3& origin, const glm:
             }
             continue;
         }
-        const std::uint32_t first = std::uint32_t(&node - nodes_.data()) + 1, second = node.first;
+        const std::uint32_t first = pending.node + 1, second = node.first;
         double enter_first = 0.0, enter_second = 0.0;
-        const bool hits_first = entry(nodes_[first], enter_first), hits_second = entry(nodes_[second], enter_second);
+        const bool hits_first = entry(nodes_[first], enter_first) && enter_first <= best;
+        const bool hits_second = entry(nodes_[second], enter_second) && enter_second <= best;
         // The nearer child last on the stack, so that it is searched first.
         if (enter_first <= enter_second) {
-            if (hits_second) stack[top++] = second;
-            if (hits_first) stack[top++] = first;
+            if (hits_second) stack[top++] = {second, enter_second};
+            if (hits_first) stack[top++] = {first, enter_first};
         } else {
-            if (hits_first) stack[top++] = first;
-            if (hits_second) stack[top++] = second;
+            if (hits_first) stack[top++] = {first, enter_first};
+            if (hits_second) stack[top++] = {second, enter_second};
         }
     }
     if (!found) return std::nullopt;
