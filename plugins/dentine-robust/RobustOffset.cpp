@@ -621,13 +621,13 @@ private:
     // breadth under the enamel, along each vertex's own normal, round after round while faces
     // next to those still cross. It is all enamel there, as at the paper's thin edges (an offset
     // that small cannot cross itself where the enamel does not). Faces `inherited` from the scan's
-    // own crossings are left alone. Returns the crossings with itself left.
+    // own crossings are left alone. `crossings` and `through` are all the dentine's crossings
+    // with itself and through the enamel, as the repair found them. Returns the crossings with
+    // itself left.
     template <class Inherited>
-    std::size_t collapseWhereItCrosses(ToothMesh& dentine, const Inherited& inherited) {
+    std::size_t collapseWhereItCrosses(ToothMesh& dentine, const Inherited& inherited, std::vector<FacePair> crossings,
+                                       std::vector<FaceHandle> through) {
         const std::vector<FaceHandle> all(dentine.faces_begin(), dentine.faces_end());
-        std::vector<FacePair> crossings = selfIntersections(dentine);
-        std::vector<FaceHandle> through = throughTheEnamel(dentine, all);
-        dropInherited(crossings, through, inherited);
         // Kept only if it leaves fewer crossings (with itself first): next to a crease a dentine
         // this near the enamel can cross it where the offset did not.
         const std::size_t self_before = crossings.size(), through_before = through.size();
@@ -730,10 +730,13 @@ private:
         std::vector<char> scan_crossing_zone;
         auto inherited = [&](FaceHandle f) { return !scan_crossing_zone.empty() && scan_crossing_zone[f.idx()]; };
         struct Fewest {
-            std::size_t total = std::numeric_limits<std::size_t>::max(), crossings = 0, through_enamel = 0;
+            std::size_t total = std::numeric_limits<std::size_t>::max();
+            std::vector<FacePair> crossings;
+            std::vector<FaceHandle> through_enamel;
             int round = 0;
             std::vector<glm::dvec3> position;
         } best;
+        std::size_t crossings_left = 0;  // with itself, but those among the faces around the scan's own
         for (;;) {
             // The two checks read the same meshes and nothing else: one on each core.
             std::future<std::vector<FaceHandle>> through_future =
@@ -755,12 +758,12 @@ private:
             // the dentine with the fewest crossings is kept aside.
             if (zone_found_now) best.total = std::numeric_limits<std::size_t>::max();
             if (crossings.size() + through_enamel.size() < best.total) {
-                best = {crossings.size() + through_enamel.size(), crossings.size(), through_enamel.size(), round, position_};
+                best = {crossings.size() + through_enamel.size(), crossings, through_enamel, round, position_};
             }
             // (A dentine that crosses itself where the scan does not is a failure: its repair goes
             // on to the last round.)
             const bool stalled = round >= options_.scan_crossings_round && round - best.round >= options_.stalled_repairs &&
-                                 (best.crossings == 0 || !scan_crossing_zone.empty());
+                                 (best.crossings.empty() || !scan_crossing_zone.empty());
             if (round == options_.max_repair_rounds || stalled) {
                 // A scan that crosses itself (a cast's broken base, a flap of scanner noise) gives
                 // an offset that crosses itself around the same places, and the local repair cannot
@@ -768,8 +771,10 @@ private:
                 // scan that does not cross itself, a crossing left is a failure.
                 position_ = best.position;
                 for (std::size_t i = 0; i < n_; ++i) dentine.set_point(VertexHandle(int(i)), toVec3f(position_[i]));
-                out_.enamel_crossings = best.through_enamel;
-                const std::size_t left = collapseWhereItCrosses(dentine, inherited);
+                out_.enamel_crossings = best.through_enamel.size();
+                const std::size_t left =
+                    collapseWhereItCrosses(dentine, inherited, std::move(best.crossings), std::move(best.through_enamel));
+                crossings_left = left;
                 if (left > 0 && scan_crossing_zone.empty())
                     return makeError("the dentine offset still intersects itself in " + std::to_string(left) + " places after " +
                                      std::to_string(round) + " rounds of repair");
@@ -809,13 +814,16 @@ private:
             checked_against_enamel = checked;
             checking_all = false;
         }
+        // What is left: the crossings the repair tracked (out_.enamel_crossings, crossings_left)
+        // and, where the scan crosses itself, those among the faces around its crossings, which it
+        // left alone.
         if (!scan_crossing_zone.empty()) {
-            out_.inherited_crossings = selfIntersections(dentine).size();
-            if (closable_) out_.enamel_crossings = facesCrossing(dentine, all_faces, enamel_).size();
+            std::vector<FaceHandle> zone_faces;
+            for (const auto f : all_faces)
+                if (inherited(f)) zone_faces.push_back(f);
+            out_.inherited_crossings = selfIntersections(dentine, zone_faces).size() + crossings_left;
+            out_.enamel_crossings += facesCrossing(dentine, zone_faces, enamel_).size();
         }
-        // An enamel without an inside (an open sheet: an intraoral scan's teeth and gums in one
-        // surface): the dentine faces left through it are counted over all of them.
-        if (!closable_) out_.enamel_crossings = facesCrossing(dentine, all_faces, enamel_).size();
         out_.repaired_vertices = static_cast<std::size_t>(std::count(repaired.begin(), repaired.end(), 1));
         recomputeNormals(dentine);
         return dentine;
