@@ -526,7 +526,7 @@ private:
                 ++stalled;
             growRegion(enamel_, 2, in_region, region);
             keepActive(region);
-            smoothRegion(enamel_, region, margin_, axis_, 2, position_);
+            smoothRegion(enamel_, region, margin_, axis_, 4, position_);
             // Repeated smoothing of a region that stays folded would draw it ever further in:
             // no point goes further from its vertex than it may reach.
             for (const auto v : region) keepInReach(v.idx());
@@ -737,6 +737,7 @@ private:
             std::vector<glm::dvec3> position;
         } best;
         std::size_t crossings_left = 0;  // with itself, but those among the faces around the scan's own
+        bool tried_last_resort = false;
         for (;;) {
             // The two checks read the same meshes and nothing else: one on each core.
             std::future<std::vector<FaceHandle>> through_future =
@@ -760,10 +761,23 @@ private:
             if (crossings.size() + through_enamel.size() < best.total) {
                 best = {crossings.size() + through_enamel.size(), crossings, through_enamel, round, position_};
             }
-            // (A dentine that crosses itself where the scan does not is a failure: its repair goes
-            // on to the last round.)
-            const bool stalled = round >= options_.scan_crossings_round && round - best.round >= options_.stalled_repairs &&
-                                 (best.crossings.empty() || !scan_crossing_zone.empty());
+            const bool no_progress = round >= options_.scan_crossings_round && round - best.round >= options_.stalled_repairs;
+            const bool stalled = no_progress && (best.crossings.empty() || !scan_crossing_zone.empty());
+            // A dentine that still crosses itself where the scan does not would be a failure: when
+            // its repair stalls, the last resort is tried on the best dentine once, and kept if it
+            // leaves no crossing; else the repair goes on to its last round.
+            if (no_progress && !stalled && !tried_last_resort) {
+                tried_last_resort = true;
+                const std::vector<glm::dvec3> now = position_;
+                const RobustOffsetReport before = out_;
+                position_ = best.position;
+                for (std::size_t i = 0; i < n_; ++i) dentine.set_point(VertexHandle(int(i)), toVec3f(position_[i]));
+                out_.enamel_crossings = best.through_enamel.size();
+                if (collapseWhereItCrosses(dentine, inherited, best.crossings, best.through_enamel) == 0) break;
+                position_ = now;
+                for (std::size_t i = 0; i < n_; ++i) dentine.set_point(VertexHandle(int(i)), toVec3f(position_[i]));
+                out_ = before;
+            }
             if (round == options_.max_repair_rounds || stalled) {
                 // A scan that crosses itself (a cast's broken base, a flap of scanner noise) gives
                 // an offset that crosses itself around the same places, and the local repair cannot
