@@ -1,9 +1,12 @@
 #pragma once
-// Splits [0, count) into one contiguous range per hardware thread and runs `body(begin, end)`
-// on each, the last range on the calling thread. For loops whose iterations are independent
-// and cost about the same (queries against a built, read-only acceleration structure).
+// Runs `body(begin, end)` over [0, count) on every hardware thread (the calling one too), each
+// taking the next chunk of the range as it finishes the last. For loops whose iterations are
+// independent (queries against a built, read-only acceleration structure): their costs differ
+// from one part of a tooth to another (a point deep in a fissure asks more than one on a flat
+// side), and chunks handed out as threads come free keep all of them busy to the end.
 
 #include <algorithm>
+#include <atomic>
 #include <cstddef>
 #include <thread>
 #include <vector>
@@ -12,18 +15,27 @@ namespace opal {
 
 template <class Body>
 void parallelFor(std::size_t count, Body&& body, std::size_t min_per_thread = 512) {
+    if (count == 0) return;
     const std::size_t hardware = std::max(1u, std::thread::hardware_concurrency());
     const std::size_t threads = std::clamp<std::size_t>(count / std::max<std::size_t>(min_per_thread, 1), 1, hardware);
     if (threads == 1) {
         body(std::size_t(0), count);
         return;
     }
+    // Sixteen chunks a thread: small enough to even out, large enough that taking one is free.
+    const std::size_t chunk = std::max<std::size_t>(64, count / (16 * threads));
+    std::atomic<std::size_t> next{0};
+    auto work = [&] {
+        for (;;) {
+            const std::size_t begin = next.fetch_add(chunk);
+            if (begin >= count) return;
+            body(begin, std::min(count, begin + chunk));
+        }
+    };
     std::vector<std::thread> workers;
     workers.reserve(threads - 1);
-    const std::size_t chunk = (count + threads - 1) / threads;
-    for (std::size_t t = 0; t + 1 < threads; ++t)
-        workers.emplace_back([&body, t, chunk, count] { body(t * chunk, std::min(count, (t + 1) * chunk)); });
-    body((threads - 1) * chunk, count);
+    for (std::size_t t = 0; t + 1 < threads; ++t) workers.emplace_back(work);
+    work();
     for (auto& worker : workers) worker.join();
 }
 
