@@ -3,6 +3,7 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <array>
 #include <future>
 
 namespace opal {
@@ -65,8 +66,8 @@ struct TriangleBvh::Builder {
     }
 
     // Bounds `node` over order[begin, end) and, unless it is small enough for a leaf (then it
-    // becomes one, and `begin` is returned), splits the range at the median along the longest
-    // axis of the centroids: order[begin, middle) lie below it.
+    // becomes one, and `begin` is returned), splits the range along the longest axis of the
+    // centroids: order[begin, middle) lie below the split.
     std::uint32_t split(std::uint32_t begin, std::uint32_t end, Node& node) {
         node.min = glm::dvec3(std::numeric_limits<double>::infinity());
         node.max = -node.min;
@@ -82,10 +83,60 @@ struct TriangleBvh::Builder {
         }
         const glm::dvec3 extent = high - low;
         const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : extent.y >= extent.z ? 1 : 2;
+        if (const std::uint32_t middle = splitBySurfaceArea(begin, end, axis, low[axis], extent[axis]); middle != 0)
+            return middle;
         const std::uint32_t middle = begin + (end - begin) / 2;
         std::nth_element(order.begin() + begin, order.begin() + middle, order.begin() + end,
                          [this, axis](std::uint32_t a, std::uint32_t b) { return centres[a][axis] < centres[b][axis]; });
         return middle;
+    }
+
+    // The split along `axis` between bins of the centroids that least costs a search: the
+    // surface area of each side's box times its triangles (a box is entered about as often as its
+    // area says), over sixteen bins. Returns 0 where all centroids fall in one bin.
+    std::uint32_t splitBySurfaceArea(std::uint32_t begin, std::uint32_t end, int axis, double low, double extent) {
+        constexpr int kBins = 16;
+        if (!(extent > 0.0)) return 0;
+        struct Bin {
+            glm::dvec3 min{std::numeric_limits<double>::infinity()}, max{-std::numeric_limits<double>::infinity()};
+            std::uint32_t count = 0;
+        };
+        std::array<Bin, kBins> bins;
+        const double scale = kBins / extent;
+        auto binOf = [&](std::uint32_t t) { return std::min(kBins - 1, int((centres[t][axis] - low) * scale)); };
+        for (std::uint32_t i = begin; i < end; ++i) {
+            Bin& bin = bins[std::size_t(binOf(order[i]))];
+            const Box& box = boxes[order[i]];
+            bin.min = glm::min(bin.min, box.min), bin.max = glm::max(bin.max, box.max), ++bin.count;
+        }
+        auto area = [](const glm::dvec3& min, const glm::dvec3& max) {
+            const glm::dvec3 d = glm::max(max - min, glm::dvec3(0.0));
+            return d.x * d.y + d.y * d.z + d.z * d.x;
+        };
+        // The cost of the left side up to each plane, then of the right side from it.
+        std::array<double, kBins> left_cost{};
+        glm::dvec3 min(std::numeric_limits<double>::infinity()), max = -min;
+        std::uint32_t count = 0;
+        for (int b = 0; b + 1 < kBins; ++b) {
+            min = glm::min(min, bins[std::size_t(b)].min), max = glm::max(max, bins[std::size_t(b)].max);
+            count += bins[std::size_t(b)].count;
+            left_cost[std::size_t(b)] = count ? area(min, max) * count : 0.0;
+        }
+        min = glm::dvec3(std::numeric_limits<double>::infinity()), max = -min, count = 0;
+        double best = std::numeric_limits<double>::infinity();
+        int best_plane = -1;
+        for (int b = kBins - 1; b > 0; --b) {
+            min = glm::min(min, bins[std::size_t(b)].min), max = glm::max(max, bins[std::size_t(b)].max);
+            count += bins[std::size_t(b)].count;
+            const std::uint32_t left_count = (end - begin) - count;
+            if (count == 0 || left_count == 0) continue;
+            const double cost = left_cost[std::size_t(b - 1)] + area(min, max) * count;
+            if (cost < best) best = cost, best_plane = b;
+        }
+        if (best_plane < 0) return 0;
+        const auto middle = std::partition(order.begin() + begin, order.begin() + end,
+                                           [&](std::uint32_t t) { return binOf(t) < best_plane; });
+        return std::uint32_t(middle - order.begin());
     }
 };
 

@@ -1,14 +1,16 @@
 #pragma once
 // A bounding volume hierarchy over triangles for the questions the dentine offset asks tens of
 // thousands of times a build: which point of the triangles is closest to a point, if any lies
-// within a given distance, and where a ray first meets them. Measurements, in plain doubles (the decisions
-// about crossings are CGAL's, with exact predicates).
+// within a given distance, and where a ray first meets them. Measurements, in plain doubles (the
+// decisions about crossings are CGAL's, with exact predicates).
 //
-// Built by median splits along the longest axis of the centroids (the root's two halves on two
-// cores), leaves of up to four triangles, nodes in one array in depth-first order (the nearer child is searched first and a
-// subtree is skipped as soon as its box lies beyond the best distance so far; a triangle as
-// soon as its plane does, before its closest point is sought). Read-only once
-// built: queries are safe from several threads.
+// Each node splits its triangles along the longest axis of their centroids where the surface area
+// heuristic over sixteen bins puts the split (at the median where the centroids fall in one bin);
+// the root's two subtrees are built on two cores. Leaves hold up to four triangles; the nodes lie
+// in one array in depth-first order. A search takes the nearer child first and skips a subtree as
+// soon as its box lies beyond the best distance so far, and a triangle as soon as its plane does,
+// before its closest point is sought. Read-only once built (but for `moveTriangles`): queries are
+// safe from several threads.
 
 #include <glm/vec3.hpp>
 
