@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
+#include <condition_variable>
 #include <cstddef>
 #include <mutex>
 #include <set>
@@ -29,16 +31,22 @@ TEST(ParallelFor, VisitsEveryIndexOnceInRangesThatDoNotOverlap) {
     }
 }
 
-// A loop large enough for several threads runs on more than one where the machine has them.
+// A loop large enough for several threads runs on more than one where the machine has them: the
+// first chunk waits (up to five seconds) for a chunk to start on another thread, which it can only
+// if a second thread takes chunks while the first is busy.
 TEST(ParallelFor, ALargeLoopRunsOnMoreThanOneThread) {
     if (std::thread::hardware_concurrency() < 2) GTEST_SKIP() << "one hardware thread";
     std::mutex mutex;
+    std::condition_variable changed;
     std::set<std::thread::id> threads;
-    parallelFor(1 << 16, [&](std::size_t begin, std::size_t end) {
-        volatile double sink = 0.0;
-        for (std::size_t i = begin; i < end; ++i) sink = sink + double(i);
-        std::lock_guard lock(mutex);
+    bool first_taken = false;
+    parallelFor(1 << 16, [&](std::size_t, std::size_t) {
+        std::unique_lock lock(mutex);
         threads.insert(std::this_thread::get_id());
+        changed.notify_all();
+        if (first_taken) return;
+        first_taken = true;
+        changed.wait_for(lock, std::chrono::seconds(5), [&] { return threads.size() > 1; });
     });
     EXPECT_GT(threads.size(), 1u);
 }
