@@ -15,6 +15,7 @@
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,20 +44,43 @@ opal::PluginRegistry& plugins() {
     return *registry;
 }
 
-void buildDentine(benchmark::State& state, const std::string& method) {
+// The teeth of the scan the benchmark's argument names; none (and the benchmark skips, saying
+// why) when it is not here or does not import.
+std::optional<std::vector<opal::Tooth>> scanTeeth(benchmark::State& state) {
     const auto index = static_cast<std::size_t>(state.range(0));
     if (index >= scans().size()) {
         state.SkipWithError("no such scan here");
-        return;
+        return std::nullopt;
     }
     std::vector<opal::Tooth> teeth;
     if (auto imported = opal::importScans(plugins(), {scans()[index]}, teeth); !imported) {
         state.SkipWithError(imported.error().c_str());
-        return;
+        return std::nullopt;
     }
+    state.SetLabel(scans()[index].filename().string());
+    return teeth;
+}
+
+std::vector<opal::TriangleBvh::Triangle> trianglesOf(const opal::ToothMesh& mesh) {
+    std::vector<opal::TriangleBvh::Triangle> triangles;
+    for (const auto f : mesh.faces()) {
+        opal::TriangleBvh::Triangle t;
+        int k = 0;
+        for (const auto v : mesh.fv_range(f)) {
+            const auto& p = mesh.point(v);
+            t[k++] = glm::dvec3(p[0], p[1], p[2]);
+        }
+        triangles.push_back(t);
+    }
+    return triangles;
+}
+
+void buildDentine(benchmark::State& state, const std::string& method) {
+    const auto scan = scanTeeth(state);
+    if (!scan) return;
+    const std::vector<opal::Tooth>& teeth = *scan;
     std::size_t triangles = 0;
     for (const auto& tooth : teeth) triangles += tooth.enamel().n_faces();
-    state.SetLabel(scans()[index].filename().string());
     // Never a thickness seen before, across repetitions too (the builder remembers recent teeth).
     static int run = 0;
     for (auto _ : state) {
@@ -73,23 +97,19 @@ void buildDentine(benchmark::State& state, const std::string& method) {
 
 // Each iteration an edit of the last tooth built: the robust builder updates where it reaches.
 void BM_RobustDentineAfterLocalEdit(benchmark::State& state) {
-    const auto index = static_cast<std::size_t>(state.range(0));
-    if (index >= scans().size()) {
-        state.SkipWithError("no such scan here");
-        return;
-    }
-    std::vector<opal::Tooth> teeth;
-    if (auto imported = opal::importScans(plugins(), {scans()[index]}, teeth); !imported || teeth.size() != 1) {
+    auto scan = scanTeeth(state);
+    if (!scan) return;
+    if (scan->size() != 1) {
         state.SkipWithError("the scan must import as one tooth");
         return;
     }
+    std::vector<opal::Tooth> teeth = std::move(*scan);
     teeth.front().overrideHeightAxis(teeth.front().heightAxis());
     std::vector<opal::Tooth> first = {opal::checks::stroked(teeth.front(), 0.2)};
     if (!opal::buildDentine(plugins(), first, "robust")) {
         state.SkipWithError("the first build failed");
         return;
     }
-    state.SetLabel(scans()[index].filename().string());
     // Each stroke 0.3 mm deeper or shallower than the last at its centre (a whole brush stroke
     // over 5% of the vertices, as the GUI rebuilds at the end of one), and a micrometre deeper
     // than the one before that: an edit of the tooth built just before, never one the builder has
@@ -113,28 +133,9 @@ void BM_RobustDentineAfterLocalEdit(benchmark::State& state) {
 // The hierarchy over a scan's triangles that the robust builder's rays and closest points search,
 // built once per build (the "trees" step of OPAL_DENTINE_STEPS).
 void BM_TriangleBvhBuild(benchmark::State& state) {
-    const auto index = static_cast<std::size_t>(state.range(0));
-    if (index >= scans().size()) {
-        state.SkipWithError("no such scan here");
-        return;
-    }
-    std::vector<opal::Tooth> teeth;
-    if (auto imported = opal::importScans(plugins(), {scans()[index]}, teeth); !imported) {
-        state.SkipWithError(imported.error().c_str());
-        return;
-    }
-    std::vector<opal::TriangleBvh::Triangle> triangles;
-    for (const auto& tooth : teeth)
-        for (const auto f : tooth.enamel().faces()) {
-            opal::TriangleBvh::Triangle t;
-            int k = 0;
-            for (const auto v : tooth.enamel().fv_range(f)) {
-                const auto& p = tooth.enamel().point(v);
-                t[k++] = glm::dvec3(p[0], p[1], p[2]);
-            }
-            triangles.push_back(t);
-        }
-    state.SetLabel(scans()[index].filename().string());
+    const auto teeth = scanTeeth(state);
+    if (!teeth) return;
+    const std::vector<opal::TriangleBvh::Triangle> triangles = trianglesOf(teeth->front().enamel());
     for (auto _ : state) {
         const opal::TriangleBvh tree(triangles);
         benchmark::DoNotOptimize(tree.size());
@@ -145,35 +146,16 @@ void BM_TriangleBvhBuild(benchmark::State& state) {
 // The question the robust builder asks most: is any enamel within 0.9 t of a point t inside it
 // (t = 1 mm; "clear": no, the search ends where the sphere leaves the boxes), at each vertex.
 void BM_TriangleBvhClearance(benchmark::State& state) {
-    const auto index = static_cast<std::size_t>(state.range(0));
-    if (index >= scans().size()) {
-        state.SkipWithError("no such scan here");
-        return;
-    }
-    std::vector<opal::Tooth> teeth;
-    if (auto imported = opal::importScans(plugins(), {scans()[index]}, teeth); !imported) {
-        state.SkipWithError(imported.error().c_str());
-        return;
-    }
-    const opal::ToothMesh& enamel = teeth.front().enamel();
-    std::vector<opal::TriangleBvh::Triangle> triangles;
-    for (const auto f : enamel.faces()) {
-        opal::TriangleBvh::Triangle t;
-        int k = 0;
-        for (const auto v : enamel.fv_range(f)) {
-            const auto& p = enamel.point(v);
-            t[k++] = glm::dvec3(p[0], p[1], p[2]);
-        }
-        triangles.push_back(t);
-    }
-    const opal::TriangleBvh tree(std::move(triangles));
+    const auto teeth = scanTeeth(state);
+    if (!teeth) return;
+    const opal::ToothMesh& enamel = teeth->front().enamel();
+    const opal::TriangleBvh tree(trianglesOf(enamel));
     std::vector<glm::dvec3> points;
     for (const auto v : enamel.vertices()) {
         const auto& p = enamel.point(v);
         const auto& n = enamel.normal(v);
         points.emplace_back(p[0] - n[0], p[1] - n[1], p[2] - n[2]);
     }
-    state.SetLabel(scans()[index].filename().string());
     std::size_t clear = 0;
     for (auto _ : state)
         for (const glm::dvec3& p : points) clear += tree.closest(p, 0.81).triangle < 0;
