@@ -70,7 +70,7 @@ struct RobustOffsetOptions {
     int untangle_rounds = 20;       // smoothing of folded triangles (the most)
     double fold_cosine = -0.5;      // neighbouring triangles folded back further than this are folded
     int smoothing_only_repairs = 4;  // repair rounds that smooth before any also shrinks
-    int scan_crossings_round = 8;     // repair rounds after which the scan's own crossings are sought
+    int scan_crossings_round = 4;     // repair rounds after which the scan's own crossings are sought
     int stalled_repairs = 6;          // rounds without fewer crossings after which the repair stops
     int max_repair_rounds = 40;
 };
