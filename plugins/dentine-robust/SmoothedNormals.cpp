@@ -36,17 +36,36 @@ public:
 
     // The binomial kernel [1 8 28 56 70 56 28 8 1]/256 along each axis: four passes of
     // [1 2 1]/4 in one. Through the cells in memory order (a line along the slowest axis would
-    // miss the cache at every cell), cells outside the grid counting as zero.
+    // miss the cache at every cell), cells outside the grid counting as zero. A row of cells
+    // (along x) whose taps all fall in rows of zeros stays zero and is skipped: most of an arch's
+    // grid is empty space around a thin surface.
     void blur() {
         static constexpr std::array<float, 9> kWeights = {1 / 256.f,  8 / 256.f,  28 / 256.f, 56 / 256.f, 70 / 256.f,
                                                           56 / 256.f, 28 / 256.f, 8 / 256.f,  1 / 256.f};
         std::vector<glm::vec3> source;
+        std::vector<char> row_used(std::size_t(size_[1]) * size_[2]);
         const std::array<std::ptrdiff_t, 3> stride = {1, size_[0], std::ptrdiff_t(size_[0]) * size_[1]};
         for (int a = 0; a < 3; ++a) {
             source = cells_;
+            for (std::size_t row = 0; row < row_used.size(); ++row)
+                row_used[row] = std::any_of(source.begin() + std::ptrdiff_t(row) * size_[0],
+                                            source.begin() + std::ptrdiff_t(row + 1) * size_[0],
+                                            [](const glm::vec3& c) { return c != glm::vec3(0.0f); });
+            // Whether any of the rows the taps of row (y, z) read has a cell that is not zero.
+            auto tapsUsed = [&](int y, int z) {
+                if (a == 0) return row_used[std::size_t(z) * size_[1] + y] != 0;
+                const int along = a == 1 ? y : z;
+                for (int j = std::max(0, along - 4); j <= std::min(size_[a] - 1, along + 4); ++j)
+                    if (row_used[a == 1 ? std::size_t(z) * size_[1] + j : std::size_t(j) * size_[1] + y]) return true;
+                return false;
+            };
             std::ptrdiff_t i = 0;
             for (int z = 0; z < size_[2]; ++z)
-                for (int y = 0; y < size_[1]; ++y)
+                for (int y = 0; y < size_[1]; ++y) {
+                    if (!tapsUsed(y, z)) {  // its own row among them: already zero
+                        i += size_[0];
+                        continue;
+                    }
                     for (int x = 0; x < size_[0]; ++x, ++i) {
                         const int along = a == 0 ? x : a == 1 ? y : z;
                         const int first = std::max(0, along - 4), last = std::min(size_[a] - 1, along + 4);
@@ -54,6 +73,7 @@ public:
                         for (int j = first; j <= last; ++j) sum += kWeights[j - along + 4] * source[i + (j - along) * stride[a]];
                         cells_[i] = sum;
                     }
+                }
         }
     }
 
