@@ -342,12 +342,10 @@ private:
         if (edit_ && kept_ && kept_->enamel_tree) {
             // After an edit, the last build's hierarchy refitted to the faces around the vertices
             // the edit moved.
-            std::vector<char> moved(enamel_.n_faces(), 0);
-            std::vector<FaceHandle> moved_faces;
-            for (const int i : edit_->moved)
-                for (const auto f : enamel_.vf_range(VertexHandle(i)))
-                    if (!moved[f.idx()]) moved[f.idx()] = 1, moved_faces.push_back(f);
-            queries_ = std::make_unique<EnamelQueries>(enamel_, std::move(caps), *kept_->enamel_tree, moved_faces);
+            std::vector<VertexHandle> moved;
+            for (const int i : edit_->moved) moved.emplace_back(i);
+            queries_ = std::make_unique<EnamelQueries>(enamel_, std::move(caps), *kept_->enamel_tree,
+                                                       facesTouching(enamel_, moved, {}));
         } else {
             queries_ = std::make_unique<EnamelQueries>(enamel_, std::move(caps), query_faces_);
         }
@@ -610,6 +608,11 @@ private:
         return left;
     }
 
+    // The dentine mesh's points set to the points found (position_).
+    void placeAll(ToothMesh& dentine) const {
+        for (std::size_t i = 0; i < n_; ++i) dentine.set_point(VertexHandle(int(i)), toVec3f(position_[i]));
+    }
+
     // The faces among `faces` through the enamel (on an open sheet too: it has no inside, but its
     // faces are still not to be crossed).
     std::vector<FaceHandle> throughTheEnamel(const ToothMesh& dentine, const std::vector<FaceHandle>& faces) const {
@@ -618,8 +621,8 @@ private:
 
     // The last resort of the repair: around the crossings it could not undo (with itself, or
     // through the enamel where a wall is thinner than its triangles) the dentine goes to a hair's
-    // breadth under the enamel, along each vertex's own normal, round after round while faces
-    // next to those still cross. It is all enamel there, as at the paper's thin edges (an offset
+    // breadth under the enamel, along the direction that leads into every face around each vertex
+    // (intoEveryFace), round after round while faces next to those still cross. It is all enamel there, as at the paper's thin edges (an offset
     // that small cannot cross itself where the enamel does not). Faces `inherited` from the scan's
     // own crossings are left alone. `crossings` and `through` are all the dentine's crossings
     // with itself and through the enamel, as the repair found them. Returns the crossings with
@@ -685,7 +688,7 @@ private:
     // those still crossing, are checked again, against all the others.
     Result<ToothMesh> repair() {
         ToothMesh dentine = enamel_;
-        for (std::size_t i = 0; i < n_; ++i) dentine.set_point(VertexHandle(int(i)), toVec3f(position_[i]));
+        placeAll(dentine);
         // After an edit, a recomputed point within a thousandth of t of where it was goes back
         // there exactly (the recomputation differs by the rounding of its grids and trees): a face
         // whose corners all did is the face checked when the dentine was built, and is checked
@@ -766,16 +769,21 @@ private:
             // A dentine that still crosses itself where the scan does not would be a failure: when
             // its repair stalls, the last resort is tried on the best dentine once, and kept if it
             // leaves no crossing; else the repair goes on to its last round.
+            // The last resort, on the dentine with the fewest crossings; the crossings with itself
+            // it leaves.
+            auto lastResortOnTheBest = [&] {
+                position_ = best.position;
+                placeAll(dentine);
+                out_.enamel_crossings = best.through_enamel.size();
+                return collapseWhereItCrosses(dentine, inherited, best.crossings, best.through_enamel);
+            };
             if (no_progress && !stalled && !tried_last_resort) {
                 tried_last_resort = true;
                 const std::vector<glm::dvec3> now = position_;
                 const RobustOffsetReport before = out_;
-                position_ = best.position;
-                for (std::size_t i = 0; i < n_; ++i) dentine.set_point(VertexHandle(int(i)), toVec3f(position_[i]));
-                out_.enamel_crossings = best.through_enamel.size();
-                if (collapseWhereItCrosses(dentine, inherited, best.crossings, best.through_enamel) == 0) break;
+                if (lastResortOnTheBest() == 0) break;
                 position_ = now;
-                for (std::size_t i = 0; i < n_; ++i) dentine.set_point(VertexHandle(int(i)), toVec3f(position_[i]));
+                placeAll(dentine);
                 out_ = before;
             }
             if (round == options_.max_repair_rounds || stalled) {
@@ -783,11 +791,7 @@ private:
                 // an offset that crosses itself around the same places, and the local repair cannot
                 // always separate them. Such a dentine is kept, with its crossings reported; on a
                 // scan that does not cross itself, a crossing left is a failure.
-                position_ = best.position;
-                for (std::size_t i = 0; i < n_; ++i) dentine.set_point(VertexHandle(int(i)), toVec3f(position_[i]));
-                out_.enamel_crossings = best.through_enamel.size();
-                const std::size_t left =
-                    collapseWhereItCrosses(dentine, inherited, std::move(best.crossings), std::move(best.through_enamel));
+                const std::size_t left = lastResortOnTheBest();
                 crossings_left = left;
                 if (left > 0 && scan_crossing_zone.empty())
                     return makeError("the dentine offset still intersects itself in " + std::to_string(left) + " places after " +
