@@ -47,8 +47,8 @@ int main(int argc, char** argv) {
     opal::PluginRegistry plugins;
     plugins.discover(opal::pluginSearchPath());
 
-    std::printf("| scan | triangles | method | (a) crossing pairs | (b) crosses enamel / vertices outside | (c) within ±25%% of t | (c) error p50 / p95 / p99 | build ms |\n");
-    std::printf("|---|---|---|---|---|---|---|---|\n");
+    std::printf("| scan | triangles | method | (a) crossing pairs | (b) crosses enamel / vertices outside | (c) within ±25%% of t | (c) error p50 / p95 / p99 | (d) faces left out | build ms |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|\n");
     int builds = 0;
     for (const auto& scan : scans) {
         std::vector<opal::Tooth> teeth;
@@ -96,11 +96,11 @@ int main(int argc, char** argv) {
                 const opal::checks::DentineChecks g = opal::checks::checkDentine(*tooth, *tooth->dentineShared(), true);
                 const std::string name = split_labels ? scan.filename().string() + " " + tooth->name() : scan.filename().string();
                 const std::string crosses = g.crosses_enamel ? "yes (" + std::to_string(g.enamel_crossing_faces) + ")" : "no";
-                std::printf("| %s | %zu | %s | %zu | %s / %zu%s | %.1f%% of %zu | %.3f / %.3f / %.3f | %.0f |\n",
+                std::printf("| %s | %zu | %s | %zu | %s / %zu%s | %.1f%% of %zu | %.3f / %.3f / %.3f | %zu | %.0f |\n",
                             name.c_str(), tooth->enamel().n_faces(), method, g.self_intersections,
                             crosses.c_str(), g.outside, g.enamel_has_inside ? "" : " (sheet)",
                             100.0 * g.within_quarter_fraction, g.checked_for_distance, g.error_p50, g.error_p95,
-                            g.error_p99, times[times.size() / 2]);
+                            g.error_p99, g.left_out_faces, times[times.size() / 2]);
             }
             std::fflush(stdout);
         }

@@ -4,5 +4,5 @@ opal_add_plugin(opal-dentine-robust
   SOURCES RobustDentineBuilder.cpp RobustDentineBuilder.h RobustOffset.cpp RobustOffset.h
           EnamelQueries.cpp EnamelQueries.h MeshIntersections.cpp MeshIntersections.h
           SmoothedNormals.cpp SmoothedNormals.h EditReach.cpp EditReach.h
-          RecentDentines.cpp RecentDentines.h
+          RecentDentines.cpp RecentDentines.h NoInside.cpp NoInside.h
   LIBRARIES CGAL::CGAL Threads::Threads)

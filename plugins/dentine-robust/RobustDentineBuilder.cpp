@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <limits>
+#include <string>
 #include <utility>
 
 namespace opal::dentine {
@@ -48,7 +49,10 @@ Result<ToothMesh> RobustDentineBuilder::doBuild(const Tooth& tooth, const Enamel
         kept_state = previous->state;
     } else {
         auto state = std::make_shared<OffsetState>();
-        if (previous && sameHeightRange(*previous->enamel, tooth.enamel(), tooth.heightAxis())) {
+        // A dentine with faces left out (where the scan has no inside) is built anew: the faces an
+        // edit does not reach are taken from the last build, face for face.
+        if (previous && sameHeightRange(*previous->enamel, tooth.enamel(), tooth.heightAxis()) &&
+            previous->dentine->n_faces() == tooth.enamel().n_faces()) {
             const LocalEdit edit{*previous->enamel, *previous->dentine, previous->moved, previous->state.get()};
             dentine = offsetDentine(tooth.enamel(), tooth.heightAxis(), thickness, {}, &report, &edit, state.get());
         } else {
@@ -59,8 +63,14 @@ Result<ToothMesh> RobustDentineBuilder::doBuild(const Tooth& tooth, const Enamel
     if (!dentine) return dentine;
     const double offset_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     if (report.scan_crossings > 0)
-        qWarning("%s: the scan intersects itself in %zu places; its dentine keeps %zu crossings", tooth.name().c_str(),
-                 report.scan_crossings, report.inherited_crossings);
+        qWarning("%s: the scan intersects itself in %zu places%s", tooth.name().c_str(), report.scan_crossings,
+                 report.inherited_crossings > 0
+                     ? ("; its dentine keeps " + std::to_string(report.inherited_crossings) + " crossings").c_str()
+                     : "");
+    if (report.left_out_faces > 0)
+        qWarning("%s: %zu dentine faces are left out where the scan crosses itself or folds flat onto itself: it has no "
+                 "inside there (all enamel)",
+                 tooth.name().c_str(), report.left_out_faces);
     if (report.collapsed_vertices > 0)
         qWarning("%s: %zu dentine vertices lie just under the enamel, where the repair could not separate its crossings "
                  "otherwise",

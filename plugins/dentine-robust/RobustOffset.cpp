@@ -3,6 +3,7 @@
 #include "EditReach.h"
 #include "EnamelQueries.h"
 #include "MeshIntersections.h"
+#include "NoInside.h"
 #include "SmoothedNormals.h"
 
 #include "opal/layers/EnamelThickness.h"
@@ -634,6 +635,8 @@ private:
         // Kept only if it leaves fewer crossings (with itself first): next to a crease a dentine
         // this near the enamel can cross it where the offset did not.
         const std::size_t self_before = crossings.size(), through_before = through.size();
+        std::vector<FacePair> crossings_before = crossings;
+        std::vector<FaceHandle> through_before_list = through;
         const std::vector<glm::dvec3> before = position_;
         std::vector<char> collapsed(n_, 0);
         for (int round = 0; round < 10 && (!crossings.empty() || !through.empty()); ++round) {
@@ -673,8 +676,10 @@ private:
             position_ = before;
             for (std::size_t i = 0; i < n_; ++i)
                 if (collapsed[i]) dentine.set_point(VertexHandle(int(i)), toVec3f(position_[i]));
+            left_crossings_ = std::move(crossings_before), left_through_ = std::move(through_before_list);
             return self_before;
         }
+        left_crossings_ = crossings, left_through_ = through;
         out_.collapsed_vertices =
             static_cast<std::size_t>(std::count_if(collapsed.begin(), collapsed.end(), [](char depth) { return depth > 0; }));
         out_.enamel_crossings = through.size();
@@ -739,7 +744,6 @@ private:
             int round = 0;
             std::vector<glm::dvec3> position;
         } best;
-        std::size_t crossings_left = 0;  // with itself, but those among the faces around the scan's own
         bool tried_last_resort = false;
         for (;;) {
             // The two checks read the same meshes and nothing else: one on each core.
@@ -755,7 +759,10 @@ private:
                 if (!own.empty()) scan_crossing_zone = facesNear(enamel_, enamel_point_, own, 2.0 * t_high_), zone_found_now = true;
             }
             if (!scan_crossing_zone.empty()) dropInherited(crossings, through_enamel, inherited);
-            if (crossings.empty() && through_enamel.empty()) break;
+            if (crossings.empty() && through_enamel.empty()) {
+                left_crossings_.clear(), left_through_.clear();
+                break;
+            }
             // The checked faces hold every crossing left (those of the last round were checked
             // again), so these counts are the dentine's. Where the repair stalls it can also
             // make things worse (a region grown over a thin wall pushes more of it through), so
@@ -791,11 +798,7 @@ private:
                 // an offset that crosses itself around the same places, and the local repair cannot
                 // always separate them. Such a dentine is kept, with its crossings reported; on a
                 // scan that does not cross itself, a crossing left is a failure.
-                const std::size_t left = lastResortOnTheBest();
-                crossings_left = left;
-                if (left > 0 && scan_crossing_zone.empty())
-                    return makeError("the dentine offset still intersects itself in " + std::to_string(left) + " places after " +
-                                     std::to_string(round) + " rounds of repair");
+                lastResortOnTheBest();
                 break;
             }
             ++round;
@@ -832,19 +835,67 @@ private:
             checked_against_enamel = checked;
             checking_all = false;
         }
-        // What is left: the crossings the repair tracked (out_.enamel_crossings, crossings_left)
-        // and, where the scan crosses itself, those among the faces around its crossings, which it
-        // left alone.
+        // What is left: the crossings the last resort left (with itself, and through the enamel)
+        // and, where the scan crosses itself, those among the faces around its crossings, which
+        // the repair left alone.
+        std::vector<FacePair> pairs_left = left_crossings_;
+        std::vector<FaceHandle> through_left = left_through_;
         if (!scan_crossing_zone.empty()) {
             std::vector<FaceHandle> zone_faces;
             for (const auto f : all_faces)
                 if (inherited(f)) zone_faces.push_back(f);
-            out_.inherited_crossings = selfIntersections(dentine, zone_faces).size() + crossings_left;
-            out_.enamel_crossings += facesCrossing(dentine, zone_faces, enamel_).size();
+            const std::vector<FacePair> among_zone = selfIntersections(dentine, zone_faces);
+            pairs_left.insert(pairs_left.end(), among_zone.begin(), among_zone.end());
+            const std::vector<FaceHandle> zone_through = facesCrossing(dentine, zone_faces, enamel_);
+            through_left.insert(through_left.end(), zone_through.begin(), zone_through.end());
         }
         out_.repaired_vertices = static_cast<std::size_t>(std::count(repaired.begin(), repaired.end(), 1));
+        if (!pairs_left.empty() || !through_left.empty()) {
+            leaveOutWhereThereIsNoInside(dentine, scan_crossing_zone, pairs_left, through_left);
+            if (out_.inherited_crossings > 0 && scan_crossing_zone.empty())
+                return makeError("the dentine offset still intersects itself in " + std::to_string(out_.inherited_crossings) +
+                                 " places after " + std::to_string(round) + " rounds of repair");
+        }
         recomputeNormals(dentine);
         return dentine;
+    }
+
+    // 7. Where the scan bounds no solid (within 2 t of where it crosses itself, or of where it
+    // folds flat onto itself) no dentine fits: the faces still crossing there are left out
+    // (NoInside.h), one face of each crossing pair. What crosses elsewhere is kept and counted.
+    void leaveOutWhereThereIsNoInside(ToothMesh& dentine, std::vector<char> no_inside, const std::vector<FacePair>& pairs,
+                                      const std::vector<FaceHandle>& through) {
+        no_inside.resize(enamel_.n_faces(), 0);
+        // The corners of the folds, and whether a face has a corner within 2 t of one (only the
+        // few faces still crossing are asked).
+        std::vector<glm::dvec3> fold_corners;
+        for (const auto& [f, g] : foldedCorners(enamel_))
+            for (const auto face : {f, g})
+                for (const auto v : enamel_.fv_range(face)) fold_corners.push_back(enamel_point_[v.idx()]);
+        const double reach = 2.0 * t_high_;
+        auto hasNoInside = [&](FaceHandle f) {
+            if (no_inside[f.idx()]) return true;
+            for (const auto v : enamel_.fv_range(f))
+                for (const glm::dvec3& c : fold_corners)
+                    if (glm::dot(enamel_point_[v.idx()] - c, enamel_point_[v.idx()] - c) < reach * reach) return true;
+            return false;
+        };
+        std::vector<char> leave_out(enamel_.n_faces(), 0);
+        std::size_t pairs_kept = 0, through_kept = 0;
+        for (const auto& [f, g] : pairs) {
+            if (leave_out[f.idx()] || leave_out[g.idx()]) continue;
+            if (hasNoInside(f)) leave_out[f.idx()] = 1;
+            else if (hasNoInside(g)) leave_out[g.idx()] = 1;
+            else ++pairs_kept;
+        }
+        for (const auto f : through) {
+            if (leave_out[f.idx()]) continue;
+            if (hasNoInside(f)) leave_out[f.idx()] = 1;
+            else ++through_kept;
+        }
+        out_.left_out_faces = leaveOutFaces(dentine, std::move(leave_out));
+        out_.inherited_crossings = pairs_kept;
+        out_.enamel_crossings = through_kept;
     }
 
     const ToothMesh& enamel_;
@@ -871,6 +922,10 @@ private:
     std::vector<double> clear_by_;
     bool closable_ = true;
     std::unique_ptr<EnamelQueries> queries_;
+    // The crossings the last resort left (with itself; through the enamel), those of the scan's
+    // own crossings left alone aside.
+    std::vector<FacePair> left_crossings_;
+    std::vector<FaceHandle> left_through_;
 };
 }  // namespace
 

@@ -20,6 +20,8 @@
 //    region is smoothed and, after a few rounds, its displacements shrunk, until no crossing is
 //    left or the crossings stop getting fewer; the dentine with the fewest is kept, and what
 //    still crosses then goes, as a last resort, just under the enamel (all enamel there).
+// 7. Where the scan has no inside (it crosses itself, or folds flat onto itself) the faces still
+//    crossing are left out (NoInside.h).
 // Vertices of a margin (boundary) move in the margin's plane, perpendicular to the height axis,
 // so that the dentine's margin stays aligned with the enamel's, where that plane leads into the
 // tooth (not along a ragged gum cut that runs over the lingual floor).
@@ -53,6 +55,10 @@ struct RobustOffsetReport {
     // Vertices the repair's last resort put just under the enamel, around crossings it could not
     // undo otherwise.
     std::size_t collapsed_vertices = 0;
+    // Faces left out of the dentine where the scan bounds no solid (within 2 t of where it crosses
+    // itself or folds flat onto itself) and they still crossed (NoInside.h). The dentine keeps
+    // every vertex, index for index, but then not every face of the enamel.
+    std::size_t left_out_faces = 0;
     // Wall-clock time of each step, in ms (steps 1-6 of the list above; setup: the tooth's frame
     // and eq. 5 at each vertex; reach: what an edit reaches; trees: the hierarchies over the
     // enamel's triangles).

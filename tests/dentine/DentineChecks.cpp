@@ -19,6 +19,7 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <iterator>
 #include <optional>
@@ -68,6 +69,23 @@ bool insideByRays(const TriangleTree& tree, const Kernel::Point_3& p) {
     return odd >= 2;
 }
 
+// The winding number of the closed surface around p: the solid angle of its triangles seen from
+// p (Van Oosterom and Strackee), over 4 pi. 1 inside, 0 outside; where the surface passes through
+// itself, 2 in the overlap, which a count of crossings along a ray (odd: inside) calls outside.
+double windingNumber(const ToothMesh& closed, const glm::dvec3& p) {
+    double solid_angle = 0.0;
+    for (const auto f : closed.faces()) {
+        glm::dvec3 c[3];
+        int k = 0;
+        for (const auto v : closed.fv_range(f)) c[k++] = toGlm(closed.point(v)) - p;
+        const double la = glm::length(c[0]), lb = glm::length(c[1]), lc = glm::length(c[2]);
+        const double numerator = glm::dot(c[0], glm::cross(c[1], c[2]));
+        const double denominator = la * lb * lc + glm::dot(c[0], c[1]) * lc + glm::dot(c[1], c[2]) * la + glm::dot(c[2], c[0]) * lb;
+        solid_angle += 2.0 * std::atan2(numerator, denominator);
+    }
+    return solid_angle / (4.0 * 3.14159265358979323846);
+}
+
 double percentile(std::vector<double> values, double fraction) {
     if (values.empty()) return 0.0;
     const auto at = values.begin() + std::ptrdiff_t(std::min(values.size() - 1, std::size_t(fraction * double(values.size()))));
@@ -107,7 +125,7 @@ DentineChecks checkDentine(const Tooth& tooth, const ToothMesh& dentine, bool co
         Tree sheet(faces(enamel).first, faces(enamel).second, enamel);
         sheet.accelerate_distance_queries();
         for (const auto v : dentine.vertices()) {
-            if (dentine.is_boundary(v)) continue;
+            if (enamel.is_boundary(v) || dentine.is_isolated(v)) continue;
             const auto& p = dentine.point(v);
             const auto [closest, face] = sheet.closest_point_and_primitive(Kernel::Point_3(p[0], p[1], p[2]));
             const auto& n = enamel.normal(face);
@@ -125,10 +143,17 @@ DentineChecks checkDentine(const Tooth& tooth, const ToothMesh& dentine, bool co
         else
             soup.emplace(faces(closed).first, faces(closed).second, closed);
         for (const auto v : dentine.vertices()) {
-            if (dentine.is_boundary(v)) continue;  // a margin vertex lies in the cap's plane
+            // A margin vertex lies in the cap's plane; a vertex whose faces were all left out is
+            // no part of the dentine's surface.
+            if (enamel.is_boundary(v) || dentine.is_isolated(v)) continue;
             const auto& p = dentine.point(v);
             const Kernel::Point_3 q(p[0], p[1], p[2]);
-            if (!(closed_mesh ? (*side)(q) == CGAL::ON_BOUNDED_SIDE : insideByRays(*soup, q))) ++g.outside;
+            // A surface that passes through itself has no inside by the parity of crossings: where
+            // it overlaps itself a ray counts two walls. There the winding number decides (inside:
+            // at least one half), which for a surface that does not cross itself agrees.
+            if (!(closed_mesh ? (*side)(q) == CGAL::ON_BOUNDED_SIDE : insideByRays(*soup, q)) &&
+                windingNumber(closed, toGlm(p)) < 0.5)
+                ++g.outside;
         }
     }
 
@@ -162,12 +187,25 @@ DentineChecks checkDentine(const Tooth& tooth, const ToothMesh& dentine, bool co
     g.error_p99 = percentile(errors, 0.99);
     g.within_quarter_fraction = g.checked_for_distance ? double(within) / double(g.checked_for_distance) : 0.0;
 
-    g.same_connectivity = dentine.n_vertices() == enamel.n_vertices() && dentine.n_faces() == enamel.n_faces();
-    for (const auto f : enamel.faces()) {
-        auto a = enamel.cfv_iter(f);
-        auto b = dentine.cfv_iter(ToothMesh::FaceHandle(f.idx()));
-        for (int k = 0; k < 3; ++k, ++a, ++b) g.same_connectivity = g.same_connectivity && a->idx() == b->idx();
+    // The enamel's faces, in order and with the same corners, but for those left out where the
+    // scan has no inside; and a manifold (one fan of faces around every vertex).
+    g.same_connectivity = dentine.n_vertices() == enamel.n_vertices() && dentine.n_faces() <= enamel.n_faces();
+    auto cornersOf = [](const ToothMesh& mesh, int face) {
+        std::array<int, 3> corners{};
+        auto v = mesh.cfv_iter(ToothMesh::FaceHandle(face));
+        for (int k = 0; k < 3; ++k, ++v) corners[std::size_t(k)] = v->idx();
+        return corners;
+    };
+    int next_enamel_face = 0;
+    for (const auto f : dentine.faces()) {
+        const std::array<int, 3> corners = cornersOf(dentine, f.idx());
+        while (next_enamel_face < int(enamel.n_faces()) && cornersOf(enamel, next_enamel_face) != corners) ++next_enamel_face;
+        if (next_enamel_face == int(enamel.n_faces())) g.same_connectivity = false;
+        ++next_enamel_face;
     }
+    for (const auto v : dentine.vertices())
+        g.same_connectivity = g.same_connectivity && (dentine.is_manifold(v) || !enamel.is_manifold(v));
+    g.left_out_faces = enamel.n_faces() - std::min(enamel.n_faces(), dentine.n_faces());
     g.outward = cappedSignedVolume(dentine) > 0.0;
     return g;
 }

@@ -21,7 +21,10 @@ struct DentineChecks {
     double within_quarter_fraction = 0.0; // (c): of those, the share within ±25% of t
     // (c): |distance - t| / t over the checked vertices, at these percentiles.
     double error_p50 = 0.0, error_p95 = 0.0, error_p99 = 0.0;
-    bool same_connectivity = false;       // (d): the enamel's manifold, oriented connectivity
+    // (d): the enamel's manifold, oriented connectivity, but for the faces left out where the
+    // scan has no inside (it crosses or folds onto itself).
+    bool same_connectivity = false;
+    std::size_t left_out_faces = 0;
     bool outward = false;                 // (d): encloses a positive volume (holes capped)
 };
 

@@ -141,14 +141,15 @@ protected:
 };
 
 // What is asserted: (a) and (d) everywhere; (b) where the enamel has an inside (`inside`), and on
-// an open sheet at most `sheet_outside` vertices outside and `sheet_crossing_faces` dentine faces
-// through it; (c) at least `within` of the vertices within ±25% of t (95% is the goal;
-// docs/dentine.md says where it is not met yet).
+// an open sheet no dentine face through it and at most `sheet_outside` vertices outside; (c) at
+// least `within` of the vertices within ±25% of t (95% is the goal; docs/dentine.md says where it
+// is not met yet); at most `left_out` faces left out where the scan has no inside (none on a scan
+// that neither crosses nor folds onto itself).
 struct Expected {
     bool inside = true;
     double within = 0.95;
     std::size_t sheet_outside = 0;
-    std::size_t sheet_crossing_faces = 0;
+    std::size_t left_out = 0;
 };
 
 void expectGuarantees(const Tooth& tooth, const Expected& expected) {
@@ -159,9 +160,10 @@ void expectGuarantees(const Tooth& tooth, const Expected& expected) {
         EXPECT_FALSE(g.crosses_enamel) << tooth.name() << " (b)";
         EXPECT_EQ(g.outside, 0u) << tooth.name() << " (b)";
     } else {
+        EXPECT_FALSE(g.crosses_enamel) << tooth.name() << " (b)";
         EXPECT_LE(g.outside, expected.sheet_outside) << tooth.name() << " (b)";
-        EXPECT_LE(g.enamel_crossing_faces, expected.sheet_crossing_faces) << tooth.name() << " (b)";
     }
+    EXPECT_LE(g.left_out_faces, expected.left_out) << tooth.name() << " (d)";
     EXPECT_GE(g.within_quarter_fraction, expected.within) << tooth.name() << " (c)";
     EXPECT_GT(g.checked_for_distance, tooth.enamel().n_vertices() / 4) << tooth.name() << " (c) checks too few vertices";
     EXPECT_TRUE(g.same_connectivity) << tooth.name() << " (d)";
@@ -182,14 +184,14 @@ TEST_F(DentineGuarantees, RobustDentineOfTheBundledSamplesStaysInsideAtTheIntend
 TEST_F(DentineGuarantees, RobustDentineOfTheSharedScansStaysInsideAtTheIntendedThickness) {
     if (!std::filesystem::exists(sharedScans())) GTEST_SKIP() << "no shared scans at " << sharedScans();
     // The stone-model arch has a test of its own (below). The intraoral arch is an open
-    // sheet of teeth and gums without an inside: a few of its dentine's vertices lie on the outer
-    // side of the sheet, between the teeth, and one face crosses it, at a flap of its gum cut
-    // (two faces folded onto each other, with no room between them for any offset).
+    // sheet of teeth and gums without an inside: two of its dentine's vertices lie on the outer
+    // side of the sheet's nearest face, between the teeth, and one face is left out, at a flap of
+    // its gum cut (two faces folded onto each other, with no room between them for any offset).
     const std::pair<const char*, Expected> scans[] = {
         {"molar_upper_first_crown_U3_bluesky.stl", {}},
         {"incisor_upper_central_crown_U8_bluesky.stl", {}},
         {"molar_mandibular_with_roots_sgldbench.ply", {}},
-        {"arch_lower_intraoral_iosseg_027_L_16k.ply", {false, 0.95, 10, 2}},
+        {"arch_lower_intraoral_iosseg_027_L_16k.ply", {false, 0.95, 4, 2}},
         {"incisor_upper_central_crown_lowpoly_molars_t8.obj", {}},
     };
     for (const auto& [scan, expected] : scans) {
@@ -199,24 +201,29 @@ TEST_F(DentineGuarantees, RobustDentineOfTheSharedScansStaysInsideAtTheIntendedT
     }
 }
 
-// The stone-model arch intersects itself in 125 places (its cast base): its dentine keeps some
-// crossings near those, but no more than a quarter of the scan's own, and it lies inside the cast
-// and at the intended thickness nearly everywhere else.
-TEST_F(DentineGuarantees, OnAStoneArchThatCrossesItselfTheDentineKeepsFewCrossingsAndItsThickness) {
+// The stone-model arch intersects itself in 125 places (its cast base), where it bounds no solid:
+// its dentine leaves out the faces that still cross there, and then crosses neither itself nor
+// the enamel. Inside is decided by the winding number there (the scan overlaps itself); the few
+// vertices outside lie where the scan's surface is turned inside out (docs/dentine.md).
+TEST_F(DentineGuarantees, OnAStoneArchThatCrossesItselfTheDentineLeavesOutWhatCrossesWhereItHasNoInside) {
     if (!std::filesystem::exists(sharedScans())) GTEST_SKIP() << "no shared scans at " << sharedScans();
     auto teeth = import(sharedScans() / "arch_upper_stone_model_scan_G0004555.obj");
     ASSERT_EQ(teeth.size(), 1u);
     ASSERT_TRUE(buildDentine(plugins_, teeth, "robust"));
     const Tooth& arch = teeth.front();
     const DentineChecks g = checkDentine(arch, *arch.dentineShared(), /*count_self_intersections=*/true);
-    EXPECT_LE(g.self_intersections, 125u / 4) << "(a)";
-    EXPECT_LE(g.outside, arch.enamel().n_vertices() / 100) << "(b)";
+    EXPECT_EQ(g.self_intersections, 0u) << "(a)";
+    EXPECT_FALSE(g.crosses_enamel) << "(b)";
+    EXPECT_LE(g.outside, arch.enamel().n_vertices() / 1000) << "(b)";
     EXPECT_GE(g.within_quarter_fraction, 0.95) << "(c)";
     EXPECT_TRUE(g.same_connectivity) << "(d)";
+    EXPECT_GT(g.left_out_faces, 0u) << "(d) the scan's crossings leave no room for any offset";
+    EXPECT_LE(g.left_out_faces, arch.enamel().n_faces() / 200) << "(d)";
     EXPECT_TRUE(g.outward) << "(d)";
-    std::printf("%s: (a) %zu crossing pairs; (b) %zu vertices outside; (c) %.1f%% of %zu within 25%% of t\n",
+    std::printf("%s: (a) %zu crossing pairs; (b) %zu vertices outside; (c) %.1f%% of %zu within 25%% of t; %zu faces left "
+                "out\n",
                 arch.name().c_str(), g.self_intersections, g.outside, 100.0 * g.within_quarter_fraction,
-                g.checked_for_distance);
+                g.checked_for_distance, g.left_out_faces);
 }
 
 // The intraoral arch split by its label colours: 13 crowns, open at the gum line and, where they
@@ -242,6 +249,7 @@ TEST_F(DentineGuarantees, TheCrownsOfALabelledIntraoralArchKeepTheirDentineInsid
         EXPECT_TRUE(g.enamel_has_inside) << crown.name();
         EXPECT_FALSE(g.crosses_enamel) << crown.name() << " (b)";
         EXPECT_TRUE(g.same_connectivity) << crown.name() << " (d)";
+        EXPECT_EQ(g.left_out_faces, 0u) << crown.name() << " (d)";
         outside += g.outside;
         vertices += crown.enamel().n_vertices();
         if (g.checked_for_distance == 0) continue;  // the smallest crown has no room for 2t anywhere
