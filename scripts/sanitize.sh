@@ -13,4 +13,4 @@ cmake --build --preset sanitize
 # minutes each under the sanitizers, for code the bundled samples' tests already run there. They
 # run in the release pass of CI; here they are left out, to keep CI under 25 minutes.
 xvfb-run -a -s "-screen 0 1920x1080x24" ctest --preset sanitize -j2 \
-  -E '^(RenderTest\.EverySharedScanRendersFramedAndNotBlank|DentineGuarantees\.RobustDentineOfTheSharedScansStaysInsideAtTheIntendedThickness|DentineGuarantees\.OnAStoneArchThatCrossesItselfTheDentineKeepsFewCrossingsAndItsThickness)$'
+  -E '^(RenderTest\.EverySharedScanRendersFramedAndNotBlank|DentineGuarantees\.RobustDentineOfTheSharedScansStaysInsideAtTheIntendedThickness|DentineGuarantees\.OnAStoneArchThatCrossesItselfTheDentineLeavesOutWhatCrossesWhereItHasNoInside)$'
