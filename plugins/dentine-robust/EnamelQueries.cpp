@@ -80,6 +80,20 @@ std::optional<double> EnamelQueries::capCrossing(const glm::dvec3& from, const g
     return std::min(1.0, *hit / length);
 }
 
+int EnamelQueries::winding(const glm::dvec3& p) const {
+    // Directions unrelated to the axes and to one another, so that a ray seldom runs along an
+    // edge or a face of a scan aligned with its axes.
+    static const glm::dvec3 directions[3] = {glm::normalize(glm::dvec3(0.5377, 0.8163, 0.2108)),
+                                             glm::normalize(glm::dvec3(-0.7071, 0.3162, -0.6325)),
+                                             glm::normalize(glm::dvec3(0.3119, -0.5923, 0.7428))};
+    auto along = [&](const glm::dvec3& d) { return trees_->surface->signedCrossings(p, d) + trees_->caps->signedCrossings(p, d); };
+    const int first = along(directions[0]);
+    if (first == 1) return first;
+    int found[3] = {first, along(directions[1]), along(directions[2])};
+    std::sort(found, found + 3);
+    return found[1];
+}
+
 std::optional<glm::dvec3> EnamelQueries::closestWithin(const glm::dvec3& p, double radius) const {
     const TriangleBvh::Closest found = trees_->surface->closest(p, radius * radius);
     if (found.triangle < 0) return std::nullopt;

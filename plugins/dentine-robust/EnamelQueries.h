@@ -46,6 +46,12 @@ public:
     // and where.
     std::optional<glm::dvec3> closestWithin(const glm::dvec3& p, double radius) const;
 
+    // The winding number of the enamel closed by its caps about `p` (1 inside, 0 outside, 2
+    // where a scan overlaps itself; 0 too where its surface is turned inside out around p): the
+    // signed crossings of a ray, the median of three rays where the first does not find 1 (a ray
+    // through an edge counts it twice). Only for a hierarchy over the whole enamel.
+    int winding(const glm::dvec3& p) const;
+
     // The hierarchy over the whole enamel (its triangles in face order), for the next edit; null
     // when it was built over a part of it.
     std::shared_ptr<const TriangleBvh> wholeEnamel() const;

@@ -69,8 +69,12 @@ Result<ToothMesh> RobustDentineBuilder::doBuild(const Tooth& tooth, const Enamel
                      : "");
     if (report.left_out_faces > 0)
         qWarning("%s: %zu dentine faces are left out where the scan crosses itself or folds flat onto itself: it has no "
-                 "inside there (all enamel)",
-                 tooth.name().c_str(), report.left_out_faces);
+                 "inside there (all enamel)%s",
+                 tooth.name().c_str(), report.left_out_faces,
+                 report.outside_the_solid > 0 ? ("; " + std::to_string(report.outside_the_solid) +
+                                                 " of their corners lie outside the solid it bounds, where its surface is turned inside out")
+                                                    .c_str()
+                                              : "");
     if (report.collapsed_vertices > 0)
         qWarning("%s: %zu dentine vertices lie just under the enamel, where the repair could not separate its crossings "
                  "otherwise",

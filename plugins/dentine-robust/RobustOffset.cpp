@@ -850,7 +850,7 @@ private:
             through_left.insert(through_left.end(), zone_through.begin(), zone_through.end());
         }
         out_.repaired_vertices = static_cast<std::size_t>(std::count(repaired.begin(), repaired.end(), 1));
-        if (!pairs_left.empty() || !through_left.empty()) {
+        if (!pairs_left.empty() || !through_left.empty() || !scan_crossing_zone.empty()) {
             leaveOutWhereThereIsNoInside(dentine, scan_crossing_zone, pairs_left, through_left);
             if (out_.inherited_crossings > 0 && scan_crossing_zone.empty())
                 return makeError("the dentine offset still intersects itself in " + std::to_string(out_.inherited_crossings) +
@@ -881,6 +881,24 @@ private:
             return false;
         };
         std::vector<char> leave_out(enamel_.n_faces(), 0);
+        // On a scan that crosses itself, "through the enamel" misses a dentine point that left
+        // the solid without crossing it: where the scan's surface is turned inside out (it passes
+        // through itself farther off), its inward direction leads out of the solid. There the
+        // winding number of the scan (closed by its caps) about the point is below 1, and the
+        // faces around it go too. (A vertex of its cut edge lies on a cap, where the winding number
+        // is a half: it is not asked.)
+        if (!no_inside.empty() && std::find(no_inside.begin(), no_inside.end(), 1) != no_inside.end() && closable_ &&
+            queries_->wholeEnamel()) {
+            std::vector<char> outside(n_, 0);
+            parallelFor(n_, [&](std::size_t begin, std::size_t end) {
+                for (std::size_t i = begin; i < end; ++i)
+                    if (!enamel_.is_boundary(VertexHandle(int(i)))) outside[i] = queries_->winding(position_[i]) < 1;
+            });
+            for (const auto f : enamel_.faces())
+                for (const auto v : enamel_.fv_range(f))
+                    if (outside[v.idx()]) leave_out[f.idx()] = 1;
+            out_.outside_the_solid = static_cast<std::size_t>(std::count(outside.begin(), outside.end(), 1));
+        }
         std::size_t pairs_kept = 0, through_kept = 0;
         for (const auto& [f, g] : pairs) {
             if (leave_out[f.idx()] || leave_out[g.idx()]) continue;

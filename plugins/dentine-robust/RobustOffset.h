@@ -59,6 +59,9 @@ struct RobustOffsetReport {
     // itself or folds flat onto itself) and they still crossed (NoInside.h). The dentine keeps
     // every vertex, index for index, but then not every face of the enamel.
     std::size_t left_out_faces = 0;
+    // Of a scan that crosses itself, the dentine points found outside the solid it bounds (where
+    // its surface is turned inside out), whose faces are left out too.
+    std::size_t outside_the_solid = 0;
     // Wall-clock time of each step, in ms (steps 1-6 of the list above; setup: the tooth's frame
     // and eq. 5 at each vertex; reach: what an edit reaches; trees: the hierarchies over the
     // enamel's triangles).

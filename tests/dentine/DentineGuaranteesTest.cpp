@@ -202,9 +202,10 @@ TEST_F(DentineGuarantees, RobustDentineOfTheSharedScansStaysInsideAtTheIntendedT
 }
 
 // The stone-model arch intersects itself in 125 places (its cast base), where it bounds no solid:
-// its dentine leaves out the faces that still cross there, and then crosses neither itself nor
-// the enamel. Inside is decided by the winding number there (the scan overlaps itself); the few
-// vertices outside lie where the scan's surface is turned inside out (docs/dentine.md).
+// its dentine leaves out the faces that still cross there, and those with a corner outside the
+// solid where the scan's surface is turned inside out, and then crosses neither itself nor the
+// enamel and lies inside it. Inside is decided by the winding number where the scan overlaps
+// itself (docs/dentine.md).
 TEST_F(DentineGuarantees, OnAStoneArchThatCrossesItselfTheDentineLeavesOutWhatCrossesWhereItHasNoInside) {
     if (!std::filesystem::exists(sharedScans())) GTEST_SKIP() << "no shared scans at " << sharedScans();
     auto teeth = import(sharedScans() / "arch_upper_stone_model_scan_G0004555.obj");
@@ -214,7 +215,7 @@ TEST_F(DentineGuarantees, OnAStoneArchThatCrossesItselfTheDentineLeavesOutWhatCr
     const DentineChecks g = checkDentine(arch, *arch.dentineShared(), /*count_self_intersections=*/true);
     EXPECT_EQ(g.self_intersections, 0u) << "(a)";
     EXPECT_FALSE(g.crosses_enamel) << "(b)";
-    EXPECT_LE(g.outside, arch.enamel().n_vertices() / 1000) << "(b)";
+    EXPECT_EQ(g.outside, 0u) << "(b)";
     EXPECT_GE(g.within_quarter_fraction, 0.95) << "(c)";
     EXPECT_TRUE(g.same_connectivity) << "(d)";
     EXPECT_GT(g.left_out_faces, 0u) << "(d) the scan's crossings leave no room for any offset";

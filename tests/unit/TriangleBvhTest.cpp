@@ -169,3 +169,53 @@ TEST(TriangleBvh, AnEmptySetHasNothingNear) {
     EXPECT_EQ(bvh.closest(glm::dvec3(0.0)).triangle, -1);
     EXPECT_EQ(bvh.closest(glm::dvec3(0.0), 1.0).triangle, -1);
 }
+
+namespace {
+// The surface of the box [low, high], each face split into an n x n grid of squares and those
+// into triangles (enough of them for a hierarchy of several levels), wound counter-clockwise seen
+// from outside, or from inside when `inside_out`.
+std::vector<TriangleBvh::Triangle> boxSurface(const glm::dvec3& low, const glm::dvec3& high, int n, bool inside_out = false) {
+    std::vector<TriangleBvh::Triangle> triangles;
+    const glm::dvec3 centre = 0.5 * (low + high);
+    for (int axis = 0; axis < 3; ++axis)
+        for (const double side : {0.0, 1.0}) {
+            const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+            auto at = [&](int i, int j) {
+                glm::dvec3 p;
+                p[axis] = side == 0.0 ? low[axis] : high[axis];
+                p[u] = low[u] + (high[u] - low[u]) * i / n;
+                p[v] = low[v] + (high[v] - low[v]) * j / n;
+                return p;
+            };
+            for (int i = 0; i < n; ++i)
+                for (int j = 0; j < n; ++j)
+                    for (TriangleBvh::Triangle t : {TriangleBvh::Triangle{at(i, j), at(i + 1, j), at(i + 1, j + 1)},
+                                                    TriangleBvh::Triangle{at(i, j), at(i + 1, j + 1), at(i, j + 1)}}) {
+                        const bool outward = glm::dot(glm::cross(t[1] - t[0], t[2] - t[0]), t[0] - centre) > 0.0;
+                        if (outward == inside_out) std::swap(t[1], t[2]);
+                        triangles.push_back(t);
+                    }
+        }
+    return triangles;
+}
+}  // namespace
+
+TEST(TriangleBvh, ARaysSignedCrossingsAreTheWindingNumberOfAClosedSurface) {
+    // Two boxes that overlap, as a scan's sheets that pass through each other do, and a small box
+    // turned inside out inside the first, as a pocket of a scan turned inside out.
+    std::vector<TriangleBvh::Triangle> surface = boxSurface({0, 0, 0}, {2, 2, 2}, 4);
+    for (const auto& t : boxSurface({1, 1, 1}, {3, 3, 3}, 4)) surface.push_back(t);
+    for (const auto& t : boxSurface({0.2, 0.2, 0.2}, {0.6, 0.6, 0.6}, 2, /*inside_out=*/true)) surface.push_back(t);
+    const TriangleBvh bvh(surface);
+    const glm::dvec3 directions[] = {glm::normalize(glm::dvec3(0.5377, 0.8163, 0.2108)),
+                                     glm::normalize(glm::dvec3(-0.7071, 0.3162, -0.6325)),
+                                     glm::normalize(glm::dvec3(0.3119, -0.5923, 0.7428))};
+    for (const glm::dvec3& d : directions) {
+        EXPECT_EQ(bvh.signedCrossings({0.9, 1.7, 0.8}, d), 1) << "in the first box only";
+        EXPECT_EQ(bvh.signedCrossings({2.5, 2.2, 2.7}, d), 1) << "in the second box only";
+        EXPECT_EQ(bvh.signedCrossings({1.5, 1.4, 1.6}, d), 2) << "where the boxes overlap";
+        EXPECT_EQ(bvh.signedCrossings({0.4, 0.35, 0.45}, d), 0) << "in the pocket turned inside out";
+        EXPECT_EQ(bvh.signedCrossings({-0.5, 1.0, 1.0}, d), 0) << "outside";
+        EXPECT_EQ(bvh.signedCrossings({2.5, 0.5, 0.5}, d), 0) << "outside, beside both";
+    }
+}

@@ -307,4 +307,45 @@ std::optional<double> TriangleBvh::firstHit(const glm::dvec3& origin, const glm:
     return best;
 }
 
+int TriangleBvh::signedCrossings(const glm::dvec3& origin, const glm::dvec3& direction) const {
+    if (nodes_.empty()) return 0;
+    const glm::dvec3 inverse = 1.0 / direction;
+    auto meets = [&](const Node& node) {
+        const glm::dvec3 t0 = (node.min - origin) * inverse, t1 = (node.max - origin) * inverse;
+        const glm::dvec3 near = glm::min(t0, t1), far = glm::max(t0, t1);
+        return std::max({near.x, near.y, near.z, 0.0}) <= std::min({far.x, far.y, far.z});
+    };
+    int crossings = 0;
+    std::uint32_t stack[64];
+    int top = 0;
+    if (meets(nodes_[0])) stack[top++] = 0;
+    while (top > 0) {
+        const std::uint32_t index = stack[--top];
+        const Node& node = nodes_[index];
+        if (node.count > 0) {
+            for (std::uint32_t i = node.first; i < node.first + node.count; ++i) {
+                const Triangle& t = triangles_[i].corners;
+                const glm::dvec3 e1 = t[1] - t[0], e2 = t[2] - t[0];
+                const glm::dvec3 p = glm::cross(direction, e2);
+                // dot(e1, direction x e2) = -dot(direction, e1 x e2): negative where the ray
+                // leaves through the triangle's front.
+                const double determinant = glm::dot(e1, p);
+                if (std::abs(determinant) < 1e-300) continue;
+                const glm::dvec3 s = origin - t[0];
+                const double u = glm::dot(s, p) / determinant;
+                if (u < 0.0 || u > 1.0) continue;
+                const glm::dvec3 q = glm::cross(s, e1);
+                const double v = glm::dot(direction, q) / determinant;
+                if (v < 0.0 || u + v > 1.0) continue;
+                if (glm::dot(e2, q) / determinant > 0.0) crossings += determinant < 0.0 ? 1 : -1;
+            }
+            continue;
+        }
+        const std::uint32_t first = index + 1, second = node.first;
+        if (meets(nodes_[first])) stack[top++] = first;
+        if (meets(nodes_[second])) stack[top++] = second;
+    }
+    return crossings;
+}
+
 }  // namespace opal

@@ -45,6 +45,12 @@ public:
     std::optional<double> firstHit(const glm::dvec3& origin, const glm::dvec3& direction,
                                    double farthest = std::numeric_limits<double>::infinity()) const;
 
+    // The ray's signed crossings beyond `origin`: +1 for each triangle it leaves through the front
+    // of (its corners counter-clockwise seen from outside), -1 for each it enters through. Of a
+    // closed surface, the winding number about `origin`: 1 inside, 0 outside, 2 where the surface
+    // overlaps itself (a ray through an edge or a corner may count it twice).
+    int signedCrossings(const glm::dvec3& origin, const glm::dvec3& direction) const;
+
     std::size_t size() const { return triangles_.size(); }
 
     // Gives the triangles `moved` (indices into the triangles given) new corners and refits the
