@@ -66,9 +66,12 @@ std::shared_ptr<const TriangleBvh> EnamelQueries::wholeEnamel() const {
 
 EnamelQueries::~EnamelQueries() = default;
 
-std::optional<double> EnamelQueries::room(const glm::dvec3& origin, const glm::dvec3& direction, double farthest) const {
+std::optional<double> EnamelQueries::room(const glm::dvec3& origin, const glm::dvec3& direction, double farthest,
+                                          bool* at_cap) const {
     std::optional<double> hit = trees_->surface->firstHit(origin, direction, farthest);
-    if (const std::optional<double> cap_hit = trees_->caps->firstHit(origin, direction, hit ? *hit : farthest)) hit = cap_hit;
+    const std::optional<double> cap_hit = trees_->caps->firstHit(origin, direction, hit ? *hit : farthest);
+    if (cap_hit) hit = cap_hit;
+    if (at_cap) *at_cap = cap_hit.has_value();
     return hit;
 }
 

@@ -35,7 +35,9 @@ public:
     // The distance along the unit direction from `origin` to the first wall (enamel or cap);
     // nullopt when there is none within `farthest` (a short ray that hits nothing is much cheaper
     // to follow than one to the far wall).
-    std::optional<double> room(const glm::dvec3& origin, const glm::dvec3& direction, double farthest) const;
+    // `at_cap`, if given, says whether that wall is a cap.
+    std::optional<double> room(const glm::dvec3& origin, const glm::dvec3& direction, double farthest,
+                               bool* at_cap = nullptr) const;
 
     // How far along the segment from `from` to `to` it first crosses a cap, as a fraction of its
     // length; nullopt when it crosses none.

@@ -361,8 +361,13 @@ private:
                 }
                 if (!active_[i] || glm::length(inward_[i]) == 0.0) continue;
                 // Room beyond 4 t changes nothing (the offset is t, the reach 2 t): it is not sought.
-                if (const auto hit = queries_->room(enamel_point_[i] + start * inward_[i], inward_[i], 4.0 * target_[i]))
-                    room_[i] = *hit + start;
+                // A cap is no wall of enamel but the opening where the tooth went on (a crown's
+                // margin, the border of a crown split from its neighbours): the dentine may run
+                // on towards it as the enamel does, so it counts as the middle of the room, not as
+                // its far wall.
+                bool at_cap = false;
+                if (const auto hit = queries_->room(enamel_point_[i] + start * inward_[i], inward_[i], 4.0 * target_[i], &at_cap))
+                    room_[i] = (at_cap ? 2.0 : 1.0) * (*hit + start);
             }
         });
     }

@@ -230,7 +230,7 @@ TEST_F(DentineGuarantees, OnAStoneArchThatCrossesItselfTheDentineLeavesOutWhatCr
 // The intraoral arch split by its label colours: 13 crowns, open at the gum line and, where they
 // touched their neighbours, up their sides. None crosses itself or its enamel; together they keep
 // at most 1% of their vertices outside their capped crowns (under the caps: the caps are no
-// enamel); (c) holds on most and reaches 65% on every one.
+// enamel); (c) holds on all but one and reaches 85% on every one.
 TEST_F(DentineGuarantees, TheCrownsOfALabelledIntraoralArchKeepTheirDentineInside) {
     if (!std::filesystem::exists(sharedScans())) GTEST_SKIP() << "no shared scans at " << sharedScans();
     auto surfaces = import(sharedScans() / "arch_lower_intraoral_iosseg_027_L_16k.ply");
@@ -256,12 +256,12 @@ TEST_F(DentineGuarantees, TheCrownsOfALabelledIntraoralArchKeepTheirDentineInsid
         if (g.checked_for_distance == 0) continue;  // the smallest crown has no room for 2t anywhere
         ++with_room;
         within += g.within_quarter_fraction >= 0.95;
-        EXPECT_GE(g.within_quarter_fraction, 0.65) << crown.name() << " (c)";
+        EXPECT_GE(g.within_quarter_fraction, 0.85) << crown.name() << " (c)";
         std::printf("%s: (b) %zu vertices outside%s; (c) %.1f%% of %zu within 25%% of t\n", crown.name().c_str(), g.outside,
                     g.crosses_enamel ? ", crosses the enamel" : "", 100.0 * g.within_quarter_fraction, g.checked_for_distance);
     }
     EXPECT_LE(outside, vertices / 100) << "(b)";
-    EXPECT_GE(within, with_room * 3 / 4) << "(c) within ±25% of t for at least 95% of the vertices on too few crowns";
+    EXPECT_GE(within + 1, with_room) << "(c) within ±25% of t for at least 95% of the vertices on too few crowns";
 }
 
 TEST_F(DentineGuarantees, HoldOnAConcaveShapeWhereTheScalingLeavesTheTooth) {
