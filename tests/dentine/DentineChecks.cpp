@@ -86,6 +86,64 @@ double windingNumber(const ToothMesh& closed, const glm::dvec3& p) {
     return solid_angle / (4.0 * 3.14159265358979323846);
 }
 
+glm::dvec3 unitFaceNormal(const ToothMesh& mesh, ToothMesh::FaceHandle f) {
+    const auto n = mesh.calc_face_normal(f);
+    return glm::normalize(glm::dvec3(n[0], n[1], n[2]));
+}
+
+// The angle-weighted pseudonormal of the sheet at `closest`, its closest point on `face`
+// (Bærentzen and Aanæs): the face's normal inside it, the mean of the two faces' normals on an
+// edge, the angle-weighted mean of the faces' normals around a corner. Which side of the surface
+// a point lies on is the sign of (point - closest) along it; a face's own normal decides wrongly
+// where the closest point is an edge or a corner and the point lies beside the face.
+glm::dvec3 pseudoNormal(const ToothMesh& mesh, ToothMesh::FaceHandle face, const glm::dvec3& closest) {
+    ToothMesh::VertexHandle corner[3];
+    glm::dvec3 q[3];
+    int k = 0;
+    for (const auto v : mesh.fv_range(face)) corner[k] = v, q[k] = toGlm(mesh.point(v)), ++k;
+    // Barycentric coordinates of the closest point.
+    const glm::dvec3 e1 = q[1] - q[0], e2 = q[2] - q[0], r = closest - q[0];
+    const double d11 = glm::dot(e1, e1), d12 = glm::dot(e1, e2), d22 = glm::dot(e2, e2);
+    const double denominator = d11 * d22 - d12 * d12;
+    if (!(denominator > 0.0)) return unitFaceNormal(mesh, face);
+    const double b1 = (d22 * glm::dot(r, e1) - d12 * glm::dot(r, e2)) / denominator;
+    const double b2 = (d11 * glm::dot(r, e2) - d12 * glm::dot(r, e1)) / denominator;
+    const double weight[3] = {1.0 - b1 - b2, b1, b2};
+    constexpr double on = 1e-7;
+    int zeros = 0, nonzero = -1;
+    for (int i = 0; i < 3; ++i)
+        if (weight[i] < on) ++zeros;
+        else nonzero = i;
+    if (zeros >= 2) {  // a corner: the faces around it, each by its angle there
+        const ToothMesh::VertexHandle v = corner[nonzero];
+        glm::dvec3 sum(0.0);
+        for (const auto h : mesh.voh_range(v)) {
+            const auto f = mesh.face_handle(h);
+            if (!f.is_valid()) continue;
+            const glm::dvec3 a = toGlm(mesh.point(mesh.to_vertex_handle(h))) - toGlm(mesh.point(v));
+            const glm::dvec3 b = toGlm(mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(h)))) - toGlm(mesh.point(v));
+            const double angle = std::acos(std::clamp(glm::dot(glm::normalize(a), glm::normalize(b)), -1.0, 1.0));
+            sum += angle * unitFaceNormal(mesh, f);
+        }
+        return sum;
+    }
+    if (zeros == 1) {  // an edge: its two faces
+        for (int i = 0; i < 3; ++i) {
+            if (weight[i] >= on) continue;
+            const auto h = mesh.find_halfedge(corner[(i + 1) % 3], corner[(i + 2) % 3]);
+            glm::dvec3 sum = unitFaceNormal(mesh, face);
+            if (h.is_valid()) {
+                const auto other = mesh.opposite_face_handle(h);
+                if (other.is_valid() && other != face) sum += unitFaceNormal(mesh, other);
+                const auto own = mesh.face_handle(h);
+                if (own.is_valid() && own != face) sum += unitFaceNormal(mesh, own);
+            }
+            return sum;
+        }
+    }
+    return unitFaceNormal(mesh, face);
+}
+
 double percentile(std::vector<double> values, double fraction) {
     if (values.empty()) return 0.0;
     const auto at = values.begin() + std::ptrdiff_t(std::min(values.size() - 1, std::size_t(fraction * double(values.size()))));
@@ -119,7 +177,7 @@ DentineChecks checkDentine(const Tooth& tooth, const ToothMesh& dentine, bool co
     const ToothMesh closed = capped(enamel);
     // A sheet whose holes do not cap into a closed surface (an intraoral scan's ragged gum line
     // meets itself at single vertices) has no inside; there a vertex is outside when it lies on
-    // the outer side of its closest enamel face.
+    // the outer side of the sheet at its closest point (by the pseudonormal there).
     g.enamel_has_inside = capsClose(enamel);
     if (!g.enamel_has_inside) {
         Tree sheet(faces(enamel).first, faces(enamel).second, enamel);
@@ -128,9 +186,8 @@ DentineChecks checkDentine(const Tooth& tooth, const ToothMesh& dentine, bool co
             if (enamel.is_boundary(v) || dentine.is_isolated(v)) continue;
             const auto& p = dentine.point(v);
             const auto [closest, face] = sheet.closest_point_and_primitive(Kernel::Point_3(p[0], p[1], p[2]));
-            const auto& n = enamel.normal(face);
-            const double side = (p[0] - closest.x()) * n[0] + (p[1] - closest.y()) * n[1] + (p[2] - closest.z()) * n[2];
-            if (side >= 0.0) ++g.outside;
+            const glm::dvec3 at(closest.x(), closest.y(), closest.z());
+            if (glm::dot(toGlm(p) - at, pseudoNormal(enamel, face, at)) >= 0.0) ++g.outside;
         }
     } else {
         // A closure with chord caps of their own corners is closed geometrically but not as a

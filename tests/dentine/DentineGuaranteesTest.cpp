@@ -184,14 +184,13 @@ TEST_F(DentineGuarantees, RobustDentineOfTheBundledSamplesStaysInsideAtTheIntend
 TEST_F(DentineGuarantees, RobustDentineOfTheSharedScansStaysInsideAtTheIntendedThickness) {
     if (!std::filesystem::exists(sharedScans())) GTEST_SKIP() << "no shared scans at " << sharedScans();
     // The stone-model arch has a test of its own (below). The intraoral arch is an open
-    // sheet of teeth and gums without an inside: two of its dentine's vertices lie on the outer
-    // side of the sheet's nearest face, between the teeth, and one face is left out, at a flap of
-    // its gum cut (two faces folded onto each other, with no room between them for any offset).
+    // sheet of teeth and gums without an inside: one face is left out, at a flap of its gum cut
+    // (two faces folded onto each other, with no room between them for any offset).
     const std::pair<const char*, Expected> scans[] = {
         {"molar_upper_first_crown_U3_bluesky.stl", {}},
         {"incisor_upper_central_crown_U8_bluesky.stl", {}},
         {"molar_mandibular_with_roots_sgldbench.ply", {}},
-        {"arch_lower_intraoral_iosseg_027_L_16k.ply", {false, 0.95, 4, 2}},
+        {"arch_lower_intraoral_iosseg_027_L_16k.ply", {false, 0.95, 0, 2}},
         {"incisor_upper_central_crown_lowpoly_molars_t8.obj", {}},
     };
     for (const auto& [scan, expected] : scans) {
@@ -262,6 +261,33 @@ TEST_F(DentineGuarantees, TheCrownsOfALabelledIntraoralArchKeepTheirDentineInsid
     }
     EXPECT_LE(outside, vertices / 100) << "(b)";
     EXPECT_GE(within + 1, with_room) << "(c) within ±25% of t for at least 95% of the vertices on too few crowns";
+}
+
+// An open sheet has no inside: there a vertex is outside when it lies on the sheet's outer side at
+// its closest point, by the pseudonormal there (a face's own normal misjudges points beside an
+// edge or a corner). The check tells a copy of the sheet moved out from one moved in.
+TEST_F(DentineGuarantees, TheChecksOfAnOpenSheetTellItsOuterSideFromItsInnerSide) {
+    if (!std::filesystem::exists(sharedScans())) GTEST_SKIP() << "no shared scans at " << sharedScans();
+    auto teeth = import(sharedScans() / "arch_lower_intraoral_iosseg_027_L_16k.ply");
+    ASSERT_FALSE(teeth.empty());
+    const Tooth& sheet = *std::max_element(teeth.begin(), teeth.end(), [](const Tooth& a, const Tooth& b) {
+        return a.enamel().n_faces() < b.enamel().n_faces();
+    });
+    const ToothMesh& enamel = sheet.enamel();
+    auto moved = [&](double along_normal) {
+        ToothMesh copy = enamel;
+        for (const auto v : enamel.vertices()) copy.set_point(v, enamel.point(v) + float(along_normal) * enamel.normal(v));
+        return copy;
+    };
+    std::size_t inner = 0;
+    for (const auto v : enamel.vertices()) inner += !enamel.is_boundary(v);
+    const DentineChecks out = checkDentine(sheet, moved(0.3));
+    EXPECT_FALSE(out.enamel_has_inside);
+    EXPECT_GE(out.outside, inner * 95 / 100) << "0.3 mm out";
+    const DentineChecks in = checkDentine(sheet, moved(-0.05));
+    EXPECT_LE(in.outside, inner / 200) << "0.05 mm in";
+    std::printf("%s: %zu of %zu vertices outside 0.3 mm out, %zu 0.05 mm in\n", sheet.name().c_str(), out.outside, inner,
+                in.outside);
 }
 
 TEST_F(DentineGuarantees, HoldOnAConcaveShapeWhereTheScalingLeavesTheTooth) {
