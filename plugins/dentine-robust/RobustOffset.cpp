@@ -574,9 +574,11 @@ private:
     // After the moves onto the offset surface and the untangling, which follow the enamel and not
     // the caps, a point near a wavy margin can have passed under the cap that closes it (out of
     // the crown): it goes back along its way from the vertex to halfway to the cap.
-    void keepInsideCaps() {
-        if (!closable_) return;
+    // Returns the vertices it moved.
+    std::vector<VertexHandle> keepInsideCaps() {
+        if (!closable_) return {};
         const double start = 1e-5 * boundingBox(enamel_).diagonal();
+        std::vector<char> moved_back(n_, 0);
         parallelFor(n_, [&](std::size_t begin, std::size_t end) {
             for (std::size_t i = begin; i < end; ++i) {
                 if (!active_[i] || margin_[i]) continue;
@@ -587,9 +589,50 @@ private:
                 if (const auto crossing = queries_->capCrossing(from, position_[i])) {
                     const double to_cap = start + *crossing * (length - start);
                     position_[i] = enamel_point_[i] + (0.5 * to_cap / length) * moved;
+                    moved_back[i] = 1;
                 }
             }
         });
+        std::vector<VertexHandle> vertices;
+        for (std::size_t i = 0; i < n_; ++i)
+            if (moved_back[i]) vertices.emplace_back(int(i));
+        return vertices;
+    }
+
+    // The repair smooths regions without regard to the caps, and can draw points of a thin crown
+    // under one again (out of the crown): they go back as after the untangling, kept only if that
+    // makes no crossing with the dentine or the enamel.
+    void keepInsideCapsAfterRepair(ToothMesh& dentine, const std::vector<FaceHandle>& all_faces) {
+        const std::vector<glm::dvec3> before = position_;
+        std::vector<VertexHandle> moved = keepInsideCaps();
+        for (const auto v : moved) dentine.set_point(v, toVec3f(position_[v.idx()]));
+        // Where moving back makes a crossing, the points of the crossing faces stay where they
+        // were, and the faces around them are checked again.
+        for (int round = 0; round < 4 && !moved.empty(); ++round) {
+            const std::vector<FaceHandle> checked = facesTouching(dentine, moved, {});
+            std::vector<FaceHandle> crossing = throughTheEnamel(dentine, checked);
+            for (const auto& [f, g] : selfIntersectionsOf(dentine, checked, all_faces)) crossing.push_back(f), crossing.push_back(g);
+            if (crossing.empty()) return;
+            std::vector<char> stays(n_, 0);
+            for (const auto f : crossing)
+                for (const auto v : dentine.fv_range(f)) stays[v.idx()] = 1;
+            std::vector<VertexHandle> still_moved;
+            for (const auto v : moved) {
+                if (!stays[v.idx()]) {
+                    still_moved.push_back(v);
+                    continue;
+                }
+                position_[v.idx()] = before[v.idx()];
+                dentine.set_point(v, toVec3f(position_[v.idx()]));
+            }
+            // The faces of the points that went back are as they were before: checked already.
+            if (still_moved.size() == moved.size()) break;
+            moved.swap(still_moved);
+        }
+        for (const auto v : moved) {
+            position_[v.idx()] = before[v.idx()];
+            dentine.set_point(v, toVec3f(position_[v.idx()]));
+        }
     }
 
     // The faces among `faces` that may touch the enamel: all but those whose corners were all
@@ -840,6 +883,7 @@ private:
             checked_against_enamel = checked;
             checking_all = false;
         }
+        if (left_crossings_.empty() && left_through_.empty()) keepInsideCapsAfterRepair(dentine, all_faces);
         // What is left: the crossings the last resort left (with itself, and through the enamel)
         // and, where the scan crosses itself, those among the faces around its crossings, which
         // the repair left alone.
