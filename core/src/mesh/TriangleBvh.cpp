@@ -247,6 +247,31 @@ TriangleBvh::Closest TriangleBvh::closest(const glm::dvec3& p, double bound2) co
     return best;
 }
 
+namespace {
+struct RayHit {
+    double distance;  // along the ray (negative: behind its origin)
+    bool leaving;     // through the triangle's front (its corners counter-clockwise seen from there)
+};
+
+// Where the ray meets the triangle's plane inside it (Möller-Trumbore); nullopt if it runs along
+// the plane or passes beside the triangle.
+std::optional<RayHit> rayMeets(const TriangleBvh::Triangle& t, const glm::dvec3& origin, const glm::dvec3& direction) {
+    const glm::dvec3 e1 = t[1] - t[0], e2 = t[2] - t[0];
+    const glm::dvec3 p = glm::cross(direction, e2);
+    // dot(e1, direction x e2) = -dot(direction, e1 x e2): negative where the ray leaves through
+    // the front.
+    const double determinant = glm::dot(e1, p);
+    if (std::abs(determinant) < 1e-300) return std::nullopt;
+    const glm::dvec3 s = origin - t[0];
+    const double u = glm::dot(s, p) / determinant;
+    if (u < 0.0 || u > 1.0) return std::nullopt;
+    const glm::dvec3 q = glm::cross(s, e1);
+    const double v = glm::dot(direction, q) / determinant;
+    if (v < 0.0 || u + v > 1.0) return std::nullopt;
+    return RayHit{glm::dot(e2, q) / determinant, determinant < 0.0};
+}
+}  // namespace
+
 std::optional<double> TriangleBvh::firstHit(const glm::dvec3& origin, const glm::dvec3& direction, double farthest) const {
     if (nodes_.empty()) return std::nullopt;
     const glm::dvec3 inverse = 1.0 / direction;  // infinite along an axis the ray runs across
@@ -273,21 +298,10 @@ std::optional<double> TriangleBvh::firstHit(const glm::dvec3& origin, const glm:
         if (pending.enter > best) continue;
         const Node& node = nodes_[pending.node];
         if (node.count > 0) {
-            for (std::uint32_t i = node.first; i < node.first + node.count; ++i) {
-                const Triangle& t = triangles_[i].corners;
-                const glm::dvec3 e1 = t[1] - t[0], e2 = t[2] - t[0];
-                const glm::dvec3 p = glm::cross(direction, e2);
-                const double determinant = glm::dot(e1, p);
-                if (std::abs(determinant) < 1e-300) continue;
-                const glm::dvec3 s = origin - t[0];
-                const double u = glm::dot(s, p) / determinant;
-                if (u < 0.0 || u > 1.0) continue;
-                const glm::dvec3 q = glm::cross(s, e1);
-                const double v = glm::dot(direction, q) / determinant;
-                if (v < 0.0 || u + v > 1.0) continue;
-                const double distance = glm::dot(e2, q) / determinant;
-                if (distance >= 0.0 && distance <= best) best = distance, found = true;
-            }
+            for (std::uint32_t i = node.first; i < node.first + node.count; ++i)
+                if (const std::optional<RayHit> hit = rayMeets(triangles_[i].corners, origin, direction);
+                    hit && hit->distance >= 0.0 && hit->distance <= best)
+                    best = hit->distance, found = true;
             continue;
         }
         const std::uint32_t first = pending.node + 1, second = node.first;
@@ -323,22 +337,9 @@ int TriangleBvh::signedCrossings(const glm::dvec3& origin, const glm::dvec3& dir
         const std::uint32_t index = stack[--top];
         const Node& node = nodes_[index];
         if (node.count > 0) {
-            for (std::uint32_t i = node.first; i < node.first + node.count; ++i) {
-                const Triangle& t = triangles_[i].corners;
-                const glm::dvec3 e1 = t[1] - t[0], e2 = t[2] - t[0];
-                const glm::dvec3 p = glm::cross(direction, e2);
-                // dot(e1, direction x e2) = -dot(direction, e1 x e2): negative where the ray
-                // leaves through the triangle's front.
-                const double determinant = glm::dot(e1, p);
-                if (std::abs(determinant) < 1e-300) continue;
-                const glm::dvec3 s = origin - t[0];
-                const double u = glm::dot(s, p) / determinant;
-                if (u < 0.0 || u > 1.0) continue;
-                const glm::dvec3 q = glm::cross(s, e1);
-                const double v = glm::dot(direction, q) / determinant;
-                if (v < 0.0 || u + v > 1.0) continue;
-                if (glm::dot(e2, q) / determinant > 0.0) crossings += determinant < 0.0 ? 1 : -1;
-            }
+            for (std::uint32_t i = node.first; i < node.first + node.count; ++i)
+                if (const std::optional<RayHit> hit = rayMeets(triangles_[i].corners, origin, direction); hit && hit->distance > 0.0)
+                    crossings += hit->leaving ? 1 : -1;
             continue;
         }
         const std::uint32_t first = index + 1, second = node.first;
