@@ -19,7 +19,7 @@ std::vector<std::pair<ToothMesh::FaceHandle, ToothMesh::FaceHandle>> foldedCorne
     return folded;
 }
 
-std::size_t leaveOutFaces(ToothMesh& mesh, std::vector<char> leave_out) {
+std::size_t leaveOutFaces(ToothMesh& mesh, std::vector<char>& leave_out) {
     leave_out.resize(mesh.n_faces(), 0);
     if (std::find(leave_out.begin(), leave_out.end(), 1) == leave_out.end()) return 0;
     // The gaps around a vertex: where a face around it is followed by none (left out, or the

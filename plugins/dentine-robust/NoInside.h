@@ -22,8 +22,9 @@ std::vector<std::pair<ToothMesh::FaceHandle, ToothMesh::FaceHandle>> foldedCorne
 
 // Deletes the faces marked in `leave_out` (one entry per face), and those around any vertex the
 // deletion leaves non-manifold (two or more gaps around it), so that what is left is still a
-// manifold mesh. Every vertex stays, with its index (one with no face left is isolated), and the
-// faces left keep their order (and their normals and colours). Returns how many were left out.
-std::size_t leaveOutFaces(ToothMesh& mesh, std::vector<char> leave_out);
+// manifold mesh; `leave_out` comes back with those marked too. Every vertex stays, with its index
+// (one with no face left is isolated), and the faces left keep their order (and their normals
+// and colours). Returns how many were left out.
+std::size_t leaveOutFaces(ToothMesh& mesh, std::vector<char>& leave_out);
 
 }  // namespace opal::dentine

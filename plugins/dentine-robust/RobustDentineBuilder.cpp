@@ -49,10 +49,11 @@ Result<ToothMesh> RobustDentineBuilder::doBuild(const Tooth& tooth, const Enamel
         kept_state = previous->state;
     } else {
         auto state = std::make_shared<OffsetState>();
-        // A dentine with faces left out (where the scan has no inside) is built anew: the faces an
-        // edit does not reach are taken from the last build, face for face.
-        if (previous && sameHeightRange(*previous->enamel, tooth.enamel(), tooth.heightAxis()) &&
-            previous->dentine->n_faces() == tooth.enamel().n_faces()) {
+        // A dentine with faces left out (where the scan has no inside) is updated only with the
+        // last build's state, which says which faces stay out where the edit does not reach.
+        const bool faces_known = previous && (previous->dentine->n_faces() == tooth.enamel().n_faces() ||
+                                              (previous->state && previous->state->left_out.size() == tooth.enamel().n_faces()));
+        if (previous && faces_known && sameHeightRange(*previous->enamel, tooth.enamel(), tooth.heightAxis())) {
             const LocalEdit edit{*previous->enamel, *previous->dentine, previous->moved, previous->state.get()};
             dentine = offsetDentine(tooth.enamel(), tooth.heightAxis(), thickness, {}, &report, &edit, state.get());
         } else {

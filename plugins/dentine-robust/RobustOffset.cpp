@@ -154,7 +154,9 @@ public:
     }
 
     // What this build found at each vertex, for the next edit.
-    OffsetState state() const { return {inward_, room_, offset_, queries_ ? queries_->wholeEnamel() : nullptr}; }
+    OffsetState state() const {
+        return {inward_, room_, offset_, queries_ ? queries_->wholeEnamel() : nullptr, left_out_, no_inside_zone_};
+    }
 
     Result<ToothMesh> run() {
         Stopwatch clock;
@@ -674,12 +676,11 @@ private:
     // (intoEveryFace), round after round while faces next to those still cross. It is all enamel there, as at the paper's thin edges (an offset
     // that small cannot cross itself where the enamel does not). Faces `inherited` from the scan's
     // own crossings are left alone. `crossings` and `through` are all the dentine's crossings
-    // with itself and through the enamel, as the repair found them. Returns the crossings with
-    // itself left.
+    // with itself and through the enamel, as the repair found them; `all`, the faces a crossing
+    // can involve. Returns the crossings with itself left.
     template <class Inherited>
     std::size_t collapseWhereItCrosses(ToothMesh& dentine, const Inherited& inherited, std::vector<FacePair> crossings,
-                                       std::vector<FaceHandle> through) {
-        const std::vector<FaceHandle> all(dentine.faces_begin(), dentine.faces_end());
+                                       std::vector<FaceHandle> through, const std::vector<FaceHandle>& all) {
         // Kept only if it leaves fewer crossings (with itself first): next to a crease a dentine
         // this near the enamel can cross it where the offset did not.
         const std::size_t self_before = crossings.size(), through_before = through.size();
@@ -785,6 +786,19 @@ private:
         // faces around them are left alone (and counted at the end).
         std::vector<char> scan_crossing_zone;
         auto inherited = [&](FaceHandle f) { return !scan_crossing_zone.empty() && scan_crossing_zone[f.idx()]; };
+        // After an edit of a scan with no inside in places: the faces the last build left out stay
+        // out where the edit does not reach (they are no part of the dentine checked here), and the
+        // faces around the scan's own crossings are known from the start.
+        std::vector<char> stays_out;
+        if (edit_ && kept_ && !kept_->left_out.empty()) {
+            std::vector<char> reached(enamel_.n_faces(), 0);
+            for (const auto f : changed_faces_) reached[f.idx()] = 1;
+            stays_out.assign(enamel_.n_faces(), 0);
+            for (std::size_t f = 0; f < stays_out.size(); ++f) stays_out[f] = kept_->left_out[f] && !reached[f];
+            all_faces.erase(std::remove_if(all_faces.begin(), all_faces.end(), [&](FaceHandle f) { return stays_out[f.idx()]; }),
+                            all_faces.end());
+        }
+        if (edit_ && kept_) scan_crossing_zone = kept_->no_inside_zone;
         struct Fewest {
             std::size_t total = std::numeric_limits<std::size_t>::max();
             std::vector<FacePair> crossings;
@@ -830,7 +844,7 @@ private:
                 position_ = best.position;
                 placeAll(dentine);
                 out_.enamel_crossings = best.through_enamel.size();
-                return collapseWhereItCrosses(dentine, inherited, best.crossings, best.through_enamel);
+                return collapseWhereItCrosses(dentine, inherited, best.crossings, best.through_enamel, all_faces);
             };
             if (no_progress && !stalled && !tried_last_resort) {
                 tried_last_resort = true;
@@ -899,8 +913,9 @@ private:
             through_left.insert(through_left.end(), zone_through.begin(), zone_through.end());
         }
         out_.repaired_vertices = static_cast<std::size_t>(std::count(repaired.begin(), repaired.end(), 1));
-        if (!pairs_left.empty() || !through_left.empty() || !scan_crossing_zone.empty()) {
-            leaveOutWhereThereIsNoInside(dentine, scan_crossing_zone, pairs_left, through_left);
+        no_inside_zone_ = scan_crossing_zone;
+        if (!pairs_left.empty() || !through_left.empty() || !scan_crossing_zone.empty() || !stays_out.empty()) {
+            leaveOutWhereThereIsNoInside(dentine, scan_crossing_zone, pairs_left, through_left, stays_out);
             if (out_.inherited_crossings > 0 && scan_crossing_zone.empty())
                 return makeError("the dentine offset still intersects itself in " + std::to_string(out_.inherited_crossings) +
                                  " places after " + std::to_string(round) + " rounds of repair");
@@ -913,7 +928,7 @@ private:
     // folds flat onto itself) no dentine fits: the faces still crossing there are left out
     // (NoInside.h), one face of each crossing pair. What crosses elsewhere is kept and counted.
     void leaveOutWhereThereIsNoInside(ToothMesh& dentine, std::vector<char> no_inside, const std::vector<FacePair>& pairs,
-                                      const std::vector<FaceHandle>& through) {
+                                      const std::vector<FaceHandle>& through, const std::vector<char>& stays_out) {
         no_inside.resize(enamel_.n_faces(), 0);
         // The corners of the folds, and whether a face has a corner within 2 t of one (only the
         // few faces still crossing are asked).
@@ -929,7 +944,8 @@ private:
                     if (glm::dot(enamel_point_[v.idx()] - c, enamel_point_[v.idx()] - c) < reach * reach) return true;
             return false;
         };
-        std::vector<char> leave_out(enamel_.n_faces(), 0);
+        std::vector<char> leave_out = stays_out;
+        leave_out.resize(enamel_.n_faces(), 0);
         // On a scan that crosses itself, "through the enamel" misses a dentine point that left
         // the solid without crossing it: where the scan's surface is turned inside out (it passes
         // through itself farther off), its inward direction leads out of the solid. There the
@@ -941,7 +957,7 @@ private:
             std::vector<char> outside(n_, 0);
             parallelFor(n_, [&](std::size_t begin, std::size_t end) {
                 for (std::size_t i = begin; i < end; ++i)
-                    if (!enamel_.is_boundary(VertexHandle(int(i)))) outside[i] = queries_->winding(position_[i]) < 1;
+                    if (active_[i] && !enamel_.is_boundary(VertexHandle(int(i)))) outside[i] = queries_->winding(position_[i]) < 1;
             });
             for (const auto f : enamel_.faces())
                 for (const auto v : enamel_.fv_range(f))
@@ -960,7 +976,8 @@ private:
             if (hasNoInside(f)) leave_out[f.idx()] = 1;
             else ++through_kept;
         }
-        out_.left_out_faces = leaveOutFaces(dentine, std::move(leave_out));
+        out_.left_out_faces = leaveOutFaces(dentine, leave_out);
+        if (out_.left_out_faces > 0) left_out_ = std::move(leave_out);
         out_.inherited_crossings = pairs_kept;
         out_.enamel_crossings = through_kept;
     }
@@ -993,6 +1010,8 @@ private:
     // own crossings left alone aside.
     std::vector<FacePair> left_crossings_;
     std::vector<FaceHandle> left_through_;
+    // For the next edit (OffsetState): the faces left out, those around the scan's own crossings.
+    std::vector<char> left_out_, no_inside_zone_;
 };
 }  // namespace
 
@@ -1009,6 +1028,8 @@ Result<ToothMesh> offsetDentine(const ToothMesh& enamel, const glm::dvec3& heigh
     if (edit && edit->previous_state &&
         (edit->previous_state->inward.size() != n || edit->previous_state->room.size() != n ||
          edit->previous_state->offset.size() != n ||
+         (!edit->previous_state->left_out.empty() && edit->previous_state->left_out.size() != enamel.n_faces()) ||
+         (!edit->previous_state->no_inside_zone.empty() && edit->previous_state->no_inside_zone.size() != enamel.n_faces()) ||
          (edit->previous_state->enamel_tree && edit->previous_state->enamel_tree->size() != enamel.n_faces())))
         return makeError("the edit's previous state does not match the enamel");
     Stopwatch setup;

@@ -92,6 +92,9 @@ struct OffsetState {
     std::vector<double> room, offset;
     // The hierarchy over the enamel's triangles, refitted after the edit instead of built anew.
     std::shared_ptr<const TriangleBvh> enamel_tree;
+    // Per enamel face, where the scan has no inside: the faces left out of the dentine (those the
+    // edit does not reach stay out), and those around the scan's own crossings. Empty if none.
+    std::vector<char> left_out, no_inside_zone;
 };
 
 // An edit that moved some of the enamel's vertices (the mesh is otherwise the same): the

@@ -21,8 +21,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <set>
 
 using namespace opal;
 using checks::checkDentine;
@@ -224,6 +227,59 @@ TEST_F(DentineGuarantees, OnAStoneArchThatCrossesItselfTheDentineLeavesOutWhatCr
                 "out\n",
                 arch.name().c_str(), g.self_intersections, g.outside, 100.0 * g.within_quarter_fraction,
                 g.checked_for_distance, g.left_out_faces);
+}
+
+// An edit of the stone arch, whose dentine leaves faces out, is updated where it reaches: far
+// from it the dentine is the one built before, faces left out included, and the whole keeps (a)
+// and (b).
+TEST_F(DentineGuarantees, AnEditOfAStoneArchWithFacesLeftOutIsUpdatedWhereItReaches) {
+    if (!std::filesystem::exists(sharedScans())) GTEST_SKIP() << "no shared scans at " << sharedScans();
+    auto teeth = import(sharedScans() / "arch_upper_stone_model_scan_G0004555.obj");
+    ASSERT_EQ(teeth.size(), 1u);
+    teeth.front().overrideHeightAxis(teeth.front().heightAxis());
+    ASSERT_TRUE(buildDentine(plugins_, teeth, "robust"));
+    const auto before = teeth.front().dentineShared();
+    ASSERT_LT(before->n_faces(), teeth.front().enamel().n_faces()) << "the arch's dentine should leave faces out";
+    std::vector<Tooth> edited = {checks::stroked(teeth.front(), 0.3)};
+    ASSERT_TRUE(buildDentine(plugins_, edited, "robust"));
+    const Tooth& arch = edited.front();
+    const DentineChecks g = checkDentine(arch, *arch.dentineShared(), /*count_self_intersections=*/true);
+    EXPECT_EQ(g.self_intersections, 0u) << "(a)";
+    EXPECT_FALSE(g.crosses_enamel) << "(b)";
+    EXPECT_EQ(g.outside, 0u) << "(b)";
+    EXPECT_TRUE(g.same_connectivity) << "(d)";
+    EXPECT_GT(g.left_out_faces, 0u);
+
+    const ToothMesh& enamel_before = teeth.front().enamel();
+    const double far = 4.0 * arch.enamelThickness().t_max_mm;
+    std::vector<glm::dvec3> moved_enamel;
+    for (const auto v : arch.enamel().vertices())
+        if (arch.enamel().point(v) != enamel_before.point(v)) moved_enamel.push_back(toGlm(arch.enamel().point(v)));
+    ASSERT_FALSE(moved_enamel.empty());
+    std::vector<char> is_far(arch.enamel().n_vertices(), 0);
+    std::size_t kept = 0, far_vertices = 0;
+    for (const auto v : arch.enamel().vertices()) {
+        double nearest = std::numeric_limits<double>::max();
+        for (const auto& p : moved_enamel) nearest = std::min(nearest, glm::length(toGlm(arch.enamel().point(v)) - p));
+        if (nearest <= far) continue;
+        is_far[std::size_t(v.idx())] = 1, ++far_vertices;
+        kept += arch.dentineShared()->point(v) == before->point(v);
+    }
+    EXPECT_GT(far_vertices, arch.enamel().n_vertices() / 2);
+    EXPECT_EQ(kept, far_vertices) << "an edit changed the dentine far from it";
+    // The faces with every corner far from the edit: those the last build had, and only those.
+    auto farFaces = [&](const ToothMesh& dentine) {
+        std::set<std::array<int, 3>> faces;
+        for (const auto f : dentine.faces()) {
+            std::array<int, 3> corners{};
+            int k = 0;
+            bool all_far = true;
+            for (const auto v : dentine.fv_range(f)) corners[std::size_t(k++)] = v.idx(), all_far = all_far && is_far[std::size_t(v.idx())];
+            if (all_far) faces.insert(corners);
+        }
+        return faces;
+    };
+    EXPECT_EQ(farFaces(*arch.dentineShared()), farFaces(*before)) << "far from the edit, other faces are left out";
 }
 
 // The intraoral arch split by its label colours: 13 crowns, open at the gum line and, where they

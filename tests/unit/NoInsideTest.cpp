@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <vector>
 
@@ -59,6 +60,7 @@ TEST(LeaveOutFaces, LeavesOutTheFacesAroundAVertexThatWouldKeepTwoFans) {
     const ToothMesh::VertexHandle pinch(2 * 5 + 2);
     const std::size_t left_out = leaveOutFaces(mesh, leave_out);
     EXPECT_EQ(left_out, 6u);  // the six triangles around the pinch
+    EXPECT_EQ(std::count(leave_out.begin(), leave_out.end(), 1), 6) << "the mask says which";
     EXPECT_EQ(mesh.n_faces(), 32u - 6u);
     EXPECT_TRUE(mesh.is_isolated(pinch));
     for (const auto v : mesh.vertices()) EXPECT_TRUE(mesh.is_manifold(v)) << v.idx();
@@ -67,7 +69,8 @@ TEST(LeaveOutFaces, LeavesOutTheFacesAroundAVertexThatWouldKeepTwoFans) {
 TEST(LeaveOutFaces, LeavesAMeshAsItIsWhenNothingIsMarked) {
     ToothMesh mesh = flatGrid(3);
     const auto before = cornersOfEveryFace(mesh);
-    EXPECT_EQ(leaveOutFaces(mesh, std::vector<char>(mesh.n_faces(), 0)), 0u);
+    std::vector<char> none(mesh.n_faces(), 0);
+    EXPECT_EQ(leaveOutFaces(mesh, none), 0u);
     EXPECT_EQ(cornersOfEveryFace(mesh), before);
 }
 
