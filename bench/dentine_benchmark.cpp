@@ -167,7 +167,7 @@ void BM_RobustDentine(benchmark::State& state) { buildDentine(state, "robust"); 
 void BM_ScalingDentine(benchmark::State& state) { buildDentine(state, "scaling"); }
 
 BENCHMARK(BM_RobustDentine)->DenseRange(0, 5)->Unit(benchmark::kMillisecond)->Iterations(3);
-BENCHMARK(BM_RobustDentineAfterLocalEdit)->DenseRange(0, 3)->Unit(benchmark::kMillisecond)->Iterations(6);
+BENCHMARK(BM_RobustDentineAfterLocalEdit)->DenseRange(0, 5)->Unit(benchmark::kMillisecond)->Iterations(6);
 BENCHMARK(BM_TriangleBvhBuild)->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TriangleBvhClearance)->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ScalingDentine)->DenseRange(0, 5)->Unit(benchmark::kMillisecond)->Iterations(20);

@@ -9,8 +9,8 @@ cd "$(dirname "$0")/.."
 bash scripts/setup-debian.sh --fuzz
 cmake --preset sanitize >/dev/null
 cmake --build --preset sanitize
-# Four tests build robust dentines of the shared scans (up to 54k triangles) or render them all:
+# Five tests build robust dentines of the shared scans (up to 54k triangles) or render them all:
 # minutes each under the sanitizers, for code the bundled samples' tests already run there. They
 # run in the release pass of CI; here they are left out, to keep CI under 25 minutes.
 xvfb-run -a -s "-screen 0 1920x1080x24" ctest --preset sanitize -j2 \
-  -E '^(RenderTest\.EverySharedScanRendersFramedAndNotBlank|DentineGuarantees\.RobustDentineOfTheSharedScansStaysInsideAtTheIntendedThickness|DentineGuarantees\.OnAStoneArchThatCrossesItselfTheDentineLeavesOutWhatCrossesWhereItHasNoInside|DentineGuarantees\.AnEditOfAStoneArchWithFacesLeftOutIsUpdatedWhereItReaches)$'
+  -E '^(RenderTest\.EverySharedScanRendersFramedAndNotBlank|DentineGuarantees\.RobustDentineOfTheSharedScansStaysInsideAtTheIntendedThickness|DentineGuarantees\.OnAStoneArchThatCrossesItselfTheDentineLeavesOutWhatCrossesWhereItHasNoInside|DentineGuarantees\.AnEditOfAStoneArchWithFacesLeftOutIsUpdatedWhereItReaches|DentineGuarantees\.StrokesOverAnOpenSheetAreUpdatedWhereTheyReach)$'

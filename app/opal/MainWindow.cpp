@@ -558,6 +558,7 @@ void MainWindow::adoptDentine(int, const DentineWorker::Outcome& outcome) {
         return;
     }
     bool adopted = false;
+    std::size_t left_out = 0;
     for (std::size_t k = 0; k < pending.size() && k < outcome.teeth.size(); ++k) {
         const PendingDentine& wanted = pending[k];
         if (wanted.index >= scene_.teeth.size()) continue;
@@ -567,10 +568,17 @@ void MainWindow::adoptDentine(int, const DentineWorker::Outcome& outcome) {
         tooth.setDentine(outcome.teeth[k].dentineShared(), outcome.teeth[k].dentineCorrespondence());
         markFinal(tooth);
         adopted = true;
+        // A dentine vertex for vertex with fewer faces left them out where the scan has no
+        // inside (it crosses or folds onto itself there): worth knowing about the scan.
+        if (tooth.dentineMatchesEnamel() && tooth.dentineShared()->n_faces() < tooth.enamel().n_faces())
+            left_out += tooth.enamel().n_faces() - tooth.dentineShared()->n_faces();
     }
     if (!adopted) return;
     autosave_->markChanged();
-    statusBar()->showMessage(QString("Dentine built in %1 ms").arg(outcome.milliseconds, 0, 'f', 0), 10000);
+    QString message = QString("Dentine built in %1 ms").arg(outcome.milliseconds, 0, 'f', 0);
+    if (left_out > 0)
+        message += QString("; %1 of its faces left out where the scan crosses or folds onto itself (all enamel there)").arg(left_out);
+    statusBar()->showMessage(message, left_out > 0 ? 30000 : 10000);
     viewport_->update();
     emit dentineAdopted();
 }

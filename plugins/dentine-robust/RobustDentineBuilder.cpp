@@ -56,6 +56,12 @@ Result<ToothMesh> RobustDentineBuilder::doBuild(const Tooth& tooth, const Enamel
         if (previous && faces_known && sameHeightRange(*previous->enamel, tooth.enamel(), tooth.heightAxis())) {
             const LocalEdit edit{*previous->enamel, *previous->dentine, previous->moved, previous->state.get()};
             dentine = offsetDentine(tooth.enamel(), tooth.heightAxis(), thickness, {}, &report, &edit, state.get());
+            // Where the update of the part an edit reaches cannot separate its crossings (against
+            // the dentine kept around it, which it may not move), the whole is built anew.
+            if (!dentine) {
+                *state = {};
+                dentine = offsetDentine(tooth.enamel(), tooth.heightAxis(), thickness, {}, &report, nullptr, state.get());
+            }
         } else {
             dentine = offsetDentine(tooth.enamel(), tooth.heightAxis(), thickness, {}, &report, nullptr, state.get());
         }

@@ -250,8 +250,13 @@ private:
             }
             const EditReach recompute(seeds, 2.5 * t_high_, box.min, box.max);
             const EditReach ask(seeds, 6.0 * t_high_, box.min, box.max);
+            // The repair may also move kept points a little beyond the recomputed ones (a crossing
+            // at the border), but no farther than 3 t from the edit.
+            const EditReach repairable(seeds, 3.0 * t_high_, box.min, box.max);
+            may_repair_.assign(n_, 0);
             std::vector<char> asked(n_, 0);
             for (std::size_t i = 0; i < n_; ++i) {
+                may_repair_[i] = repairable.reaches(enamel_point_[i]);
                 active_[i] = recompute.reaches(enamel_point_[i]);
                 warm_[i] = active_[i];
                 asked[i] = ask.reaches(enamel_point_[i]);
@@ -771,6 +776,7 @@ private:
         }
 
         std::vector<char> repaired(n_, 0);
+        const std::vector<char> recomputed_by_edit = active_;
         // The faces a crossing can involve: all, or after an edit those near it (a crossing needs a
         // recomputed face, and the dentine lies within 2 t of its enamel).
         std::vector<FaceHandle> all_faces = edit_ ? query_faces_ : std::vector<FaceHandle>(dentine.faces_begin(), dentine.faces_end());
@@ -798,7 +804,9 @@ private:
             all_faces.erase(std::remove_if(all_faces.begin(), all_faces.end(), [&](FaceHandle f) { return stays_out[f.idx()]; }),
                             all_faces.end());
         }
-        if (edit_ && kept_) scan_crossing_zone = kept_->no_inside_zone;
+        // (After the same rounds as in a full build: the first ones separate many of the
+        // crossings around the scan's own.)
+        const std::vector<char> kept_zone = edit_ && kept_ ? kept_->no_inside_zone : std::vector<char>();
         struct Fewest {
             std::size_t total = std::numeric_limits<std::size_t>::max();
             std::vector<FacePair> crossings;
@@ -816,9 +824,13 @@ private:
             std::vector<FaceHandle> through_enamel = through_future.get();
             bool zone_found_now = false;
             if (round == options_.scan_crossings_round && scan_crossing_zone.empty() && !crossings.empty()) {
-                const std::vector<FacePair> own = selfIntersections(enamel_);
-                out_.scan_crossings = own.size();
-                if (!own.empty()) scan_crossing_zone = facesNear(enamel_, enamel_point_, own, 2.0 * t_high_), zone_found_now = true;
+                if (!kept_zone.empty()) {
+                    scan_crossing_zone = kept_zone, zone_found_now = true;
+                } else {
+                    const std::vector<FacePair> own = selfIntersections(enamel_);
+                    out_.scan_crossings = own.size();
+                    if (!own.empty()) scan_crossing_zone = facesNear(enamel_, enamel_point_, own, 2.0 * t_high_), zone_found_now = true;
+                }
             }
             if (!scan_crossing_zone.empty()) dropInherited(crossings, through_enamel, inherited);
             if (crossings.empty() && through_enamel.empty()) {
@@ -865,6 +877,18 @@ private:
             }
             ++round;
             out_.repair_rounds = round;
+            // After an edit, a crossing at the border of what it reaches can involve a face with
+            // points it kept (a recomputed corner, the others kept): those points may move too.
+            // (One ring only: the faces with a corner the edit recomputed, not those the freed
+            // points touch.)
+            if (edit_)
+                for (const auto& [f, g] : crossings)
+                    for (const auto face : {f, g}) {
+                        bool recomputed = false;
+                        for (const auto v : dentine.fv_range(face)) recomputed = recomputed || recomputed_by_edit[v.idx()];
+                        if (recomputed)
+                            for (const auto v : dentine.fv_range(face)) active_[v.idx()] |= may_repair_[v.idx()];
+                    }
             // The region: the crossing faces' vertices and, growing with the rounds, their rings.
             std::vector<char> in_region(n_, 0);
             std::vector<VertexHandle> region;
@@ -913,9 +937,9 @@ private:
             through_left.insert(through_left.end(), zone_through.begin(), zone_through.end());
         }
         out_.repaired_vertices = static_cast<std::size_t>(std::count(repaired.begin(), repaired.end(), 1));
-        no_inside_zone_ = scan_crossing_zone;
-        if (!pairs_left.empty() || !through_left.empty() || !scan_crossing_zone.empty() || !stays_out.empty()) {
-            leaveOutWhereThereIsNoInside(dentine, scan_crossing_zone, pairs_left, through_left, stays_out);
+        no_inside_zone_ = scan_crossing_zone.empty() ? kept_zone : scan_crossing_zone;
+        if (!pairs_left.empty() || !through_left.empty() || !no_inside_zone_.empty() || !stays_out.empty()) {
+            leaveOutWhereThereIsNoInside(dentine, scan_crossing_zone, !no_inside_zone_.empty(), pairs_left, through_left, stays_out);
             if (out_.inherited_crossings > 0 && scan_crossing_zone.empty())
                 return makeError("the dentine offset still intersects itself in " + std::to_string(out_.inherited_crossings) +
                                  " places after " + std::to_string(round) + " rounds of repair");
@@ -927,8 +951,9 @@ private:
     // 7. Where the scan bounds no solid (within 2 t of where it crosses itself, or of where it
     // folds flat onto itself) no dentine fits: the faces still crossing there are left out
     // (NoInside.h), one face of each crossing pair. What crosses elsewhere is kept and counted.
-    void leaveOutWhereThereIsNoInside(ToothMesh& dentine, std::vector<char> no_inside, const std::vector<FacePair>& pairs,
-                                      const std::vector<FaceHandle>& through, const std::vector<char>& stays_out) {
+    void leaveOutWhereThereIsNoInside(ToothMesh& dentine, std::vector<char> no_inside, bool scan_crosses_itself,
+                                      const std::vector<FacePair>& pairs, const std::vector<FaceHandle>& through,
+                                      const std::vector<char>& stays_out) {
         no_inside.resize(enamel_.n_faces(), 0);
         // The corners of the folds, and whether a face has a corner within 2 t of one (only the
         // few faces still crossing are asked).
@@ -952,8 +977,7 @@ private:
         // winding number of the scan (closed by its caps) about the point is below 1, and the
         // faces around it go too. (A vertex of its cut edge lies on a cap, where the winding number
         // is a half: it is not asked.)
-        if (!no_inside.empty() && std::find(no_inside.begin(), no_inside.end(), 1) != no_inside.end() && closable_ &&
-            queries_->wholeEnamel()) {
+        if (scan_crosses_itself && closable_ && queries_->wholeEnamel()) {
             std::vector<char> outside(n_, 0);
             parallelFor(n_, [&](std::size_t begin, std::size_t end) {
                 for (std::size_t i = begin; i < end; ++i)
@@ -995,6 +1019,7 @@ private:
     std::vector<glm::dvec3> enamel_point_;
     std::vector<char> margin_;
     std::vector<char> active_;               // recomputed (all, but after an edit)
+    std::vector<char> may_repair_;           // after an edit: within 3 t of it
     std::vector<char> warm_;                 // recomputed from where it was (after an edit, away from it)
     std::vector<FaceHandle> query_faces_;    // the enamel asked about (empty: all)
     std::vector<FaceHandle> changed_faces_;  // with a recomputed corner

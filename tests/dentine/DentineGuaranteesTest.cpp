@@ -282,6 +282,29 @@ TEST_F(DentineGuarantees, AnEditOfAStoneArchWithFacesLeftOutIsUpdatedWhereItReac
     EXPECT_EQ(farFaces(*arch.dentineShared()), farFaces(*before)) << "far from the edit, other faces are left out";
 }
 
+// Strokes over the intraoral sheet, each 0.3 mm deeper or shallower than the last, as a
+// technician sculpts: each is updated where it reaches, including where a recomputed face meets
+// one kept from the build before and the two cross (the repair may then move the kept one's
+// points too, within 3 t of the edit); and the last keeps the sheet's guarantees.
+TEST_F(DentineGuarantees, StrokesOverAnOpenSheetAreUpdatedWhereTheyReach) {
+    if (!std::filesystem::exists(sharedScans())) GTEST_SKIP() << "no shared scans at " << sharedScans();
+    auto teeth = import(sharedScans() / "arch_lower_intraoral_iosseg_027_L_16k.ply");
+    ASSERT_FALSE(teeth.empty());
+    teeth.erase(teeth.begin() + 1, teeth.end());
+    teeth.front().overrideHeightAxis(teeth.front().heightAxis());
+    std::vector<Tooth> edited = {checks::stroked(teeth.front(), 0.2)};
+    ASSERT_TRUE(buildDentine(plugins_, edited, "robust"));
+    for (int stroke = 1; stroke <= 4; ++stroke) {
+        edited = {checks::stroked(teeth.front(), (stroke % 2 ? 0.5 : 0.2) + 1e-3 * stroke)};
+        const auto built = buildDentine(plugins_, edited, "robust");
+        ASSERT_TRUE(built) << "stroke " << stroke << ": " << built.error();
+    }
+    const DentineChecks g = checkDentine(edited.front(), *edited.front().dentineShared());
+    EXPECT_EQ(g.self_intersections, 0u) << "(a)";
+    EXPECT_FALSE(g.crosses_enamel) << "(b)";
+    EXPECT_TRUE(g.same_connectivity) << "(d)";
+}
+
 // The intraoral arch split by its label colours: 13 crowns, open at the gum line and, where they
 // touched their neighbours, up their sides. None crosses itself or its enamel; together they keep
 // at most 1% of their vertices outside their capped crowns (under the caps: the caps are no

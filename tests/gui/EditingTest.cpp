@@ -12,6 +12,7 @@
 #include <QListWidget>
 #include <QMouseEvent>
 #include <QSlider>
+#include <QStatusBar>
 #include <QUndoStack>
 
 #include <glm/geometric.hpp>
@@ -339,6 +340,23 @@ TEST_F(EditingTest, ASurfaceMarkedGingivaIsRenderedPlainAndPinkWithoutDentine) {
     EXPECT_TRUE(window_->scene().teeth.front().isTooth());
     EXPECT_TRUE(window_->scene().teeth.front().hasDentine());
     EXPECT_TRUE(frame() == tooth);
+}
+
+// The intraoral scan folds flat onto itself at a flap of its gum cut, where no dentine fits: the
+// window says that the dentine leaves a face out there.
+TEST_F(EditingTest, AScanWithNoInsideInPlacesSaysHowManyDentineFacesAreLeftOut) {
+    OPAL_SKIP_WITHOUT_SHARED_SCANS();
+    const auto arch = sharedScansDir() / "arch_lower_intraoral_iosseg_027_L_16k.ply";
+    ASSERT_TRUE(window_->openFiles({QString::fromStdString(arch.string())})) << window_->lastError().toStdString();
+    waitForRobustDentine();
+    ASSERT_FALSE(window_->dentinePending());
+    const Tooth& tooth = window_->scene().teeth.front();
+    ASSERT_TRUE(tooth.dentineMatchesEnamel());
+    const std::size_t left_out = tooth.enamel().n_faces() - tooth.dentineShared()->n_faces();
+    EXPECT_GT(left_out, 0u);
+    const QString message = window_->statusBar()->currentMessage();
+    EXPECT_TRUE(message.contains(QString("%1 of its faces left out where the scan crosses or folds onto itself").arg(left_out)))
+        << message.toStdString();
 }
 
 TEST_F(EditingTest, ASegmentedIntraoralScanSplitsIntoGingivaAndTeethEachWithItsOwnDentine) {
