@@ -789,7 +789,7 @@ private:
         // Where the scan crosses itself (a cast's broken base, a flap of scanner noise) its offset
         // crosses itself around the same places, which no repair of the offset can undo. When the
         // repair drags on, the scan's own crossings are found, and the dentine's crossings among the
-        // faces around them are left alone (and counted at the end).
+        // faces around them are left alone (and left out at the end where they still cross).
         std::vector<char> scan_crossing_zone;
         auto inherited = [&](FaceHandle f) { return !scan_crossing_zone.empty() && scan_crossing_zone[f.idx()]; };
         // After an edit of a scan with no inside in places: the faces the last build left out stay
@@ -870,8 +870,8 @@ private:
             if (round == options_.max_repair_rounds || stalled) {
                 // A scan that crosses itself (a cast's broken base, a flap of scanner noise) gives
                 // an offset that crosses itself around the same places, and the local repair cannot
-                // always separate them. Such a dentine is kept, with its crossings reported; on a
-                // scan that does not cross itself, a crossing left is a failure.
+                // always separate them. What still crosses there is left out after the loop (step
+                // 7); on a scan that does not cross itself, a crossing left elsewhere is a failure.
                 lastResortOnTheBest();
                 break;
             }

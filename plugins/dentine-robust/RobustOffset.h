@@ -109,7 +109,7 @@ struct LocalEdit {
 };
 
 // Fails if the repair cannot remove every self-intersection of the offset away from the scan's
-// own crossings; those near them are reported instead.
+// own crossings and folds; the faces still crossing near those are left out instead (step 7).
 // `state`, if given, receives what this build found at each vertex, for the next edit.
 Result<ToothMesh> offsetDentine(const ToothMesh& enamel, const glm::dvec3& height_axis, const EnamelThickness& thickness,
                                 const RobustOffsetOptions& options = {}, RobustOffsetReport* report = nullptr,
