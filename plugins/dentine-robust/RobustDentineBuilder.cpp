@@ -58,10 +58,7 @@ Result<ToothMesh> RobustDentineBuilder::doBuild(const Tooth& tooth, const Enamel
             dentine = offsetDentine(tooth.enamel(), tooth.heightAxis(), thickness, {}, &report, &edit, state.get());
             // Where the update of the part an edit reaches cannot separate its crossings (against
             // the dentine kept around it, which it may not move), the whole is built anew.
-            if (!dentine) {
-                *state = {};
-                dentine = offsetDentine(tooth.enamel(), tooth.heightAxis(), thickness, {}, &report, nullptr, state.get());
-            }
+            if (!dentine) dentine = offsetDentine(tooth.enamel(), tooth.heightAxis(), thickness, {}, &report, nullptr, state.get());
         } else {
             dentine = offsetDentine(tooth.enamel(), tooth.heightAxis(), thickness, {}, &report, nullptr, state.get());
         }

@@ -956,11 +956,12 @@ private:
                                       const std::vector<char>& stays_out) {
         no_inside.resize(enamel_.n_faces(), 0);
         // The corners of the folds, and whether a face has a corner within 2 t of one (only the
-        // few faces still crossing are asked).
+        // few faces still crossing are asked, and the folds are sought only when there are some).
         std::vector<glm::dvec3> fold_corners;
-        for (const auto& [f, g] : foldedCorners(enamel_))
-            for (const auto face : {f, g})
-                for (const auto v : enamel_.fv_range(face)) fold_corners.push_back(enamel_point_[v.idx()]);
+        if (!pairs.empty() || !through.empty())
+            for (const auto& [f, g] : foldedCorners(enamel_))
+                for (const auto face : {f, g})
+                    for (const auto v : enamel_.fv_range(face)) fold_corners.push_back(enamel_point_[v.idx()]);
         const double reach = 2.0 * t_high_;
         auto hasNoInside = [&](FaceHandle f) {
             if (no_inside[f.idx()]) return true;

@@ -127,19 +127,15 @@ glm::dvec3 pseudoNormal(const ToothMesh& mesh, ToothMesh::FaceHandle face, const
         }
         return sum;
     }
-    if (zeros == 1) {  // an edge: its two faces
-        for (int i = 0; i < 3; ++i) {
-            if (weight[i] >= on) continue;
-            const auto h = mesh.find_halfedge(corner[(i + 1) % 3], corner[(i + 2) % 3]);
-            glm::dvec3 sum = unitFaceNormal(mesh, face);
-            if (h.is_valid()) {
-                const auto other = mesh.opposite_face_handle(h);
-                if (other.is_valid() && other != face) sum += unitFaceNormal(mesh, other);
-                const auto own = mesh.face_handle(h);
-                if (own.is_valid() && own != face) sum += unitFaceNormal(mesh, own);
-            }
-            return sum;
+    if (zeros == 1) {  // an edge, the one opposite the corner of weight zero: its two faces
+        const int i = weight[0] < on ? 0 : weight[1] < on ? 1 : 2;
+        const auto h = mesh.find_halfedge(corner[(i + 1) % 3], corner[(i + 2) % 3]);
+        glm::dvec3 sum = unitFaceNormal(mesh, face);
+        if (h.is_valid()) {
+            const auto other = mesh.face_handle(h) == face ? mesh.opposite_face_handle(h) : mesh.face_handle(h);
+            if (other.is_valid()) sum += unitFaceNormal(mesh, other);
         }
+        return sum;
     }
     return unitFaceNormal(mesh, face);
 }
