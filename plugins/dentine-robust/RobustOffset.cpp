@@ -9,6 +9,7 @@
 #include "opal/layers/EnamelThickness.h"
 #include "opal/layers/ToothFrame.h"
 #include "opal/mesh/BoundaryLoops.h"
+#include "opal/mesh/MeshAdjacency.h"
 #include "opal/mesh/MeshGeometry.h"
 #include "opal/mesh/TriangleBvh.h"
 #include "opal/util/ParallelFor.h"
@@ -58,32 +59,32 @@ glm::dvec3 inMarginPlane(const glm::dvec3& d, const glm::dvec3& axis) {
 // Moves each vertex of `region` towards the centroid of its neighbours, `passes` times. A margin
 // vertex follows its margin neighbours only and keeps its height along the axis, so that the
 // margin stays in the cervical plane.
-void smoothRegion(const ToothMesh& mesh, const std::vector<VertexHandle>& region, const std::vector<char>& margin,
+void smoothRegion(const MeshAdjacency& mesh, const std::vector<VertexHandle>& region, const std::vector<char>& margin,
                   const glm::dvec3& axis, int passes, std::vector<glm::dvec3>& position) {
     std::vector<glm::dvec3> smoothed(region.size());
     for (int pass = 0; pass < passes; ++pass) {
         for (std::size_t k = 0; k < region.size(); ++k) {
-            const VertexHandle v = region[k];
+            const int v = region[k].idx();
             glm::dvec3 sum(0.0);
             int count = 0;
-            for (const auto w : mesh.vv_range(v)) {
-                if (margin[v.idx()] && !margin[w.idx()]) continue;
-                sum += position[w.idx()], ++count;
+            for (const int w : mesh.neighbours(v)) {
+                if (margin[std::size_t(v)] && !margin[std::size_t(w)]) continue;
+                sum += position[std::size_t(w)], ++count;
             }
-            smoothed[k] = count ? sum / double(count) : position[v.idx()];
-            if (margin[v.idx()]) smoothed[k] -= glm::dot(smoothed[k] - position[v.idx()], axis) * axis;
+            smoothed[k] = count ? sum / double(count) : position[std::size_t(v)];
+            if (margin[std::size_t(v)]) smoothed[k] -= glm::dot(smoothed[k] - position[std::size_t(v)], axis) * axis;
         }
         for (std::size_t k = 0; k < region.size(); ++k) position[region[k].idx()] = smoothed[k];
     }
 }
 
 // Adds the neighbours of `region` to it, `rings` times.
-void growRegion(const ToothMesh& mesh, int rings, std::vector<char>& in_region, std::vector<VertexHandle>& region) {
+void growRegion(const MeshAdjacency& mesh, int rings, std::vector<char>& in_region, std::vector<VertexHandle>& region) {
     for (int ring = 0; ring < rings; ++ring) {
         const std::size_t size = region.size();
         for (std::size_t k = 0; k < size; ++k)
-            for (const auto w : mesh.vv_range(region[k]))
-                if (!in_region[w.idx()]) in_region[w.idx()] = 1, region.push_back(w);
+            for (const int w : mesh.neighbours(region[k].idx()))
+                if (!in_region[std::size_t(w)]) in_region[std::size_t(w)] = 1, region.emplace_back(w);
     }
 }
 
@@ -141,7 +142,7 @@ class DentineOffset {
 public:
     DentineOffset(const ToothMesh& enamel, const glm::dvec3& height_axis, const EnamelThickness& thickness,
                   const RobustOffsetOptions& options, RobustOffsetReport& out, const LocalEdit* edit)
-        : enamel_(enamel), options_(options), out_(out), edit_(edit),
+        : enamel_(enamel), adjacency_(enamel), options_(options), out_(out), edit_(edit),
           kept_(edit && edit->previous_state ? edit->previous_state : nullptr), n_(enamel.n_vertices()),
           frame_(layers::toothFrame(enamel, height_axis)), target_(layers::enamelThickness(enamel, frame_, thickness)),
           axis_(glm::normalize(height_axis)), enamel_point_(n_), margin_(n_, 0), active_(n_, 1), warm_(n_, 0),
@@ -485,25 +486,24 @@ private:
     // flat, which is right.
     void untangle() {
         std::vector<glm::dvec3> face_normal(enamel_.n_faces());
-        auto faceNormal = [&](FaceHandle f) {
-            std::array<glm::dvec3, 3> p;
-            int k = 0;
-            for (const auto v : enamel_.fv_range(f)) p[k++] = position_[v.idx()];
-            const glm::dvec3 cross = glm::cross(p[1] - p[0], p[2] - p[0]);
+        auto faceNormal = [&](int f) {
+            const std::array<int, 3>& c = adjacency_.corners(f);
+            const glm::dvec3 cross = glm::cross(position_[std::size_t(c[1])] - position_[std::size_t(c[0])],
+                                                position_[std::size_t(c[2])] - position_[std::size_t(c[0])]);
             const double length = glm::length(cross);
             return length > 0.0 ? cross / length : glm::dvec3(0.0);
         };
         // Folded: facing against the smoothed directions of its corners, or folded back against
         // a neighbour across an edge (a flap that lies the right way round but doubles back).
-        auto folded = [&](FaceHandle f) {
-            const glm::dvec3& normal = face_normal[f.idx()];
+        auto folded = [&](int f) {
+            const glm::dvec3& normal = face_normal[std::size_t(f)];
             glm::dvec3 outward(0.0);
-            for (const auto v : enamel_.fv_range(f)) outward -= inward_[v.idx()];
+            for (const int v : adjacency_.corners(f)) outward -= inward_[std::size_t(v)];
             // (A triangle collapsed to a line or a point has no side to face; the crossings check
             // judges it.)
             if (glm::dot(normal, normal) > 0.0 && !(glm::dot(normal, outward) > 0.0)) return true;
-            for (const auto g : enamel_.ff_range(f))
-                if (glm::dot(normal, face_normal[g.idx()]) < options_.fold_cosine) return true;
+            for (const int g : adjacency_.across(f))
+                if (g >= 0 && glm::dot(normal, face_normal[std::size_t(g)]) < options_.fold_cosine) return true;
             return false;
         };
         // The normals and the folds are found once, then after each round again only where
@@ -511,22 +511,22 @@ private:
         std::vector<char> is_changed(enamel_.n_faces(), 0);
         for (const auto f : changed_faces_) {
             is_changed[f.idx()] = 1;
-            face_normal[f.idx()] = faceNormal(f);
-            for (const auto g : enamel_.ff_range(f)) face_normal[g.idx()] = faceNormal(g);
+            face_normal[f.idx()] = faceNormal(f.idx());
+            for (const int g : adjacency_.across(f.idx()))
+                if (g >= 0) face_normal[std::size_t(g)] = faceNormal(g);
         }
-        std::vector<char> is_folded(enamel_.n_faces(), 0);
-        std::vector<FaceHandle> folded_faces;
+        std::vector<int> folded_faces;
         for (const auto f : changed_faces_)
-            if (folded(f)) is_folded[f.idx()] = 1, folded_faces.push_back(f);
+            if (folded(f.idx())) folded_faces.push_back(f.idx());
         std::vector<int> face_stamp(enamel_.n_faces(), -1);
         std::vector<char> in_region(n_, 0);
         // Folds that smoothing does not undo in a few rounds are left to the repair.
         std::size_t fewest_folded = std::numeric_limits<std::size_t>::max();
         for (int round = 0, stalled = 0; round < options_.untangle_rounds && stalled < 4; ++round) {
             std::vector<VertexHandle> region;
-            for (const auto f : folded_faces)
-                for (const auto v : enamel_.fv_range(f))
-                    if (!in_region[v.idx()]) in_region[v.idx()] = 1, region.push_back(v);
+            for (const int f : folded_faces)
+                for (const int v : adjacency_.corners(f))
+                    if (!in_region[std::size_t(v)]) in_region[std::size_t(v)] = 1, region.emplace_back(v);
             keepActive(region);
             if (region.empty()) break;
             // Progress is 2% fewer than when it last progressed: a region that hovers about one
@@ -535,9 +535,9 @@ private:
                 fewest_folded = region.size(), stalled = 0;
             else
                 ++stalled;
-            growRegion(enamel_, 2, in_region, region);
+            growRegion(adjacency_, 2, in_region, region);
             keepActive(region);
-            smoothRegion(enamel_, region, margin_, axis_, 4, position_);
+            smoothRegion(adjacency_, region, margin_, axis_, 4, position_);
             // Repeated smoothing of a region that stays folded would draw it ever further in:
             // no point goes further from its vertex than it may reach.
             for (const auto v : region) keepInReach(v.idx());
@@ -551,29 +551,30 @@ private:
             });
             // The faces around the points that moved get new normals; they and their
             // neighbours are judged again.
-            std::vector<FaceHandle> moved_faces;
-            std::fill(in_region.begin(), in_region.end(), 0);
-            for (const auto v : region)
-                for (const auto f : enamel_.vf_range(v))
-                    if (face_stamp[f.idx()] != 2 * round) {
-                        face_stamp[f.idx()] = 2 * round;
-                        face_normal[f.idx()] = faceNormal(f);
+            std::vector<int> moved_faces;
+            for (const auto v : region) {
+                in_region[v.idx()] = 0;
+                for (const int f : adjacency_.faces(v.idx()))
+                    if (face_stamp[std::size_t(f)] != 2 * round) {
+                        face_stamp[std::size_t(f)] = 2 * round;
+                        face_normal[std::size_t(f)] = faceNormal(f);
                         moved_faces.push_back(f);
                     }
-            std::vector<FaceHandle> still_folded;
-            auto judge = [&](FaceHandle f) {
-                if (face_stamp[f.idx()] == 2 * round + 1 || !is_changed[f.idx()]) return;
-                face_stamp[f.idx()] = 2 * round + 1;
-                is_folded[f.idx()] = folded(f);
-                if (is_folded[f.idx()]) still_folded.push_back(f);
+            }
+            std::vector<int> still_folded;
+            auto judge = [&](int f) {
+                if (face_stamp[std::size_t(f)] == 2 * round + 1 || !is_changed[std::size_t(f)]) return;
+                face_stamp[std::size_t(f)] = 2 * round + 1;
+                if (folded(f)) still_folded.push_back(f);
             };
-            for (const auto f : moved_faces) {
+            for (const int f : moved_faces) {
                 judge(f);
-                for (const auto g : enamel_.ff_range(f)) judge(g);
+                for (const int g : adjacency_.across(f))
+                    if (g >= 0) judge(g);
             }
             // Folded faces away from the moved points stay folded (inactive ones, after an edit).
-            for (const auto f : folded_faces)
-                if (face_stamp[f.idx()] != 2 * round + 1) still_folded.push_back(f);
+            for (const int f : folded_faces)
+                if (face_stamp[std::size_t(f)] != 2 * round + 1) still_folded.push_back(f);
             folded_faces.swap(still_folded);
         }
     }
@@ -701,7 +702,7 @@ private:
             for (const auto face : crossing_faces)
                 for (const auto v : dentine.fv_range(face))
                     if (!in_region[v.idx()]) in_region[v.idx()] = 2, region.push_back(v);
-            growRegion(dentine, 1, in_region, region);
+            growRegion(adjacency_, 1, in_region, region);
             keepActive(region);
             // The ring grown around the crossing goes under the enamel once; a corner of a face
             // still crossing goes ten times nearer to it (next to a fold of the scan's cut edge,
@@ -906,11 +907,11 @@ private:
                     add(v);
                     position_[v.idx()] = enamel_point_[v.idx()] + 0.7 * (position_[v.idx()] - enamel_point_[v.idx()]);
                 }
-            growRegion(dentine, 1 + round / 4, in_region, region);
+            growRegion(adjacency_, 1 + round / 4, in_region, region);
             keepActive(region);
             if (round > options_.smoothing_only_repairs)
                 for (const auto v : region) position_[v.idx()] = enamel_point_[v.idx()] + 0.8 * (position_[v.idx()] - enamel_point_[v.idx()]);
-            smoothRegion(dentine, region, margin_, axis_, 3, position_);
+            smoothRegion(adjacency_, region, margin_, axis_, 3, position_);
             for (const auto v : region) dentine.set_point(v, toVec3f(position_[v.idx()]));
             for (const auto v : region) repaired[v.idx()] = 1;
             // Check again the faces that moved, and those that crossed (a crossing the region
@@ -1008,6 +1009,8 @@ private:
     }
 
     const ToothMesh& enamel_;
+    // The enamel's neighbourhoods, which the dentine shares until faces are left out (step 7).
+    const MeshAdjacency adjacency_;
     const RobustOffsetOptions& options_;
     RobustOffsetReport& out_;
     const LocalEdit* edit_;

@@ -278,6 +278,11 @@ Result<FileFormat> checkPly(const std::filesystem::path& file, std::uintmax_t si
     const std::uintmax_t body = size > header_bytes ? size - header_bytes : 0;
     std::uintmax_t needed = 0;
     for (const PlyElement& element : elements) {
+        // Records of no properties take no bytes, so no file size bounds their count, and
+        // OpenMesh's reader loops once per record: "element x 9999999999999999999" hung it.
+        if (element.count > 0 && element.properties == 0)
+            return makeError("the PLY header's element \"" + element.name + "\" has no properties but announces " +
+                             count(element.count) + " of them");
         // An ASCII record needs at least one digit and one separator per value.
         const std::uintmax_t per_record = ascii ? 2 * (element.properties + (element.min_list_bytes ? 3 : 0))
                                                 : element.fixed_bytes + element.min_list_bytes;

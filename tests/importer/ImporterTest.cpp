@@ -289,7 +289,7 @@ TEST_F(ImporterTest, EveryInputTheFuzzersFoundGivesAnErrorOrTeeth) {
         if (scan) EXPECT_FALSE(scan->scan.components.empty()) << entry.path();
         else EXPECT_EQ(scan.error().rfind(entry.path().string() + ": ", 0), 0u) << scan.error();
     }
-    EXPECT_GE(inputs, 11u);
+    EXPECT_GE(inputs, 12u);
     // Numbers after a face's corners shifted OpenMesh's OFF reader into a 6 GB allocation.
     EXPECT_NE(import(dir / "off_face_with_numbers_after_its_corners.off").error().find("line 222: the face has more numbers than its 2 corners"),
               std::string::npos)
@@ -325,6 +325,12 @@ TEST_F(ImporterTest, EveryInputTheFuzzersFoundGivesAnErrorOrTeeth) {
                   "vertex 90 (line 91 after the header) holds \"3-.8019\", not a number"),
               std::string::npos)
         << import(dir / "ply_ascii_face_whose_count_reads_a_coordinate.ply").error();
+    // An element of no properties takes no bytes, so no file size bounds its count: the walk
+    // over the records, and OpenMesh's reader after it, looped once per announced record.
+    EXPECT_NE(import(dir / "ply_binary_element_of_no_properties.ply").error().find(
+                  "the PLY header's element \"empty\" has no properties but announces 9999999999999999999 of them"),
+              std::string::npos)
+        << import(dir / "ply_binary_element_of_no_properties.ply").error();
 }
 
 TEST_F(ImporterTest, RefusesOffFacesThatAreNotFaces) {
