@@ -416,15 +416,17 @@ private:
     // Moves point i on from `p` until it lies at o from the enamel (Newton steps on the distance
     // to its closest enamel point).
     glm::dvec3 toOffset(std::size_t i, glm::dvec3 p) {
-        // Within 15% of o is at o. A point found at least 0.9 o from the enamel stays at o while
-        // it moves by less than the difference (the distance changes no faster than the point
-        // moves): the untangling's small moves need no new query. The search that finds nothing
-        // within 0.9 o is fast only when that sphere stays clear of the enamel around the vertex.
-        constexpr double near_enough = 0.85, found_clear = 0.9;
+        // A point found at least 0.85 o from the enamel is at o (well within the ±25% that the
+        // guarantees allow); it stays at o while it moves by less than the difference from 0.8 o
+        // (the distance changes no faster than the point moves): the untangling's small moves
+        // need no new query. The search that finds nothing within 0.85 o ends where that sphere
+        // leaves the boxes of the enamel's triangles: it costs less the further the sphere stays
+        // from the enamel around the vertex, and took 40% longer asked for 0.9 o.
+        constexpr double near_enough = 0.8, found_clear = 0.85;
         if (glm::length(p - clear_at_[i]) <= clear_by_[i] - near_enough * offset_[i]) return p;
         const double s_max = reach(i);
         for (int step = 0; step < options_.distance_steps; ++step) {
-            // Nothing within 0.9 o: already at o (most points, at once).
+            // Nothing within 0.85 o: already at o (most points, at once).
             const std::optional<glm::dvec3> closest = queries_->closestWithin(p, found_clear * offset_[i]);
             if (!closest) {
                 clear_at_[i] = p, clear_by_[i] = found_clear * offset_[i];
