@@ -4,7 +4,12 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <future>
+
+#if defined(__SSE__)
+#include <xmmintrin.h>
+#endif
 
 namespace opal {
 
@@ -17,6 +22,19 @@ constexpr std::size_t kParallelBuild = 8192;
 inline __attribute__((always_inline)) double squaredDistanceToBox(const glm::dvec3& p, const glm::dvec3& min, const glm::dvec3& max) {
     const glm::dvec3 outside = glm::max(glm::max(min - p, p - max), glm::dvec3(0.0));
     return glm::dot(outside, outside);
+}
+// The float at or below (above) each coordinate, moved out by `padding`: a box rounded outwards.
+glm::vec3 roundedDown(const glm::dvec3& p, float padding) {
+    glm::vec3 f(p);
+    for (int a = 0; a < 3; ++a)
+        if (double(f[a]) > p[a]) f[a] = std::nextafter(f[a], -std::numeric_limits<float>::infinity());
+    return f - padding;
+}
+glm::vec3 roundedUp(const glm::dvec3& p, float padding) {
+    glm::vec3 f(p);
+    for (int a = 0; a < 3; ++a)
+        if (double(f[a]) < p[a]) f[a] = std::nextafter(f[a], std::numeric_limits<float>::infinity());
+    return f + padding;
 }
 }  // namespace
 
@@ -178,6 +196,70 @@ TriangleBvh::TriangleBvh(std::vector<Triangle> triangles) {
         slot_[i] = std::uint32_t(triangles_.size());
         triangles_.push_back(item(triangles[i], int(i)));
     }
+    // A query point rounded to floats moves by up to half a unit in the last place of its
+    // largest coordinate: the boxes are padded by eight such units of the root box's, so that a
+    // search never skips a box it should open (far away, the slack in comparing distances
+    // covers it).
+    const glm::dvec3 extent = glm::max(glm::abs(nodes_[0].min), glm::abs(nodes_[0].max));
+    const float largest = float(std::max({extent.x, extent.y, extent.z}));
+    query_padding_ = 8.0f * (std::nextafter(largest, std::numeric_limits<float>::infinity()) - largest);
+    wide_.reserve(nodes_.size() / 3 + 1);
+    buildWide(0);
+    fitWideBoxes();
+}
+
+std::uint32_t TriangleBvh::buildWide(std::uint32_t binary) {
+    const std::uint32_t index = std::uint32_t(wide_.size());
+    wide_.emplace_back();
+    std::array<std::uint32_t, 4> slots{};
+    int used = 0;
+    if (nodes_[binary].count > 0) {
+        slots[used++] = binary;  // a tree of one leaf
+    } else {
+        slots[used++] = binary + 1, slots[used++] = nodes_[binary].first;
+    }
+    // While a slot is free, the inner child with the largest box gives way to its two children.
+    while (used < 4) {
+        int widest = -1;
+        double widest_area = -1.0;
+        for (int k = 0; k < used; ++k) {
+            const Node& node = nodes_[slots[std::size_t(k)]];
+            if (node.count > 0) continue;
+            const glm::dvec3 d = node.max - node.min;
+            const double area = d.x * d.y + d.y * d.z + d.z * d.x;
+            if (area > widest_area) widest_area = area, widest = k;
+        }
+        if (widest < 0) break;
+        const std::uint32_t opened = slots[std::size_t(widest)];
+        slots[std::size_t(widest)] = opened + 1;
+        slots[std::size_t(used++)] = nodes_[opened].first;
+    }
+    std::array<std::uint32_t, 4> child{}, count{}, source{};
+    for (std::size_t k = 0; k < 4; ++k) {
+        source[k] = k < std::size_t(used) ? slots[k] : kEmptySlot;
+        if (source[k] == kEmptySlot) continue;
+        const Node& node = nodes_[slots[k]];
+        if (node.count > 0) child[k] = node.first, count[k] = node.count;
+        else child[k] = buildWide(slots[k]);
+    }
+    WideNode& wide = wide_[index];  // only now: the recursion grows wide_
+    for (std::size_t k = 0; k < 4; ++k) wide.child[k] = child[k], wide.count[k] = count[k], wide.source[k] = source[k];
+    return index;
+}
+
+void TriangleBvh::fitWideBoxes() {
+    const float inf = std::numeric_limits<float>::infinity();
+    for (WideNode& wide : wide_)
+        for (std::size_t k = 0; k < 4; ++k) {
+            // An empty slot's box lies infinitely far from every point.
+            glm::vec3 min(inf), max(-inf);
+            if (wide.source[k] != kEmptySlot) {
+                min = roundedDown(nodes_[wide.source[k]].min, query_padding_);
+                max = roundedUp(nodes_[wide.source[k]].max, query_padding_);
+            }
+            wide.min_x[k] = min.x, wide.min_y[k] = min.y, wide.min_z[k] = min.z;
+            wide.max_x[k] = max.x, wide.max_y[k] = max.y, wide.max_z[k] = max.z;
+        }
 }
 
 void TriangleBvh::moveTriangles(const std::vector<std::pair<int, Triangle>>& moved) {
@@ -196,6 +278,7 @@ void TriangleBvh::moveTriangles(const std::vector<std::pair<int, Triangle>>& mov
             node.min = glm::min(first.min, second.min), node.max = glm::max(first.max, second.max);
         }
     }
+    fitWideBoxes();
 }
 
 TriangleBvh::Item TriangleBvh::item(const Triangle& corners, int original) {
@@ -207,41 +290,72 @@ TriangleBvh::Item TriangleBvh::item(const Triangle& corners, int original) {
 TriangleBvh::Closest TriangleBvh::closest(const glm::dvec3& p, double bound2) const {
     Closest best;
     best.squared_distance = bound2;
-    if (nodes_.empty()) return best;
+    if (wide_.empty()) return best;
+    // The squared distances from the query point to a node's four boxes, side by side. In
+    // floats, they may come out a little short, never long: the boxes are padded for the
+    // point's rounding, and the slack of kShortBy covers the arithmetic's.
+    constexpr double kShortBy = 1.0 - 1e-6;
+    const glm::vec3 q(p);
+    auto boxDistances = [&q](const WideNode& node, float out[4]) {
+#if defined(__SSE__)
+        const __m128 zero = _mm_setzero_ps();
+        auto along = [&](const float* min, const float* max, float c) {
+            const __m128 at = _mm_set1_ps(c);
+            const __m128 d = _mm_max_ps(_mm_max_ps(_mm_sub_ps(_mm_load_ps(min), at), _mm_sub_ps(at, _mm_load_ps(max))), zero);
+            return _mm_mul_ps(d, d);
+        };
+        _mm_storeu_ps(out, _mm_add_ps(_mm_add_ps(along(node.min_x, node.max_x, q.x), along(node.min_y, node.max_y, q.y)),
+                                      along(node.min_z, node.max_z, q.z)));
+#else
+        for (int k = 0; k < 4; ++k) {
+            const float dx = std::max({node.min_x[k] - q.x, q.x - node.max_x[k], 0.0f});
+            const float dy = std::max({node.min_y[k] - q.y, q.y - node.max_y[k], 0.0f});
+            const float dz = std::max({node.min_z[k] - q.z, q.z - node.max_z[k], 0.0f});
+            out[k] = dx * dx + dy * dy + dz * dz;
+        }
+#endif
+    };
     // Each node on the stack with its box's distance, found when its parent was opened: a node
-    // is dropped when it is popped if the best distance has come below it since.
+    // is dropped when it is popped if the best distance has come below it since. A node pushes
+    // at most three more than it pops.
     struct Pending {
         std::uint32_t node;
         double squared_distance;
     };
-    Pending stack[64];
+    Pending stack[3 * 64 + 1];
     int top = 0;
-    stack[top++] = {0, squaredDistanceToBox(p, nodes_[0].min, nodes_[0].max)};
+    stack[top++] = {0, 0.0};
     while (top > 0) {
         const Pending pending = stack[--top];
         if (pending.squared_distance >= best.squared_distance) continue;
-        const Node& node = nodes_[pending.node];
-        if (node.count > 0) {
-            for (std::uint32_t i = node.first; i < node.first + node.count; ++i) {
+        const WideNode& node = wide_[pending.node];
+        alignas(16) float box[4];
+        boxDistances(node, box);
+        // The slots within the bound, nearest first.
+        int order[4];
+        double distance[4];
+        int n = 0;
+        for (int k = 0; k < 4; ++k) {
+            const double d = double(box[k]) * kShortBy;
+            if (!(d < best.squared_distance)) continue;
+            int j = n++;
+            for (; j > 0 && distance[j - 1] > d; --j) order[j] = order[j - 1], distance[j] = distance[j - 1];
+            order[j] = k, distance[j] = d;
+        }
+        // Inner children onto the stack, the nearest on top; leaves searched at once, nearest first.
+        for (int j = n - 1; j >= 0; --j)
+            if (node.count[order[j]] == 0) stack[top++] = {node.child[order[j]], distance[j]};
+        for (int j = 0; j < n; ++j) {
+            const int k = order[j];
+            if (node.count[k] == 0 || distance[j] >= best.squared_distance) continue;
+            for (std::uint32_t i = node.child[k]; i < node.child[k] + node.count[k]; ++i) {
                 const Triangle& t = triangles_[i].corners;
                 const double to_plane = glm::dot(p - t[0], triangles_[i].normal);
                 if (to_plane * to_plane >= best.squared_distance) continue;
-                const glm::dvec3 q = closestPointOnTriangle(p, t[0], t[1], t[2]);
-                const double d2 = glm::dot(q - p, q - p);
-                if (d2 < best.squared_distance) best = {q, d2, triangles_[i].original};
+                const glm::dvec3 c = closestPointOnTriangle(p, t[0], t[1], t[2]);
+                const double d2 = glm::dot(c - p, c - p);
+                if (d2 < best.squared_distance) best = {c, d2, triangles_[i].original};
             }
-            continue;
-        }
-        const std::uint32_t first = pending.node + 1, second = node.first;
-        const double d_first = squaredDistanceToBox(p, nodes_[first].min, nodes_[first].max);
-        const double d_second = squaredDistanceToBox(p, nodes_[second].min, nodes_[second].max);
-        // The nearer child last on the stack, so that it is searched first.
-        if (d_first <= d_second) {
-            if (d_second < best.squared_distance) stack[top++] = {second, d_second};
-            if (d_first < best.squared_distance) stack[top++] = {first, d_first};
-        } else {
-            if (d_first < best.squared_distance) stack[top++] = {first, d_first};
-            if (d_second < best.squared_distance) stack[top++] = {second, d_second};
         }
     }
     return best;

@@ -1,7 +1,8 @@
 #pragma once
 // A bounding volume hierarchy over triangles for the questions the dentine offset asks tens of
 // thousands of times a build: which point of the triangles is closest to a point, if any lies
-// within a given distance, and where a ray first meets them. Measurements, in plain doubles (the
+// within a given distance, and where a ray first meets them. Measurements, in plain doubles but
+// for the boxes the closest-point search measures four at a time in floats, rounded outwards (the
 // decisions about crossings are CGAL's, with exact predicates).
 //
 // Each node splits its triangles along the longest axis of their centroids where the surface area
@@ -74,10 +75,27 @@ private:
     };
     static Item item(const Triangle& corners, int original);
 
+    // The same hierarchy with four children to a node, for the closest-point search (most of
+    // the dentine's time): each of its nodes takes a binary node's children and, where one is an
+    // inner node, that node's children in its place, the largest first. The four boxes, in
+    // floats rounded outwards, are measured side by side in one vector register; a search
+    // visits about half as many nodes as in the binary tree. Rays walk the binary tree.
+    struct alignas(16) WideNode {
+        float min_x[4], min_y[4], min_z[4], max_x[4], max_y[4], max_z[4];
+        std::uint32_t child[4];   // an inner child's wide node, or a leaf's first triangle
+        std::uint32_t count[4];   // a leaf's triangles; 0 for an inner child or an empty slot
+        std::uint32_t source[4];  // the binary node in each slot (kEmptySlot if none), for refitting
+    };
+    static constexpr std::uint32_t kEmptySlot = 0xffffffffu;
+    std::uint32_t buildWide(std::uint32_t binary);
+    void fitWideBoxes();
+
     struct Builder;
 
     std::vector<Item> triangles_;
     std::vector<Node> nodes_;
+    std::vector<WideNode> wide_;
+    float query_padding_ = 0.0f;  // of the wide boxes, for the rounding of a query point to floats
     std::vector<std::uint32_t> slot_;  // where each triangle given lies in triangles_
 };
 
