@@ -92,6 +92,39 @@ TEST(TriangleBvh, FindsWhatSearchingEveryTriangleFinds) {
     EXPECT_LT(within, 450);
 }
 
+// The search measures its boxes in floats: far from the origin (a scan in a scanner's frame, two
+// metres off) a float's step is a tenth of a micrometre, as much as a query point near a surface
+// lies from it. The answers must still be those of every triangle searched in doubles.
+TEST(TriangleBvh, FarFromTheOriginPointsAHairAboveTheTrianglesFindWhatSearchingEveryTriangleFinds) {
+    std::mt19937 random(17);
+    const glm::dvec3 far_away(2000.0, -1500.0, 1800.0);
+    // Flat in z, as much of a scan's occlusal surface nearly is along some axis: a point a hair
+    // above such a triangle lies a hair outside its box, where a box rounded to the nearest
+    // float instead of outwards would be missed.
+    auto triangles = scatteredTriangles(random, 2000);
+    for (auto& t : triangles) {
+        for (auto& corner : t) corner.z = t[0].z;
+        for (auto& corner : t) corner += far_away;
+    }
+    const TriangleBvh bvh(triangles);
+    std::uniform_int_distribution<std::size_t> any(0, triangles.size() - 2);
+    std::uniform_real_distribution<double> unit(0.0, 1.0), hair(1e-7, 1e-4);
+    for (int query = 0; query < 500; ++query) {
+        // A point just off a triangle's face, on either side.
+        const auto& t = triangles[any(random)];
+        double s = unit(random), u = unit(random);
+        if (s + u > 1.0) s = 1.0 - s, u = 1.0 - u;
+        const glm::dvec3 normal = glm::normalize(glm::cross(t[1] - t[0], t[2] - t[0]));
+        const glm::dvec3 p = t[0] + s * (t[1] - t[0]) + u * (t[2] - t[0]) + (query % 2 ? 1.0 : -1.0) * hair(random) * normal;
+        const double truth = bruteForceSquaredDistance(triangles, p);
+        EXPECT_EQ(bvh.closest(p).squared_distance, truth) << "query " << query;
+        // Within a radius a little over and a little under the distance.
+        const double d = std::sqrt(truth);
+        EXPECT_GE(bvh.closest(p, (1.001 * d) * (1.001 * d)).triangle, 0) << "query " << query;
+        EXPECT_EQ(bvh.closest(p, (0.999 * d) * (0.999 * d)).triangle, -1) << "query " << query;
+    }
+}
+
 TEST(TriangleBvh, ARayMeetsFirstTheTriangleThatSearchingEveryTriangleFindsFirst) {
     std::mt19937 random(13);
     const auto triangles = scatteredTriangles(random, 3000);
