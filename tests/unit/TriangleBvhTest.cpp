@@ -115,7 +115,12 @@ TEST(TriangleBvh, FarFromTheOriginPointsAHairAboveTheTrianglesFindWhatSearchingE
         double s = unit(random), u = unit(random);
         if (s + u > 1.0) s = 1.0 - s, u = 1.0 - u;
         const glm::dvec3 normal = glm::normalize(glm::cross(t[1] - t[0], t[2] - t[0]));
-        const glm::dvec3 p = t[0] + s * (t[1] - t[0]) + u * (t[2] - t[0]) + (query % 2 ? 1.0 : -1.0) * hair(random) * normal;
+        const double side = query % 2 ? 1.0 : -1.0, height = hair(random);
+        const glm::dvec3 p = t[0] + s * (t[1] - t[0]) + u * (t[2] - t[0]) + side * height * normal;
+        // A ray back towards the triangle meets it (or one nearer) no farther than the hair.
+        const std::optional<double> hit = bvh.firstHit(p, -side * normal, 1.0);
+        ASSERT_TRUE(hit.has_value()) << "query " << query;
+        EXPECT_LE(*hit, height * (1.0 + 1e-6) + 1e-12) << "query " << query;
         const double truth = bruteForceSquaredDistance(triangles, p);
         EXPECT_EQ(bvh.closest(p).squared_distance, truth) << "query " << query;
         // Within a radius a little over and a little under the distance.

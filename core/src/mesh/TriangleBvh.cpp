@@ -387,16 +387,42 @@ std::optional<RayHit> rayMeets(const TriangleBvh::Triangle& t, const glm::dvec3&
 }  // namespace
 
 std::optional<double> TriangleBvh::firstHit(const glm::dvec3& origin, const glm::dvec3& direction, double farthest) const {
-    if (nodes_.empty()) return std::nullopt;
-    const glm::dvec3 inverse = 1.0 / direction;  // infinite along an axis the ray runs across
-    // The distances along the ray at which it enters and leaves the box (enter > leave: a miss).
-    auto entry = [&](const Node& node, double& enter) {
-        const glm::dvec3 t0 = (node.min - origin) * inverse, t1 = (node.max - origin) * inverse;
-        const glm::dvec3 near = glm::min(t0, t1), far = glm::max(t0, t1);
-        enter = std::max({near.x, near.y, near.z, 0.0});
-        const double leave = std::min({far.x, far.y, far.z});
-        return enter <= leave;
+    if (wide_.empty()) return std::nullopt;
+    // The slabs of a node's four boxes side by side, in floats. An axis the ray runs across gets
+    // a step too small to matter rather than an infinite one (whose product with zero is no
+    // number). The boxes are padded for the origin's rounding; a slack of a few units in the
+    // last place covers the arithmetic's, so that a box the ray meets is never missed.
+    const glm::vec3 o(origin);
+    glm::vec3 inverse;
+    for (int a = 0; a < 3; ++a) {
+        float d = float(direction[a]);
+        if (std::abs(d) < 1e-12f) d = std::copysign(1e-12f, d);
+        inverse[a] = 1.0f / d;
+    }
+    auto slabs = [&](const WideNode& node, float enter[4], float leave[4]) {
+#if defined(__SSE__)
+        __m128 near = _mm_setzero_ps(), far = _mm_set1_ps(std::numeric_limits<float>::infinity());
+        auto along = [&](const float* min, const float* max, float from, float step) {
+            const __m128 at = _mm_set1_ps(from), by = _mm_set1_ps(step);
+            const __m128 t0 = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(min), at), by), t1 = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(max), at), by);
+            near = _mm_max_ps(near, _mm_min_ps(t0, t1)), far = _mm_min_ps(far, _mm_max_ps(t0, t1));
+        };
+        along(node.min_x, node.max_x, o.x, inverse.x);
+        along(node.min_y, node.max_y, o.y, inverse.y);
+        along(node.min_z, node.max_z, o.z, inverse.z);
+        _mm_storeu_ps(enter, near), _mm_storeu_ps(leave, far);
+#else
+        for (int k = 0; k < 4; ++k) {
+            const float min[3] = {node.min_x[k], node.min_y[k], node.min_z[k]}, max[3] = {node.max_x[k], node.max_y[k], node.max_z[k]};
+            enter[k] = 0.0f, leave[k] = std::numeric_limits<float>::infinity();
+            for (int a = 0; a < 3; ++a) {
+                const float t0 = (min[a] - o[a]) * inverse[a], t1 = (max[a] - o[a]) * inverse[a];
+                enter[k] = std::max(enter[k], std::min(t0, t1)), leave[k] = std::min(leave[k], std::max(t0, t1));
+            }
+        }
+#endif
     };
+    const double slack = 2.0 * double(query_padding_);
     double best = farthest;
     bool found = false;
     // Each node on the stack with where the ray enters its box, found when its parent was opened.
@@ -404,31 +430,38 @@ std::optional<double> TriangleBvh::firstHit(const glm::dvec3& origin, const glm:
         std::uint32_t node;
         double enter;
     };
-    Pending stack[64];
+    Pending stack[3 * 64 + 1];
     int top = 0;
-    if (double enter = 0.0; entry(nodes_[0], enter)) stack[top++] = {0, enter};
+    stack[top++] = {0, 0.0};
     while (top > 0) {
         const Pending pending = stack[--top];
         if (pending.enter > best) continue;
-        const Node& node = nodes_[pending.node];
-        if (node.count > 0) {
-            for (std::uint32_t i = node.first; i < node.first + node.count; ++i)
+        const WideNode& node = wide_[pending.node];
+        alignas(16) float enter_at[4], leave_at[4];
+        slabs(node, enter_at, leave_at);
+        // The boxes the ray meets before the best hit so far, nearest first.
+        int order[4];
+        double enter[4];
+        int n = 0;
+        for (int k = 0; k < 4; ++k) {
+            if (node.source[k] == kEmptySlot) continue;
+            const double e = double(enter_at[k]), l = double(leave_at[k]);
+            const double margin = slack + 1e-6 * (std::abs(e) + std::abs(l));
+            if (!(e <= l + margin) || e - margin > best) continue;
+            const double d = std::max(0.0, e - margin);
+            int j = n++;
+            for (; j > 0 && enter[j - 1] > d; --j) order[j] = order[j - 1], enter[j] = enter[j - 1];
+            order[j] = k, enter[j] = d;
+        }
+        for (int j = n - 1; j >= 0; --j)
+            if (node.count[order[j]] == 0) stack[top++] = {node.child[order[j]], enter[j]};
+        for (int j = 0; j < n; ++j) {
+            const int k = order[j];
+            if (node.count[k] == 0 || enter[j] > best) continue;
+            for (std::uint32_t i = node.child[k]; i < node.child[k] + node.count[k]; ++i)
                 if (const std::optional<RayHit> hit = rayMeets(triangles_[i].corners, origin, direction);
                     hit && hit->distance >= 0.0 && hit->distance <= best)
                     best = hit->distance, found = true;
-            continue;
-        }
-        const std::uint32_t first = pending.node + 1, second = node.first;
-        double enter_first = 0.0, enter_second = 0.0;
-        const bool hits_first = entry(nodes_[first], enter_first) && enter_first <= best;
-        const bool hits_second = entry(nodes_[second], enter_second) && enter_second <= best;
-        // The nearer child last on the stack, so that it is searched first.
-        if (enter_first <= enter_second) {
-            if (hits_second) stack[top++] = {second, enter_second};
-            if (hits_first) stack[top++] = {first, enter_first};
-        } else {
-            if (hits_first) stack[top++] = {first, enter_first};
-            if (hits_second) stack[top++] = {second, enter_second};
         }
     }
     if (!found) return std::nullopt;
