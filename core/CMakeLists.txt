@@ -2,6 +2,7 @@
 add_library(opal-core SHARED
   src/util/Paths.cpp
   src/util/NumberList.cpp
+  src/util/WorkerPool.cpp
   src/io/FileChecks.cpp
   src/io/Image.cpp
   src/io/MeshFile.cpp

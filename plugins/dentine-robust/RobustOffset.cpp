@@ -63,17 +63,20 @@ void smoothRegion(const MeshAdjacency& mesh, const std::vector<VertexHandle>& re
                   const glm::dvec3& axis, int passes, std::vector<glm::dvec3>& position) {
     std::vector<glm::dvec3> smoothed(region.size());
     for (int pass = 0; pass < passes; ++pass) {
-        for (std::size_t k = 0; k < region.size(); ++k) {
-            const int v = region[k].idx();
-            glm::dvec3 sum(0.0);
-            int count = 0;
-            for (const int w : mesh.neighbours(v)) {
-                if (margin[std::size_t(v)] && !margin[std::size_t(w)]) continue;
-                sum += position[std::size_t(w)], ++count;
+        // Each pass reads the positions before it (Jacobi), so its vertices are independent.
+        parallelFor(region.size(), [&](std::size_t begin, std::size_t end) {
+            for (std::size_t k = begin; k < end; ++k) {
+                const int v = region[k].idx();
+                glm::dvec3 sum(0.0);
+                int count = 0;
+                for (const int w : mesh.neighbours(v)) {
+                    if (margin[std::size_t(v)] && !margin[std::size_t(w)]) continue;
+                    sum += position[std::size_t(w)], ++count;
+                }
+                smoothed[k] = count ? sum / double(count) : position[std::size_t(v)];
+                if (margin[std::size_t(v)]) smoothed[k] -= glm::dot(smoothed[k] - position[std::size_t(v)], axis) * axis;
             }
-            smoothed[k] = count ? sum / double(count) : position[std::size_t(v)];
-            if (margin[std::size_t(v)]) smoothed[k] -= glm::dot(smoothed[k] - position[std::size_t(v)], axis) * axis;
-        }
+        }, 2048);
         for (std::size_t k = 0; k < region.size(); ++k) position[region[k].idx()] = smoothed[k];
     }
 }
@@ -510,16 +513,28 @@ private:
         };
         // The normals and the folds are found once, then after each round again only where
         // its points moved: a face's fold depends on its own normal and its neighbours'.
-        std::vector<char> is_changed(enamel_.n_faces(), 0);
+        // (On both cores: the faces are gathered first, each once, then measured and judged.)
+        std::vector<char> is_changed(enamel_.n_faces(), 0), needs_normal(enamel_.n_faces(), 0);
+        std::vector<int> measured;
+        auto measure = [&](int f) {
+            if (!needs_normal[std::size_t(f)]) needs_normal[std::size_t(f)] = 1, measured.push_back(f);
+        };
         for (const auto f : changed_faces_) {
             is_changed[f.idx()] = 1;
-            face_normal[f.idx()] = faceNormal(f.idx());
+            measure(f.idx());
             for (const int g : adjacency_.across(f.idx()))
-                if (g >= 0) face_normal[std::size_t(g)] = faceNormal(g);
+                if (g >= 0) measure(g);
         }
+        parallelFor(measured.size(), [&](std::size_t begin, std::size_t end) {
+            for (std::size_t k = begin; k < end; ++k) face_normal[std::size_t(measured[k])] = faceNormal(measured[k]);
+        }, 2048);
+        std::vector<char> verdict(changed_faces_.size());
+        parallelFor(changed_faces_.size(), [&](std::size_t begin, std::size_t end) {
+            for (std::size_t k = begin; k < end; ++k) verdict[k] = folded(changed_faces_[k].idx());
+        }, 2048);
         std::vector<int> folded_faces;
-        for (const auto f : changed_faces_)
-            if (folded(f.idx())) folded_faces.push_back(f.idx());
+        for (std::size_t k = 0; k < changed_faces_.size(); ++k)
+            if (verdict[k]) folded_faces.push_back(changed_faces_[k].idx());
         std::vector<int> face_stamp(enamel_.n_faces(), -1);
         std::vector<char> in_region(n_, 0);
         // Folds that smoothing does not undo in a few rounds are left to the repair.
@@ -557,23 +572,29 @@ private:
             for (const auto v : region) {
                 in_region[v.idx()] = 0;
                 for (const int f : adjacency_.faces(v.idx()))
-                    if (face_stamp[std::size_t(f)] != 2 * round) {
-                        face_stamp[std::size_t(f)] = 2 * round;
-                        face_normal[std::size_t(f)] = faceNormal(f);
-                        moved_faces.push_back(f);
-                    }
+                    if (face_stamp[std::size_t(f)] != 2 * round) face_stamp[std::size_t(f)] = 2 * round, moved_faces.push_back(f);
             }
-            std::vector<int> still_folded;
-            auto judge = [&](int f) {
+            parallelFor(moved_faces.size(), [&](std::size_t begin, std::size_t end) {
+                for (std::size_t k = begin; k < end; ++k) face_normal[std::size_t(moved_faces[k])] = faceNormal(moved_faces[k]);
+            }, 2048);
+            std::vector<int> judged;
+            auto toJudge = [&](int f) {
                 if (face_stamp[std::size_t(f)] == 2 * round + 1 || !is_changed[std::size_t(f)]) return;
                 face_stamp[std::size_t(f)] = 2 * round + 1;
-                if (folded(f)) still_folded.push_back(f);
+                judged.push_back(f);
             };
             for (const int f : moved_faces) {
-                judge(f);
+                toJudge(f);
                 for (const int g : adjacency_.across(f))
-                    if (g >= 0) judge(g);
+                    if (g >= 0) toJudge(g);
             }
+            verdict.assign(judged.size(), 0);
+            parallelFor(judged.size(), [&](std::size_t begin, std::size_t end) {
+                for (std::size_t k = begin; k < end; ++k) verdict[k] = folded(judged[k]);
+            }, 2048);
+            std::vector<int> still_folded;
+            for (std::size_t k = 0; k < judged.size(); ++k)
+                if (verdict[k]) still_folded.push_back(judged[k]);
             // Folded faces away from the moved points stay folded (inactive ones, after an edit).
             for (const int f : folded_faces)
                 if (face_stamp[std::size_t(f)] != 2 * round + 1) still_folded.push_back(f);

@@ -50,3 +50,36 @@ TEST(ParallelFor, ALargeLoopRunsOnMoreThanOneThread) {
     });
     EXPECT_GT(threads.size(), 1u);
 }
+
+// A loop inside a loop's body (the pool is busy with the outer one, on the calling thread or on
+// one of its own) runs all the same, with no deadlock, each inner index once.
+TEST(ParallelFor, ALoopInsideALoopVisitsEveryIndexOnce) {
+    constexpr std::size_t outer = 64, inner = 4096;
+    std::vector<std::atomic<int>> visits(outer * inner);
+    parallelFor(outer, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t o = begin; o < end; ++o)
+            parallelFor(inner, [&](std::size_t b, std::size_t e) {
+                for (std::size_t i = b; i < e; ++i) visits[o * inner + i].fetch_add(1);
+            });
+    }, 1);
+    for (std::size_t i = 0; i < visits.size(); ++i) ASSERT_EQ(visits[i].load(), 1) << "index " << i;
+}
+
+// Loops started from several threads at once (the window's worker builds a dentine while another
+// loop runs) share the pool or run on threads of their own, and each visits its indices once.
+TEST(ParallelFor, LoopsFromSeveralThreadsAtOnceEachVisitEveryIndexOnce) {
+    constexpr std::size_t loops = 4, count = 50000, rounds = 20;
+    std::vector<std::vector<std::atomic<int>>> visits(loops);
+    for (auto& v : visits) v = std::vector<std::atomic<int>>(count);
+    std::vector<std::thread> callers;
+    for (std::size_t l = 0; l < loops; ++l)
+        callers.emplace_back([&, l] {
+            for (std::size_t r = 0; r < rounds; ++r)
+                parallelFor(count, [&](std::size_t begin, std::size_t end) {
+                    for (std::size_t i = begin; i < end; ++i) visits[l][i].fetch_add(1);
+                });
+        });
+    for (auto& caller : callers) caller.join();
+    for (std::size_t l = 0; l < loops; ++l)
+        for (std::size_t i = 0; i < count; ++i) ASSERT_EQ(visits[l][i].load(), int(rounds)) << "loop " << l << ", index " << i;
+}

@@ -3,7 +3,11 @@
 // taking the next chunk of the range as it finishes the last. For loops whose iterations are
 // independent (queries against a built, read-only acceleration structure): their costs differ
 // from one part of a tooth to another (a point deep in a fissure asks more than one on a flat
-// side), and chunks handed out as threads come free keep all of them busy to the end.
+// side), and chunks handed out as threads come free keep all of them busy to the end. The threads
+// are the shared WorkerPool's; where it is busy (a loop on another thread, or inside a loop),
+// threads of the loop's own.
+
+#include "opal/util/WorkerPool.h"
 
 #include <algorithm>
 #include <atomic>
@@ -32,6 +36,7 @@ void parallelFor(std::size_t count, Body&& body, std::size_t min_per_thread = 51
             body(begin, std::min(count, begin + chunk));
         }
     };
+    if (WorkerPool::shared().help(threads - 1, work)) return;
     std::vector<std::thread> workers;
     workers.reserve(threads - 1);
     for (std::size_t t = 0; t + 1 < threads; ++t) workers.emplace_back(work);
