@@ -6,6 +6,7 @@
 #include <CGAL/boost/graph/graph_traits_TriMesh_ArrayKernelT.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <future>
@@ -128,9 +129,83 @@ private:
     std::vector<int> oversized_;
 };
 
+// A face's corners in the order CGAL's self-intersection test reads them (the target of its
+// half-edge, the next target, the half-edge's source), by index and as points.
+struct FaceCorners {
+    std::array<int, 3> index;
+    std::array<Kernel::Point_3, 3> point;
+};
+
+// Whether two faces intersect other than along the edge or at the corner they share: CGAL's
+// do_faces_intersect (Polygon_mesh_processing/self_intersections.h), the same exact tests in
+// the same order, on corners read once. Faces that share one corner are first tried with two
+// orientation tests: where the other face's far corners lie strictly on one side of this one's
+// plane, that face meets the plane only at the shared corner, and CGAL's four or more tests of
+// the two far edges against the faces would say no too.
+bool facesIntersect(const FaceCorners& f, const FaceCorners& g) {
+    const auto& hv = f.index;
+    const auto& gv = g.index;
+    auto inG = [&](int v) { return v == gv[0] || v == gv[1] || v == gv[2]; };
+    // A shared edge: the first of f's edges (from corner i + 2 to corner i) whose ends g has.
+    for (std::size_t i = 0; i < 3; ++i) {
+        const std::size_t from = (i + 2) % 3, to = i, third = (i + 1) % 3;
+        if (!inG(hv[from]) || !inG(hv[to])) continue;
+        // g's corner across the edge (of two faces on the same three corners, f's third).
+        std::size_t across = 0;
+        while (across < 2 && (gv[across] == hv[from] || gv[across] == hv[to])) ++across;
+        const Kernel::Point_3& d = g.point[across];
+        return CGAL::coplanar(f.point[to], f.point[third], f.point[from], d) &&
+               CGAL::coplanar_orientation(f.point[from], f.point[to], f.point[third], d) == CGAL::POSITIVE;
+    }
+    for (std::size_t i = 0; i < 3; ++i)
+        for (std::size_t j = 0; j < 3; ++j) {
+            if (hv[i] != gv[j]) continue;
+            const std::size_t g1 = (j + 1) % 3, g2 = (j + 2) % 3, f1 = (i + 1) % 3, f2 = (i + 2) % 3;
+            const CGAL::Orientation c = CGAL::orientation(f.point[0], f.point[1], f.point[2], g.point[g1]);
+            if (c != CGAL::COPLANAR && c == CGAL::orientation(f.point[0], f.point[1], f.point[2], g.point[g2])) return false;
+            const Kernel::Triangle_3 t1(f.point[0], f.point[1], f.point[2]), t2(g.point[0], g.point[1], g.point[2]);
+            return CGAL::do_intersect(t1, Kernel::Segment_3(g.point[g1], g.point[g2])) ||
+                   CGAL::do_intersect(t2, Kernel::Segment_3(f.point[f1], f.point[f2]));
+        }
+    return CGAL::do_intersect(Kernel::Triangle_3(f.point[0], f.point[1], f.point[2]),
+                              Kernel::Triangle_3(g.point[0], g.point[1], g.point[2]));
+}
+
+// CGAL's self_intersections over `faces`, step for step (a degenerate face first as a pair with
+// itself, then the box intersection of the others with the same cut-off, each pair the boxes
+// give tested as CGAL tests it), so that it finds the same pairs in the same order; the faces'
+// corners are read once instead of through the mesh's half-edges at every pair the boxes give,
+// about twelve a face.
 std::vector<FacePair> selfIntersectionsOnOneCore(const ToothMesh& mesh, const std::vector<ToothMesh::FaceHandle>& faces) {
+    using FaceBox = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::size_t, CGAL::Box_intersection_d::ID_FROM_BOX_ADDRESS>;
     std::vector<FacePair> pairs;
-    CGAL::Polygon_mesh_processing::self_intersections(faces, mesh, std::back_inserter(pairs));
+    std::vector<FaceCorners> corners(faces.size());
+    std::vector<FaceBox> boxes;
+    boxes.reserve(faces.size());
+    for (std::size_t k = 0; k < faces.size(); ++k) {
+        const auto h = mesh.halfedge_handle(faces[k]);
+        const std::array<ToothMesh::VertexHandle, 3> v = {mesh.to_vertex_handle(h), mesh.to_vertex_handle(mesh.next_halfedge_handle(h)),
+                                                          mesh.from_vertex_handle(h)};
+        for (std::size_t c = 0; c < 3; ++c) {
+            const auto& q = mesh.point(v[c]);
+            corners[k].index[c] = v[c].idx();
+            corners[k].point[c] = Kernel::Point_3(q[0], q[1], q[2]);
+        }
+        const auto& p = corners[k].point;
+        if (CGAL::collinear(p[0], p[1], p[2])) {
+            pairs.emplace_back(faces[k], faces[k]);
+            continue;
+        }
+        boxes.emplace_back(p[0].bbox() + p[1].bbox() + p[2].bbox(), k);
+    }
+    std::vector<const FaceBox*> pointers;
+    pointers.reserve(boxes.size());
+    for (const FaceBox& box : boxes) pointers.push_back(&box);
+    auto test = [&](const FaceBox* a, const FaceBox* b) {
+        if (facesIntersect(corners[a->info()], corners[b->info()])) pairs.emplace_back(faces[a->info()], faces[b->info()]);
+    };
+    constexpr std::ptrdiff_t kCutoff = 2000;  // CGAL's
+    CGAL::box_self_intersection_d<CGAL::Sequential_tag>(pointers.begin(), pointers.end(), test, kCutoff);
     return pairs;
 }
 }  // namespace
