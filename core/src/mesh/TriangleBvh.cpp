@@ -36,6 +36,19 @@ glm::vec3 roundedUp(const glm::dvec3& p, float padding) {
         if (double(f[a]) < p[a]) f[a] = std::nextafter(f[a], std::numeric_limits<float>::infinity());
     return f + padding;
 }
+
+// Up to four slots of a wide node in the order of a key (a box's distance, where a ray enters
+// it), the nearest first.
+struct SlotsNearestFirst {
+    int slot[4];
+    double key[4];
+    int size = 0;
+    void add(int k, double d) {
+        int j = size++;
+        for (; j > 0 && key[j - 1] > d; --j) slot[j] = slot[j - 1], key[j] = key[j - 1];
+        slot[j] = k, key[j] = d;
+    }
+};
 }  // namespace
 
 glm::dvec3 closestPointOnTriangle(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
@@ -332,22 +345,15 @@ TriangleBvh::Closest TriangleBvh::closest(const glm::dvec3& p, double bound2) co
         alignas(16) float box[4];
         boxDistances(node, box);
         // The slots within the bound, nearest first.
-        int order[4];
-        double distance[4];
-        int n = 0;
-        for (int k = 0; k < 4; ++k) {
-            const double d = double(box[k]) * kShortBy;
-            if (!(d < best.squared_distance)) continue;
-            int j = n++;
-            for (; j > 0 && distance[j - 1] > d; --j) order[j] = order[j - 1], distance[j] = distance[j - 1];
-            order[j] = k, distance[j] = d;
-        }
+        SlotsNearestFirst near;
+        for (int k = 0; k < 4; ++k)
+            if (const double d = double(box[k]) * kShortBy; d < best.squared_distance) near.add(k, d);
         // Inner children onto the stack, the nearest on top; leaves searched at once, nearest first.
-        for (int j = n - 1; j >= 0; --j)
-            if (node.count[order[j]] == 0) stack[top++] = {node.child[order[j]], distance[j]};
-        for (int j = 0; j < n; ++j) {
-            const int k = order[j];
-            if (node.count[k] == 0 || distance[j] >= best.squared_distance) continue;
+        for (int j = near.size - 1; j >= 0; --j)
+            if (node.count[near.slot[j]] == 0) stack[top++] = {node.child[near.slot[j]], near.key[j]};
+        for (int j = 0; j < near.size; ++j) {
+            const int k = near.slot[j];
+            if (node.count[k] == 0 || near.key[j] >= best.squared_distance) continue;
             for (std::uint32_t i = node.child[k]; i < node.child[k] + node.count[k]; ++i) {
                 const Triangle& t = triangles_[i].corners;
                 const double to_plane = glm::dot(p - t[0], triangles_[i].normal);
@@ -440,24 +446,18 @@ std::optional<double> TriangleBvh::firstHit(const glm::dvec3& origin, const glm:
         alignas(16) float enter_at[4], leave_at[4];
         slabs(node, enter_at, leave_at);
         // The boxes the ray meets before the best hit so far, nearest first.
-        int order[4];
-        double enter[4];
-        int n = 0;
+        SlotsNearestFirst met;
         for (int k = 0; k < 4; ++k) {
             if (node.source[k] == kEmptySlot) continue;
             const double e = double(enter_at[k]), l = double(leave_at[k]);
             const double margin = slack + 1e-6 * (std::abs(e) + std::abs(l));
-            if (!(e <= l + margin) || e - margin > best) continue;
-            const double d = std::max(0.0, e - margin);
-            int j = n++;
-            for (; j > 0 && enter[j - 1] > d; --j) order[j] = order[j - 1], enter[j] = enter[j - 1];
-            order[j] = k, enter[j] = d;
+            if (e <= l + margin && e - margin <= best) met.add(k, std::max(0.0, e - margin));
         }
-        for (int j = n - 1; j >= 0; --j)
-            if (node.count[order[j]] == 0) stack[top++] = {node.child[order[j]], enter[j]};
-        for (int j = 0; j < n; ++j) {
-            const int k = order[j];
-            if (node.count[k] == 0 || enter[j] > best) continue;
+        for (int j = met.size - 1; j >= 0; --j)
+            if (node.count[met.slot[j]] == 0) stack[top++] = {node.child[met.slot[j]], met.key[j]};
+        for (int j = 0; j < met.size; ++j) {
+            const int k = met.slot[j];
+            if (node.count[k] == 0 || met.key[j] > best) continue;
             for (std::uint32_t i = node.child[k]; i < node.child[k] + node.count[k]; ++i)
                 if (const std::optional<RayHit> hit = rayMeets(triangles_[i].corners, origin, direction);
                     hit && hit->distance >= 0.0 && hit->distance <= best)
