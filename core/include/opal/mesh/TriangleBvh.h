@@ -75,11 +75,12 @@ private:
     };
     static Item item(const Triangle& corners, int original);
 
-    // The same hierarchy with four children to a node, for the closest-point search (most of
-    // the dentine's time): each of its nodes takes a binary node's children and, where one is an
-    // inner node, that node's children in its place, the largest first. The four boxes, in
-    // floats rounded outwards, are measured side by side in one vector register; a search
-    // visits about half as many nodes as in the binary tree. Rays walk the binary tree.
+    // The same hierarchy with four children to a node, for the closest-point search and a ray's
+    // first hit (most of the dentine's time): each of its nodes takes a binary node's children
+    // and, where one is an inner node, that node's children in its place, the largest first. The
+    // four boxes, in floats rounded outwards, are measured side by side in one vector register;
+    // a search visits about half as many nodes as in the binary tree. The signed crossings,
+    // asked far less often, walk the binary tree.
     struct alignas(16) WideNode {
         float min_x[4], min_y[4], min_z[4], max_x[4], max_y[4], max_z[4];
         std::uint32_t child[4];   // an inner child's wide node, or a leaf's first triangle
