@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <optional>
 #include <random>
 
@@ -128,6 +129,66 @@ TEST(TriangleBvh, FarFromTheOriginPointsAHairAboveTheTrianglesFindWhatSearchingE
         EXPECT_GE(bvh.closest(p, (1.001 * d) * (1.001 * d)).triangle, 0) << "query " << query;
         EXPECT_EQ(bvh.closest(p, (0.999 * d) * (0.999 * d)).triangle, -1) << "query " << query;
     }
+}
+
+// A scan's surface is gently curved at the scale of most subtrees, and each subtree is bounded
+// between two planes across its triangles' mean normal as well as by its box: a point hovering
+// over it is ruled out by the planes long before by the box. Over a wavy sheet far from the
+// origin (where the planes' heights, measured in floats, are coarsest), at heights from a hair to
+// a few waves, and again after a bump was pushed up out of it (a refit keeps each subtree's
+// normal but must bound the moved triangles anew), the answers are those of every triangle.
+TEST(TriangleBvh, OverAWavySurfaceFarFromTheOriginItFindsWhatSearchingEveryTriangleFinds) {
+    const glm::dvec3 far_away(2000.0, -1500.0, 1800.0);
+    constexpr int kGrid = 100;
+    auto point = [&](int i, int j, double lift) {
+        const double x = -10.0 + 20.0 * i / kGrid, y = -10.0 + 20.0 * j / kGrid;
+        return far_away + glm::dvec3(x, y, 0.3 * std::sin(x) * std::cos(0.7 * y) + lift);
+    };
+    auto bump = [](int i, int j) {
+        const double r2 = double((i - 30) * (i - 30) + (j - 60) * (j - 60));
+        return r2 < 100.0 ? 1.5 * (1.0 - r2 / 100.0) : 0.0;
+    };
+    std::vector<TriangleBvh::Triangle> triangles;
+    for (int i = 0; i < kGrid; ++i)
+        for (int j = 0; j < kGrid; ++j) {
+            triangles.push_back({point(i, j, 0.0), point(i + 1, j, 0.0), point(i + 1, j + 1, 0.0)});
+            triangles.push_back({point(i, j, 0.0), point(i + 1, j + 1, 0.0), point(i, j + 1, 0.0)});
+        }
+    TriangleBvh bvh(triangles);
+    std::mt19937 random(23);
+    std::uniform_int_distribution<std::size_t> any(0, triangles.size() - 1);
+    std::uniform_real_distribution<double> unit(0.0, 1.0), exponent(-6.0, 0.5);
+    auto askAround = [&](const std::vector<std::size_t>& near) {
+        for (int query = 0; query < 300; ++query) {
+            const auto& t = triangles[near[std::size_t(query) % near.size()]];
+            double s = unit(random), u = unit(random);
+            if (s + u > 1.0) s = 1.0 - s, u = 1.0 - u;
+            const glm::dvec3 normal = glm::normalize(glm::cross(t[1] - t[0], t[2] - t[0]));
+            const double height = (query % 2 ? 1.0 : -1.0) * std::pow(10.0, exponent(random));
+            const glm::dvec3 p = t[0] + s * (t[1] - t[0]) + u * (t[2] - t[0]) + height * normal;
+            const double truth = bruteForceSquaredDistance(triangles, p);
+            ASSERT_EQ(bvh.closest(p).squared_distance, truth) << "query " << query;
+            const double d = std::sqrt(truth);
+            EXPECT_GE(bvh.closest(p, (1.001 * d) * (1.001 * d)).triangle, 0) << "query " << query;
+            EXPECT_EQ(bvh.closest(p, (0.999 * d) * (0.999 * d)).triangle, -1) << "query " << query;
+        }
+    };
+    std::vector<std::size_t> all(triangles.size());
+    for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+    askAround(all);
+    std::vector<std::pair<int, TriangleBvh::Triangle>> moved;
+    std::vector<std::size_t> bumped;
+    for (int i = 0; i < kGrid; ++i)
+        for (int j = 0; j < kGrid; ++j) {
+            if (bump(i, j) == 0.0 && bump(i + 1, j + 1) == 0.0 && bump(i + 1, j) == 0.0 && bump(i, j + 1) == 0.0) continue;
+            const std::size_t first = std::size_t(2 * (i * kGrid + j));
+            triangles[first] = {point(i, j, bump(i, j)), point(i + 1, j, bump(i + 1, j)), point(i + 1, j + 1, bump(i + 1, j + 1))};
+            triangles[first + 1] = {point(i, j, bump(i, j)), point(i + 1, j + 1, bump(i + 1, j + 1)), point(i, j + 1, bump(i, j + 1))};
+            for (const std::size_t k : {first, first + 1}) moved.emplace_back(int(k), triangles[k]), bumped.push_back(k);
+        }
+    ASSERT_GT(moved.size(), 500u);
+    bvh.moveTriangles(moved);
+    askAround(bumped);
 }
 
 TEST(TriangleBvh, ARayMeetsFirstTheTriangleThatSearchingEveryTriangleFindsFirst) {

@@ -1,5 +1,7 @@
 #include "opal/mesh/TriangleBvh.h"
 
+#include "opal/util/ParallelFor.h"
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -260,23 +262,91 @@ std::uint32_t TriangleBvh::buildWide(std::uint32_t binary) {
     return index;
 }
 
-void TriangleBvh::fitWideBoxes() {
+void TriangleBvh::fitWideBoxes(const std::vector<char>* moved) {
     const float inf = std::numeric_limits<float>::infinity();
-    for (WideNode& wide : wide_)
-        for (std::size_t k = 0; k < 4; ++k) {
-            // An empty slot's box lies infinitely far from every point.
-            glm::vec3 min(inf), max(-inf);
-            if (wide.source[k] != kEmptySlot) {
-                min = roundedDown(nodes_[wide.source[k]].min, query_padding_);
-                max = roundedUp(nodes_[wide.source[k]].max, query_padding_);
+    // Each binary node's triangles, a range of triangles_ (the build laid them out depth
+    // first), and (for a build) the sum of their normals weighted by their areas, from the
+    // leaves up.
+    struct Span {
+        std::uint32_t begin = 0, end = 0;
+        glm::dvec3 weighted_normal{0.0};
+        double area = 0.0;
+    };
+    std::vector<Span> spans(nodes_.size());
+    for (std::size_t k = nodes_.size(); k-- > 0;) {
+        const Node& node = nodes_[k];
+        Span& span = spans[k];
+        if (node.count > 0) {
+            span.begin = node.first, span.end = node.first + node.count;
+            for (std::uint32_t i = span.begin; i < span.end && !moved; ++i) {
+                const Triangle& t = triangles_[i].corners;
+                const glm::dvec3 cross = glm::cross(t[1] - t[0], t[2] - t[0]);
+                span.weighted_normal += cross, span.area += glm::length(cross);
             }
-            wide.min_x[k] = min.x, wide.min_y[k] = min.y, wide.min_z[k] = min.z;
-            wide.max_x[k] = max.x, wide.max_y[k] = max.y, wide.max_z[k] = max.z;
+        } else {
+            const Span &first = spans[k + 1], &second = spans[node.first];
+            span = {first.begin, second.end, first.weighted_normal + second.weighted_normal, first.area + second.area};
         }
+    }
+    // After a refit: the moved triangles before each position of triangles_, to tell whether a
+    // slot holds one.
+    std::vector<std::uint32_t> moved_before;
+    if (moved) {
+        moved_before.assign(triangles_.size() + 1, 0);
+        for (std::size_t i = 0; i < triangles_.size(); ++i) moved_before[i + 1] = moved_before[i] + ((*moved)[i] ? 1 : 0);
+    }
+    // The planes are padded like the boxes, for the arithmetic of their heights (the search
+    // allows for its own, in floats).
+    const double slab_padding = double(query_padding_);
+    auto fit = [&](WideNode& wide, std::size_t k) {
+        // An empty slot's box lies infinitely far from every point.
+        glm::vec3 min(inf), max(-inf);
+        if (wide.source[k] != kEmptySlot) {
+            min = roundedDown(nodes_[wide.source[k]].min, query_padding_);
+            max = roundedUp(nodes_[wide.source[k]].max, query_padding_);
+        }
+        wide.min_x[k] = min.x, wide.min_y[k] = min.y, wide.min_z[k] = min.z;
+        wide.max_x[k] = max.x, wide.max_y[k] = max.y, wide.max_z[k] = max.z;
+        glm::vec3 normal(0.0f);
+        if (wide.source[k] != kEmptySlot) {
+            const Span& span = spans[wide.source[k]];
+            if (moved && moved_before[span.end] == moved_before[span.begin]) return;  // its slab is as it was
+            // A build takes the mean normal where the triangles agree on one (their summed
+            // normal more than half their area); a refit keeps the slot's (any normal bounds
+            // them) and measures the planes again.
+            if (moved) normal = glm::vec3(wide.normal_x[k], wide.normal_y[k], wide.normal_z[k]);
+            else if (glm::length(span.weighted_normal) > 0.5 * span.area) normal = glm::vec3(glm::normalize(span.weighted_normal));
+        }
+        wide.normal_x[k] = normal.x, wide.normal_y[k] = normal.y, wide.normal_z[k] = normal.z;
+        if (normal == glm::vec3(0.0f)) {  // no slab
+            wide.plane_low[k] = -inf, wide.plane_high[k] = inf;
+            return;
+        }
+        const Span& span = spans[wide.source[k]];
+        const glm::dvec3 across(normal);
+        double low = std::numeric_limits<double>::infinity(), high = -low;
+        for (std::uint32_t i = span.begin; i < span.end; ++i)
+            for (const glm::dvec3& corner : triangles_[i].corners) {
+                const double height = glm::dot(across, corner);
+                low = std::min(low, height), high = std::max(high, height);
+            }
+        wide.plane_low[k] = roundedDown(glm::dvec3(low - slab_padding), 0.0f).x;
+        wide.plane_high[k] = roundedUp(glm::dvec3(high + slab_padding), 0.0f).x;
+    };
+    // The slots' triangles are measured at every level but the top ones (whose triangles face
+    // every way): a few passes over the corners, on all cores.
+    parallelFor(wide_.size(), [&](std::size_t first, std::size_t last) {
+        for (std::size_t w = first; w < last; ++w)
+            for (std::size_t k = 0; k < 4; ++k) fit(wide_[w], k);
+    }, 256);
 }
 
 void TriangleBvh::moveTriangles(const std::vector<std::pair<int, Triangle>>& moved) {
-    for (const auto& [original, corners] : moved) triangles_[slot_[std::size_t(original)]] = item(corners, original);
+    std::vector<char> moved_slots(triangles_.size(), 0);
+    for (const auto& [original, corners] : moved) {
+        const std::uint32_t slot = slot_[std::size_t(original)];
+        triangles_[slot] = item(corners, original), moved_slots[slot] = 1;
+    }
     // Children follow their parents in the array: from the last node back, each box is the union
     // of its triangles' (a leaf) or of its children's, which are refitted by then.
     for (std::size_t k = nodes_.size(); k-- > 0;) {
@@ -291,7 +361,7 @@ void TriangleBvh::moveTriangles(const std::vector<std::pair<int, Triangle>>& mov
             node.min = glm::min(first.min, second.min), node.max = glm::max(first.max, second.max);
         }
     }
-    fitWideBoxes();
+    fitWideBoxes(&moved_slots);
 }
 
 TriangleBvh::Item TriangleBvh::item(const Triangle& corners, int original) {
@@ -304,12 +374,17 @@ TriangleBvh::Closest TriangleBvh::closest(const glm::dvec3& p, double bound2) co
     Closest best;
     best.squared_distance = bound2;
     if (wide_.empty()) return best;
-    // The squared distances from the query point to a node's four boxes, side by side. In
-    // floats, they may come out a little short, never long: the boxes are padded for the
-    // point's rounding, and the slack of kShortBy covers the arithmetic's.
+    // The squared distances from the query point to a node's four slots, side by side: to each
+    // box, or to its slab where that is farther. In floats, they may come out a little short,
+    // never long: the boxes are padded for the point's rounding, the heights across a slab are
+    // taken short by their rounding's bound, and the slack of kShortBy covers the arithmetic's.
     constexpr double kShortBy = 1.0 - 1e-6;
     const glm::vec3 q(p);
-    auto boxDistances = [&q](const WideNode& node, float out[4]) {
+    // The point's height across a slab, measured in floats from the point rounded to floats, is
+    // off by less than 2^-22 of the sum of its coordinates' magnitudes (the rounding of the point,
+    // then of three products and two sums): the height is taken that much less.
+    const float slab_slack = std::ldexp(std::abs(q.x) + std::abs(q.y) + std::abs(q.z), -21);
+    auto boxDistances = [&q, slab_slack](const WideNode& node, float out[4]) {
 #if defined(__SSE__)
         const __m128 zero = _mm_setzero_ps();
         auto along = [&](const float* min, const float* max, float c) {
@@ -317,14 +392,24 @@ TriangleBvh::Closest TriangleBvh::closest(const glm::dvec3& p, double bound2) co
             const __m128 d = _mm_max_ps(_mm_max_ps(_mm_sub_ps(_mm_load_ps(min), at), _mm_sub_ps(at, _mm_load_ps(max))), zero);
             return _mm_mul_ps(d, d);
         };
-        _mm_storeu_ps(out, _mm_add_ps(_mm_add_ps(along(node.min_x, node.max_x, q.x), along(node.min_y, node.max_y, q.y)),
-                                      along(node.min_z, node.max_z, q.z)));
+        const __m128 to_box =
+            _mm_add_ps(_mm_add_ps(along(node.min_x, node.max_x, q.x), along(node.min_y, node.max_y, q.y)), along(node.min_z, node.max_z, q.z));
+        const __m128 height = _mm_add_ps(_mm_add_ps(_mm_mul_ps(_mm_load_ps(node.normal_x), _mm_set1_ps(q.x)),
+                                                    _mm_mul_ps(_mm_load_ps(node.normal_y), _mm_set1_ps(q.y))),
+                                         _mm_mul_ps(_mm_load_ps(node.normal_z), _mm_set1_ps(q.z)));
+        const __m128 beyond = _mm_max_ps(
+            _mm_sub_ps(_mm_max_ps(_mm_sub_ps(_mm_load_ps(node.plane_low), height), _mm_sub_ps(height, _mm_load_ps(node.plane_high))),
+                       _mm_set1_ps(slab_slack)),
+            zero);
+        _mm_storeu_ps(out, _mm_max_ps(to_box, _mm_mul_ps(beyond, beyond)));
 #else
         for (int k = 0; k < 4; ++k) {
             const float dx = std::max({node.min_x[k] - q.x, q.x - node.max_x[k], 0.0f});
             const float dy = std::max({node.min_y[k] - q.y, q.y - node.max_y[k], 0.0f});
             const float dz = std::max({node.min_z[k] - q.z, q.z - node.max_z[k], 0.0f});
-            out[k] = dx * dx + dy * dy + dz * dz;
+            const float height = node.normal_x[k] * q.x + node.normal_y[k] * q.y + node.normal_z[k] * q.z;
+            const float beyond = std::max(std::max(node.plane_low[k] - height, height - node.plane_high[k]) - slab_slack, 0.0f);
+            out[k] = std::max(dx * dx + dy * dy + dz * dz, beyond * beyond);
         }
 #endif
     };

@@ -9,8 +9,9 @@
 // heuristic over sixteen bins puts the split (at the median where the centroids fall in one bin);
 // the root's two subtrees are built on two cores. Leaves hold up to four triangles; the nodes lie
 // in one array in depth-first order. A search takes the nearer child first and skips a subtree as
-// soon as its box lies beyond the best distance so far, and a triangle as soon as its plane does,
-// before its closest point is sought. Read-only once built (but for `moveTriangles`): queries are
+// soon as its box (or, for the closest point, the slab between two planes around its triangles)
+// lies beyond the best distance so far, and a triangle as soon as its plane does, before its
+// closest point is sought. Read-only once built (but for `moveTriangles`): queries are
 // safe from several threads.
 
 #include <glm/vec3.hpp>
@@ -81,15 +82,31 @@ private:
     // four boxes, in floats rounded outwards, are measured side by side in one vector register;
     // a search visits about half as many nodes as in the binary tree. The signed crossings,
     // asked far less often, walk the binary tree.
+    //
+    // Each slot also bounds its triangles between two parallel planes across their mean normal
+    // (a slab). Near a scan's surface a box is a poor fit: a patch of it tilted across the axes
+    // fills its box, and a point at some distance above it lies within the distance of the box
+    // long before it does of the patch; the slab of a gently curved patch is thin whatever its
+    // tilt. The closest-point search takes the larger of the two distances, and from a point
+    // hovering at a dentine's depth over the enamel rules most subtrees out several levels higher
+    // up: it answers whether any enamel lies within 0.81 mm of a point 1 mm inside the U3 crown
+    // 2.2 times as fast. (Rays do not look at the slabs: one cast from just inside the surface
+    // lies within the slabs around its own vertex, and clipping it by the others cost more than
+    // it saved.) A slot whose triangles face every way has no slab (a zero normal between
+    // infinite planes).
     struct alignas(16) WideNode {
         float min_x[4], min_y[4], min_z[4], max_x[4], max_y[4], max_z[4];
+        float normal_x[4], normal_y[4], normal_z[4], plane_low[4], plane_high[4];
         std::uint32_t child[4];   // an inner child's wide node, or a leaf's first triangle
         std::uint32_t count[4];   // a leaf's triangles; 0 for an inner child or an empty slot
         std::uint32_t source[4];  // the binary node in each slot (kEmptySlot if none), for refitting
     };
     static constexpr std::uint32_t kEmptySlot = 0xffffffffu;
     std::uint32_t buildWide(std::uint32_t binary);
-    void fitWideBoxes();
+    // The wide nodes' boxes and slabs, from the binary nodes' boxes and the triangles; with
+    // `moved` (a flag for each triangle of triangles_), a refit: only the slabs over a moved
+    // triangle are measured again, across the normals they had.
+    void fitWideBoxes(const std::vector<char>* moved = nullptr);
 
     struct Builder;
 
