@@ -1,5 +1,7 @@
 #include "MeshIntersections.h"
 
+#include "opal/util/ParallelFor.h"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/box_intersection_d.h>
@@ -129,6 +131,21 @@ private:
     std::vector<int> oversized_;
 };
 
+// A face's box for CGAL's box intersection, in floats as the corners are stored (so it is exact),
+// named by the face's place in the list: 28 bytes, sorted by value, where CGAL's box of doubles
+// with an id, reached through a pointer, takes 56 and a miss of the cache at every look (its
+// scans read the boxes over and over).
+struct FaceBox {
+    using NT = float;
+    using ID = std::size_t;
+    float low[3], high[3];
+    std::uint32_t face;
+    static int dimension() { return 3; }
+    float min_coord(int axis) const { return low[axis]; }
+    float max_coord(int axis) const { return high[axis]; }
+    std::size_t id() const { return face; }
+};
+
 // A face's corners in the order CGAL's self-intersection test reads them (the target of its
 // half-edge, the next target, the half-edge's source), by index and as points.
 struct FaceCorners {
@@ -171,49 +188,140 @@ bool facesIntersect(const FaceCorners& f, const FaceCorners& g) {
                               Kernel::Triangle_3(g.point[0], g.point[1], g.point[2]));
 }
 
+// Whether the faces around vertex v, projected along their mean normal, lie side by side around
+// it without overlapping: each turns the same way around v (counter-clockwise seen from the
+// normal's side), and a direction inside the first lies inside no other, so that together they
+// go once around. The projection is then one to one on them, and no two of them meet other than
+// along the edge or at the corner they share: CGAL's test of each such pair would say no. Only
+// an inner vertex, whose faces close around it, is asked (one of a border has a gap, and a fan
+// that turns more than once could overlap where its gap is). Decided in doubles on the corners
+// as stored, where every sign is clear by a wide margin; a fan where one is not is not vouched
+// for (its pairs are tested).
+bool starIsEmbedded(const ToothMesh& mesh, ToothMesh::VertexHandle v) {
+    if (mesh.is_boundary(v)) return false;
+    auto at = [&](ToothMesh::VertexHandle w) {
+        const auto& q = mesh.point(w);
+        return std::array<double, 3>{double(q[0]), double(q[1]), double(q[2])};
+    };
+    auto minus = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
+        return std::array<double, 3>{a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+    };
+    auto cross = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
+        return std::array<double, 3>{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+    };
+    auto dot = [](const std::array<double, 3>& a, const std::array<double, 3>& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
+    auto length = [&](const std::array<double, 3>& a) { return std::sqrt(dot(a, a)); };
+    // Each face around v as the two edges leaving v, in the face's own order.
+    struct Wedge {
+        std::array<double, 3> from, to;
+    };
+    std::array<Wedge, 32> wedges;
+    std::size_t count = 0;
+    const std::array<double, 3> centre = at(v);
+    std::array<double, 3> normal{0.0, 0.0, 0.0};
+    for (const auto h : mesh.voh_range(v)) {
+        if (mesh.is_boundary(h)) return false;
+        if (count == wedges.size()) return false;  // a vertex of unusual valence: tested pair by pair
+        Wedge& wedge = wedges[count++];
+        wedge.from = minus(at(mesh.to_vertex_handle(h)), centre);
+        wedge.to = minus(at(mesh.to_vertex_handle(mesh.next_halfedge_handle(h))), centre);
+        const std::array<double, 3> n = cross(wedge.from, wedge.to);
+        for (int a = 0; a < 3; ++a) normal[a] += n[a];
+    }
+    if (count < 3) return false;
+    // The rounding of these few products is below 1e-15 of the magnitudes multiplied: a sign
+    // counts when the value exceeds 1e-12 of them (compared squared, without roots).
+    constexpr double kClear2 = 1e-24;
+    const double normal2 = dot(normal, normal);
+    if (!(normal2 > 0.0)) return false;
+    auto clearlyPositive = [&](double value, const std::array<double, 3>& a, const std::array<double, 3>& b) {
+        return value > 0.0 && value * value > kClear2 * normal2 * dot(a, a) * dot(b, b);
+    };
+    // Each turns counter-clockwise about the normal, by less than half a turn.
+    for (std::size_t k = 0; k < count; ++k)
+        if (!clearlyPositive(dot(normal, cross(wedges[k].from, wedges[k].to)), wedges[k].from, wedges[k].to)) return false;
+    // A direction strictly inside the first (its edges' unit vectors summed) lies inside no other.
+    const Wedge& first = wedges[0];
+    const double from_length = length(first.from), to_length = length(first.to);
+    const std::array<double, 3> inside{first.from[0] / from_length + first.to[0] / to_length, first.from[1] / from_length + first.to[1] / to_length,
+                                       first.from[2] / from_length + first.to[2] / to_length};
+    std::size_t containing = 0;
+    for (std::size_t k = 0; k < count; ++k) {
+        const Wedge& wedge = wedges[k];
+        const double after_from = dot(normal, cross(wedge.from, inside)), before_to = dot(normal, cross(inside, wedge.to));
+        const bool from_side = clearlyPositive(after_from, wedge.from, inside), to_side = clearlyPositive(before_to, inside, wedge.to);
+        // Near an edge (neither clearly on one side nor on the other) it is unclear.
+        if ((!from_side && !clearlyPositive(-after_from, wedge.from, inside)) || (!to_side && !clearlyPositive(-before_to, inside, wedge.to)))
+            return false;
+        if (from_side && to_side) ++containing;
+    }
+    return containing == 1;
+}
+
 // CGAL's self_intersections over `faces`, step for step (a degenerate face first as a pair with
 // itself, then the box intersection of the others with the same cut-off, each pair the boxes
-// give tested as CGAL tests it), so that it finds the same pairs in the same order; the faces'
-// corners are read once instead of through the mesh's half-edges at every pair the boxes give,
-// about twelve a face.
-std::vector<FacePair> selfIntersectionsOnOneCore(const ToothMesh& mesh, const std::vector<ToothMesh::FaceHandle>& faces) {
-    using FaceBox = CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::size_t, CGAL::Box_intersection_d::ID_FROM_BOX_ADDRESS>;
+// give tested as CGAL tests it), so that it finds the same pairs; but the faces' corners are read
+// once instead of through the mesh's half-edges at every pair the boxes give, about twelve a
+// face, the boxes are compact (FaceBox), and a pair of faces around a vertex whose star is
+// `embedded` (starIsEmbedded, per vertex) is ruled out without a test: on a dentine, four pairs
+// in five.
+std::vector<FacePair> selfIntersectionsOnOneCore(const ToothMesh& mesh, const std::vector<ToothMesh::FaceHandle>& faces,
+                                                 const std::vector<char>& embedded) {
     std::vector<FacePair> pairs;
     std::vector<FaceCorners> corners(faces.size());
+    std::vector<std::array<int, 3>> indices(faces.size());  // apart: the test of shared corners reads only these
     std::vector<FaceBox> boxes;
     boxes.reserve(faces.size());
     for (std::size_t k = 0; k < faces.size(); ++k) {
         const auto h = mesh.halfedge_handle(faces[k]);
         const std::array<ToothMesh::VertexHandle, 3> v = {mesh.to_vertex_handle(h), mesh.to_vertex_handle(mesh.next_halfedge_handle(h)),
                                                           mesh.from_vertex_handle(h)};
+        float low[3], high[3];
         for (std::size_t c = 0; c < 3; ++c) {
             const auto& q = mesh.point(v[c]);
-            corners[k].index[c] = v[c].idx();
+            corners[k].index[c] = indices[k][c] = v[c].idx();
             corners[k].point[c] = Kernel::Point_3(q[0], q[1], q[2]);
+            for (int a = 0; a < 3; ++a) low[a] = c ? std::min(low[a], q[a]) : q[a], high[a] = c ? std::max(high[a], q[a]) : q[a];
         }
         const auto& p = corners[k].point;
         if (CGAL::collinear(p[0], p[1], p[2])) {
             pairs.emplace_back(faces[k], faces[k]);
             continue;
         }
-        boxes.emplace_back(p[0].bbox() + p[1].bbox() + p[2].bbox(), k);
+        boxes.push_back({{low[0], low[1], low[2]}, {high[0], high[1], high[2]}, std::uint32_t(k)});
     }
-    std::vector<const FaceBox*> pointers;
-    pointers.reserve(boxes.size());
-    for (const FaceBox& box : boxes) pointers.push_back(&box);
-    auto test = [&](const FaceBox* a, const FaceBox* b) {
-        if (facesIntersect(corners[a->info()], corners[b->info()])) pairs.emplace_back(faces[a->info()], faces[b->info()]);
+    // Most pairs the boxes give share a corner (about twelve a face, against two or three apart).
+    auto test = [&](const FaceBox& a, const FaceBox& b) {
+        const std::array<int, 3> &f = indices[a.face], &g = indices[b.face];
+        for (const int u : f)
+            if (embedded[std::size_t(u)] && (u == g[0] || u == g[1] || u == g[2])) return;
+        if (facesIntersect(corners[a.face], corners[b.face])) pairs.emplace_back(faces[a.face], faces[b.face]);
     };
     constexpr std::ptrdiff_t kCutoff = 2000;  // CGAL's
-    CGAL::box_self_intersection_d<CGAL::Sequential_tag>(pointers.begin(), pointers.end(), test, kCutoff);
+    CGAL::box_self_intersection_d<CGAL::Sequential_tag>(boxes.begin(), boxes.end(), test, kCutoff);
     return pairs;
+}
+
+// Per vertex of `faces`, whether its star is embedded (starIsEmbedded); 0 for the others.
+std::vector<char> embeddedStars(const ToothMesh& mesh, const std::vector<ToothMesh::FaceHandle>& faces) {
+    std::vector<char> asked(mesh.n_vertices(), 0);
+    std::vector<ToothMesh::VertexHandle> vertices;
+    for (const auto f : faces)
+        for (const auto v : mesh.fv_range(f))
+            if (!asked[std::size_t(v.idx())]) asked[std::size_t(v.idx())] = 1, vertices.push_back(v);
+    std::vector<char> embedded(mesh.n_vertices(), 0);
+    parallelFor(vertices.size(), [&](std::size_t begin, std::size_t end) {
+        for (std::size_t k = begin; k < end; ++k) embedded[std::size_t(vertices[k].idx())] = starIsEmbedded(mesh, vertices[k]);
+    }, 2048);
+    return embedded;
 }
 }  // namespace
 
 std::vector<FacePair> selfIntersections(const ToothMesh& mesh, const std::vector<ToothMesh::FaceHandle>& faces) {
+    const std::vector<char> embedded = embeddedStars(mesh, faces);
     // Many faces: two halves, split at the median along the longest axis, on two cores, and then
     // the pairs across the split among the faces whose boxes reach over it.
-    if (faces.size() < 4000 || std::thread::hardware_concurrency() < 2) return selfIntersectionsOnOneCore(mesh, faces);
+    if (faces.size() < 4000 || std::thread::hardware_concurrency() < 2) return selfIntersectionsOnOneCore(mesh, faces, embedded);
     const std::vector<Box> boxes = faceBoxes(mesh, faces);
     CGAL::Bbox_3 all = boxes.front().bbox();
     for (const Box& box : boxes) all += box.bbox();
@@ -240,13 +348,13 @@ std::vector<FacePair> selfIntersections(const ToothMesh& mesh, const std::vector
         }
     }
     std::future<std::vector<FacePair>> low_pairs =
-        std::async(std::launch::async, [&] { return selfIntersectionsOnOneCore(mesh, low); });
-    std::vector<FacePair> pairs = selfIntersectionsOnOneCore(mesh, high);
+        std::async(std::launch::async, [&] { return selfIntersectionsOnOneCore(mesh, low, embedded); });
+    std::vector<FacePair> pairs = selfIntersectionsOnOneCore(mesh, high, embedded);
     std::vector<ToothMesh::FaceHandle> band;
     for (std::size_t i = 0; i < faces.size(); ++i)
         if (in_low[faces[i].idx()] ? boxes[i].max_coord(axis) >= high_reach : boxes[i].min_coord(axis) <= low_reach)
             band.push_back(faces[i]);
-    for (const FacePair& pair : selfIntersectionsOnOneCore(mesh, band))
+    for (const FacePair& pair : selfIntersectionsOnOneCore(mesh, band, embedded))
         if (in_low[pair.first.idx()] != in_low[pair.second.idx()]) pairs.push_back(pair);
     for (const FacePair& pair : low_pairs.get()) pairs.push_back(pair);
     return pairs;

@@ -112,3 +112,60 @@ TEST(MeshIntersections, TellsTheWaysTwoFacesMeetAsCgalDoes) {
         EXPECT_EQ(byCgal(mesh).size(), depth < 0 ? 1u : 0u) << "depth " << depth;
     }
 }
+
+// The faces around a vertex whose star lies flat around it, seen along its normal, meet only along
+// their shared edges: their pairs are not tested. A star that goes twice around its vertex has
+// every face turning the same way too, but faces of its two turns lie over one another; here the
+// first face of each turn cross, and the crossing must be found as CGAL finds it.
+TEST(MeshIntersections, FindsACrossingBetweenTheTwoTurnsOfAStarThatGoesTwiceAroundItsVertex) {
+    ToothMesh mesh;
+    const auto v = mesh.add_vertex({0, 0, 0});
+    // Eight corners a quarter turn apart (twice around): the first turn flat, the second tilted
+    // across it and farther out.
+    const std::vector<ToothMesh::Point> corners = {{1, 0, 0},  {0, 1, 0},  {-1, 0, 0}, {0, -1, 0},
+                                                   {2, 0, 1},  {0, 2, -1}, {-2, 0, 3}, {0, -2, 3}};
+    std::vector<ToothMesh::VertexHandle> ring;
+    for (const auto& p : corners) ring.push_back(mesh.add_vertex(p));
+    for (std::size_t k = 0; k < ring.size(); ++k) ASSERT_TRUE(mesh.add_face(v, ring[k], ring[(k + 1) % ring.size()]).is_valid());
+    ASSERT_FALSE(mesh.is_boundary(v));
+    const auto expected = byCgal(mesh);
+    EXPECT_EQ(expected.count({0, 4}), 1u) << "the first faces of the two turns cross";
+    EXPECT_EQ(normalized(selfIntersections(mesh)), expected);
+}
+
+// A closed surface whose stars all lie flat (a finely divided sphere, its vertices jittered a
+// little) has no crossings, and one dent pushed through its far side has those CGAL finds.
+TEST(MeshIntersections, FindsWhatCgalFindsOnASphereWithADentPushedThroughIt) {
+    std::mt19937 random(5);
+    std::uniform_real_distribution<double> jitter(-0.002, 0.002);
+    ToothMesh mesh;
+    constexpr int kRings = 40, kSegments = 80;
+    const double pi = std::acos(-1.0);
+    std::vector<ToothMesh::VertexHandle> v;
+    const auto north = mesh.add_vertex({0, 0, 1}), south = mesh.add_vertex({0, 0, -1});
+    for (int r = 1; r < kRings; ++r)
+        for (int s = 0; s < kSegments; ++s) {
+            const double theta = pi * r / kRings, phi = 2.0 * pi * s / kSegments;
+            v.push_back(mesh.add_vertex({float(std::sin(theta) * std::cos(phi) + jitter(random)),
+                                         float(std::sin(theta) * std::sin(phi) + jitter(random)), float(std::cos(theta) + jitter(random))}));
+        }
+    auto at = [&](int r, int s) { return v[std::size_t((r - 1) * kSegments + (s + kSegments) % kSegments)]; };
+    for (int s = 0; s < kSegments; ++s) {
+        mesh.add_face(north, at(1, s), at(1, s + 1));
+        mesh.add_face(south, at(kRings - 1, s + 1), at(kRings - 1, s));
+        for (int r = 1; r + 1 < kRings; ++r) {
+            mesh.add_face(at(r, s), at(r + 1, s), at(r + 1, s + 1));
+            mesh.add_face(at(r, s), at(r + 1, s + 1), at(r, s + 1));
+        }
+    }
+    EXPECT_TRUE(byCgal(mesh).empty());
+    EXPECT_TRUE(selfIntersections(mesh).empty());
+    // The north cap pushed down through the south one.
+    for (const auto w : mesh.vertices()) {
+        auto p = mesh.point(w);
+        if (p[2] > 0.9f) p[2] -= 1.95f, mesh.set_point(w, p);
+    }
+    const auto expected = byCgal(mesh);
+    EXPECT_GT(expected.size(), 20u);
+    EXPECT_EQ(normalized(selfIntersections(mesh)), expected);
+}
