@@ -11,11 +11,10 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <future>
+#include <mutex>
 #include <iterator>
 #include <limits>
 #include <optional>
-#include <thread>
 #include <unordered_map>
 
 namespace opal::dentine {
@@ -131,19 +130,140 @@ private:
     std::vector<int> oversized_;
 };
 
-// A face's box for CGAL's box intersection, in floats as the corners are stored (so it is exact),
-// named by the face's place in the list: 28 bytes, sorted by value, where CGAL's box of doubles
-// with an id, reached through a pointer, takes 56 and a miss of the cache at every look (its
-// scans read the boxes over and over).
-struct FaceBox {
-    using NT = float;
-    using ID = std::size_t;
+// A box in floats, as a mesh's corners are stored (so a face's is exact).
+struct FloatBox {
     float low[3], high[3];
-    std::uint32_t face;
-    static int dimension() { return 3; }
-    float min_coord(int axis) const { return low[axis]; }
-    float max_coord(int axis) const { return high[axis]; }
-    std::size_t id() const { return face; }
+};
+bool overlap(const FloatBox& a, const FloatBox& b) {  // closed: boxes that touch overlap
+    return a.low[0] <= b.high[0] && b.low[0] <= a.high[0] && a.low[1] <= b.high[1] && b.low[1] <= a.high[1] &&
+           a.low[2] <= b.high[2] && b.low[2] <= a.high[2];
+}
+
+// The boxes of a surface's faces on a uniform grid, to find each two that overlap. A surface's
+// faces are alike in size and spread over it, so that a grid whose cells are twice the typical
+// box holds a handful in each cell it crosses: the pairs of a cell are all its overlaps there,
+// and a pair is taken in the one cell that holds the lowest corner of where the two boxes
+// overlap (both lie in it), so once. (CGAL's box intersection, which sorts the boxes and scans
+// them along one axis after another, took three times as long on a crown's 48,000 faces.) The
+// grid is dense, its cells counted and filled in two passes; a box over many cells (a long
+// sliver's) is kept aside and tested against every box.
+class SurfaceGrid {
+public:
+    explicit SurfaceGrid(const std::vector<FloatBox>& boxes) : boxes_(boxes) {
+        if (boxes.empty()) return;
+        std::vector<float> extents;
+        extents.reserve(boxes.size());
+        double low[3], high[3];
+        for (int a = 0; a < 3; ++a) low[a] = boxes[0].low[a], high[a] = boxes[0].high[a];
+        for (const FloatBox& box : boxes) {
+            extents.push_back(std::max({box.high[0] - box.low[0], box.high[1] - box.low[1], box.high[2] - box.low[2]}));
+            for (int a = 0; a < 3; ++a) low[a] = std::min(low[a], double(box.low[a])), high[a] = std::max(high[a], double(box.high[a]));
+        }
+        std::nth_element(extents.begin(), extents.begin() + std::ptrdiff_t(extents.size() / 2), extents.end());
+        // Twice the typical box, and no more than about two million cells (an arch's grid).
+        cell_ = std::max(2.0 * double(extents[extents.size() / 2]), 1e-30);
+        for (;;) {
+            double cells = 1.0;
+            for (int a = 0; a < 3; ++a) cells *= std::floor((high[a] - low[a]) / cell_) + 1.0;
+            if (cells <= 2e6) break;
+            cell_ *= std::max(1.01, std::cbrt(cells / 2e6));
+        }
+        per_cell_ = 1.0 / cell_;
+        for (int a = 0; a < 3; ++a) {
+            origin_[a] = low[a];
+            size_[a] = std::int32_t(std::floor((high[a] - low[a]) * per_cell_)) + 1;
+        }
+        // Each box's cells, from its lowest corner's to its highest's.
+        std::vector<std::array<std::int32_t, 6>> spans(boxes.size());
+        const std::size_t cells = std::size_t(size_[0]) * std::size_t(size_[1]) * std::size_t(size_[2]);
+        std::vector<std::uint32_t> count(cells + 1, 0);
+        auto forCells = [&](const std::array<std::int32_t, 6>& span, auto&& visit) {
+            for (std::int32_t z = span[2]; z <= span[5]; ++z)
+                for (std::int32_t y = span[1]; y <= span[4]; ++y)
+                    for (std::int32_t x = span[0]; x <= span[3]; ++x)
+                        visit((std::size_t(z) * std::size_t(size_[1]) + std::size_t(y)) * std::size_t(size_[0]) + std::size_t(x));
+        };
+        std::vector<char> oversized(boxes.size(), 0);
+        for (std::size_t k = 0; k < boxes.size(); ++k) {
+            std::array<std::int32_t, 6>& span = spans[k];
+            std::int64_t covered = 1;
+            for (int a = 0; a < 3; ++a) {
+                span[std::size_t(a)] = cellOf(boxes[k].low[a], a), span[std::size_t(a) + 3] = cellOf(boxes[k].high[a], a);
+                covered *= span[std::size_t(a) + 3] - span[std::size_t(a)] + 1;
+            }
+            if (covered > 64) {
+                oversized[k] = 1, oversized_.push_back(std::uint32_t(k));
+                continue;
+            }
+            forCells(span, [&](std::size_t cell) { ++count[cell + 1]; });
+        }
+        for (std::size_t c = 1; c < count.size(); ++c) count[c] += count[c - 1];
+        start_ = count;
+        entries_.resize(count.back());
+        for (std::size_t k = 0; k < boxes.size(); ++k)
+            if (!oversized[k])
+                forCells(spans[k], [&](std::size_t cell) {
+                    entries_[count[cell]++] = {boxes[k], std::uint32_t(k), {spans[k][0], spans[k][1], spans[k][2]}};
+                });
+    }
+
+    // Calls `visit(pairs)` with the pairs (i, j) of overlapping boxes, each pair once, a batch at
+    // a time from several threads at once.
+    template <class Visit>
+    void forEachOverlap(Visit&& visit) const {
+        if (boxes_.empty()) return;
+        const std::size_t cells = start_.size() - 1;
+        parallelFor(cells, [&](std::size_t begin, std::size_t end) {
+            std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+            for (std::size_t c = begin; c < end; ++c) {
+                const std::uint32_t first = start_[c], last = start_[c + 1];
+                if (last - first < 2) continue;
+                const std::int32_t at[3] = {std::int32_t(c % std::size_t(size_[0])), std::int32_t(c / std::size_t(size_[0]) % std::size_t(size_[1])),
+                                            std::int32_t(c / (std::size_t(size_[0]) * std::size_t(size_[1])))};
+                for (std::uint32_t i = first; i < last; ++i)
+                    for (std::uint32_t j = i + 1; j < last; ++j) {
+                        const Entry &a = entries_[i], &b = entries_[j];
+                        if (!overlap(a.box, b.box)) continue;
+                        // Taken in the cell of the lowest corner of the overlap only (the cell of
+                        // the larger of two coordinates is the larger of their cells).
+                        if (std::max(a.lowest[0], b.lowest[0]) == at[0] && std::max(a.lowest[1], b.lowest[1]) == at[1] &&
+                            std::max(a.lowest[2], b.lowest[2]) == at[2])
+                            pairs.emplace_back(a.index, b.index);
+                    }
+            }
+            if (!pairs.empty()) visit(pairs);
+        }, 4096);
+        // The oversized boxes against every box (against each other once).
+        std::vector<char> is_oversized(boxes_.size(), 0);
+        for (const std::uint32_t k : oversized_) is_oversized[k] = 1;
+        std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+        for (const std::uint32_t k : oversized_)
+            for (std::uint32_t j = 0; j < boxes_.size(); ++j)
+                if (j != k && (!is_oversized[j] || j > k) && overlap(boxes_[k], boxes_[j])) pairs.emplace_back(k, j);
+        if (!pairs.empty()) visit(pairs);
+    }
+
+private:
+    // The cell along `axis` of a coordinate: the same for a box's corner wherever it is asked,
+    // and never decreasing along the axis.
+    std::int32_t cellOf(float x, int axis) const {
+        const double along = std::max((double(x) - origin_[axis]) * per_cell_, 0.0);  // (truncated: its floor)
+        return along >= double(size_[axis] - 1) ? size_[axis] - 1 : std::int32_t(along);
+    }
+
+    // A box as filed in a cell: itself, which box it is, and its lowest corner's cell.
+    struct Entry {
+        FloatBox box;
+        std::uint32_t index;
+        std::int32_t lowest[3];
+    };
+
+    const std::vector<FloatBox>& boxes_;
+    double cell_ = 1.0, per_cell_ = 1.0, origin_[3] = {0.0, 0.0, 0.0};
+    std::int32_t size_[3] = {1, 1, 1};
+    std::vector<std::uint32_t> start_;  // per cell, where its entries begin (one more at the end)
+    std::vector<Entry> entries_;        // the boxes in each cell, cell after cell
+    std::vector<std::uint32_t> oversized_;
 };
 
 // A face's corners in the order CGAL's self-intersection test reads them (the target of its
@@ -258,47 +378,83 @@ bool starIsEmbedded(const ToothMesh& mesh, ToothMesh::VertexHandle v) {
     return containing == 1;
 }
 
-// CGAL's self_intersections over `faces`, step for step (a degenerate face first as a pair with
-// itself, then the box intersection of the others with the same cut-off, each pair the boxes
-// give tested as CGAL tests it), so that it finds the same pairs; but the faces' corners are read
-// once instead of through the mesh's half-edges at every pair the boxes give, about twelve a
-// face, the boxes are compact (FaceBox), and a pair of faces around a vertex whose star is
-// `embedded` (starIsEmbedded, per vertex) is ruled out without a test: on a dentine, four pairs
-// in five.
-std::vector<FacePair> selfIntersectionsOnOneCore(const ToothMesh& mesh, const std::vector<ToothMesh::FaceHandle>& faces,
-                                                 const std::vector<char>& embedded) {
+// The pairs among `faces` that intersect other than along the edges and corners they share, as
+// CGAL's self_intersections finds them (a degenerate face as a pair with itself; then each two
+// faces whose boxes overlap, closed, tested as CGAL tests them, with each face's corners read
+// once instead of through the mesh's half-edges at every pair), but with the boxes met on a
+// uniform grid (SurfaceGrid) rather than by CGAL's box intersection, and with a pair of faces
+// around a vertex whose star is `embedded` (starIsEmbedded) ruled out without a test: on a
+// dentine, four pairs in five. On all cores.
+std::vector<FacePair> selfIntersectionsAmong(const ToothMesh& mesh, const std::vector<ToothMesh::FaceHandle>& faces,
+                                             const std::vector<char>& embedded) {
     std::vector<FacePair> pairs;
     std::vector<FaceCorners> corners(faces.size());
     std::vector<std::array<int, 3>> indices(faces.size());  // apart: the test of shared corners reads only these
-    std::vector<FaceBox> boxes;
-    boxes.reserve(faces.size());
+    std::vector<FloatBox> boxes;
+    std::vector<std::uint32_t> boxed;  // the faces (places in `faces`) with a box: all but the degenerate
+    boxes.reserve(faces.size()), boxed.reserve(faces.size());
     for (std::size_t k = 0; k < faces.size(); ++k) {
         const auto h = mesh.halfedge_handle(faces[k]);
         const std::array<ToothMesh::VertexHandle, 3> v = {mesh.to_vertex_handle(h), mesh.to_vertex_handle(mesh.next_halfedge_handle(h)),
                                                           mesh.from_vertex_handle(h)};
-        float low[3], high[3];
+        FloatBox box{};
         for (std::size_t c = 0; c < 3; ++c) {
             const auto& q = mesh.point(v[c]);
             corners[k].index[c] = indices[k][c] = v[c].idx();
             corners[k].point[c] = Kernel::Point_3(q[0], q[1], q[2]);
-            for (int a = 0; a < 3; ++a) low[a] = c ? std::min(low[a], q[a]) : q[a], high[a] = c ? std::max(high[a], q[a]) : q[a];
+            for (int a = 0; a < 3; ++a) box.low[a] = c ? std::min(box.low[a], q[a]) : q[a], box.high[a] = c ? std::max(box.high[a], q[a]) : q[a];
         }
         const auto& p = corners[k].point;
         if (CGAL::collinear(p[0], p[1], p[2])) {
             pairs.emplace_back(faces[k], faces[k]);
             continue;
         }
-        boxes.push_back({{low[0], low[1], low[2]}, {high[0], high[1], high[2]}, std::uint32_t(k)});
+        boxes.push_back(box), boxed.push_back(std::uint32_t(k));
     }
-    // Most pairs the boxes give share a corner (about twelve a face, against two or three apart).
-    auto test = [&](const FaceBox& a, const FaceBox& b) {
-        const std::array<int, 3> &f = indices[a.face], &g = indices[b.face];
-        for (const int u : f)
-            if (embedded[std::size_t(u)] && (u == g[0] || u == g[1] || u == g[2])) return;
-        if (facesIntersect(corners[a.face], corners[b.face])) pairs.emplace_back(faces[a.face], faces[b.face]);
+    // Each face's plane, for a first look at two faces apart: where one lies clearly on one
+    // side of the other's plane they do not meet, as CGAL's test would find with its first three
+    // orientations. "Clearly": beyond a bound on the rounding of the height, which is below
+    // 1e-15 of the product of the edges' and the offset's lengths (the corners are floats, their
+    // differences nearly exact in doubles); lengths as sums of magnitudes, which are longer.
+    struct Plane {
+        double corner[3], normal[3], scale;
     };
-    constexpr std::ptrdiff_t kCutoff = 2000;  // CGAL's
-    CGAL::box_self_intersection_d<CGAL::Sequential_tag>(boxes.begin(), boxes.end(), test, kCutoff);
+    std::vector<Plane> planes(faces.size());
+    for (std::size_t k = 0; k < faces.size(); ++k) {
+        const auto& p = corners[k].point;
+        Plane& plane = planes[k];
+        double e1[3], e2[3];
+        for (int a = 0; a < 3; ++a) plane.corner[a] = p[0][a], e1[a] = p[1][a] - p[0][a], e2[a] = p[2][a] - p[0][a];
+        plane.normal[0] = e1[1] * e2[2] - e1[2] * e2[1], plane.normal[1] = e1[2] * e2[0] - e1[0] * e2[2],
+        plane.normal[2] = e1[0] * e2[1] - e1[1] * e2[0];
+        plane.scale = 1e-13 * (std::abs(e1[0]) + std::abs(e1[1]) + std::abs(e1[2])) * (std::abs(e2[0]) + std::abs(e2[1]) + std::abs(e2[2]));
+    }
+    auto clearlyAside = [&](std::uint32_t f, std::uint32_t g) {
+        const Plane& plane = planes[f];
+        int above = 0, below = 0;
+        for (const auto& q : corners[g].point) {
+            const double d[3] = {q[0] - plane.corner[0], q[1] - plane.corner[1], q[2] - plane.corner[2]};
+            const double height = plane.normal[0] * d[0] + plane.normal[1] * d[1] + plane.normal[2] * d[2];
+            const double bound = plane.scale * (std::abs(d[0]) + std::abs(d[1]) + std::abs(d[2]));
+            above += height > bound, below += height < -bound;
+        }
+        return above == 3 || below == 3;
+    };
+    std::mutex found;
+    SurfaceGrid(boxes).forEachOverlap([&](std::vector<std::pair<std::uint32_t, std::uint32_t>>& overlapping) {
+        std::vector<FacePair> crossing;
+        for (const auto& [i, j] : overlapping) {
+            const std::uint32_t a = boxed[i], b = boxed[j];
+            const std::array<int, 3> &f = indices[a], &g = indices[b];
+            bool shared = false, ruled_out = false;
+            for (const int u : f)
+                if (u == g[0] || u == g[1] || u == g[2]) shared = true, ruled_out = ruled_out || embedded[std::size_t(u)];
+            if (ruled_out || (!shared && (clearlyAside(a, b) || clearlyAside(b, a)))) continue;
+            if (facesIntersect(corners[a], corners[b])) crossing.emplace_back(faces[a], faces[b]);
+        }
+        const std::lock_guard<std::mutex> lock(found);
+        pairs.insert(pairs.end(), crossing.begin(), crossing.end());
+    });
     return pairs;
 }
 
@@ -318,46 +474,7 @@ std::vector<char> embeddedStars(const ToothMesh& mesh, const std::vector<ToothMe
 }  // namespace
 
 std::vector<FacePair> selfIntersections(const ToothMesh& mesh, const std::vector<ToothMesh::FaceHandle>& faces) {
-    const std::vector<char> embedded = embeddedStars(mesh, faces);
-    // Many faces: two halves, split at the median along the longest axis, on two cores, and then
-    // the pairs across the split among the faces whose boxes reach over it.
-    if (faces.size() < 4000 || std::thread::hardware_concurrency() < 2) return selfIntersectionsOnOneCore(mesh, faces, embedded);
-    const std::vector<Box> boxes = faceBoxes(mesh, faces);
-    CGAL::Bbox_3 all = boxes.front().bbox();
-    for (const Box& box : boxes) all += box.bbox();
-    int axis = 0;
-    for (int a = 1; a < 3; ++a)
-        if (all.max(a) - all.min(a) > all.max(axis) - all.min(axis)) axis = a;
-    std::vector<std::size_t> order(faces.size());
-    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    auto centre = [&](std::size_t i) { return boxes[i].min_coord(axis) + boxes[i].max_coord(axis); };
-    const std::size_t half = order.size() / 2;
-    std::nth_element(order.begin(), order.begin() + std::ptrdiff_t(half), order.end(),
-                     [&](std::size_t a, std::size_t b) { return centre(a) < centre(b); });
-    std::vector<ToothMesh::FaceHandle> low, high;
-    double low_reach = -std::numeric_limits<double>::infinity(), high_reach = std::numeric_limits<double>::infinity();
-    std::vector<char> in_low(mesh.n_faces(), 0);
-    for (std::size_t k = 0; k < order.size(); ++k) {
-        const std::size_t i = order[k];
-        if (k < half) {
-            low.push_back(faces[i]), in_low[faces[i].idx()] = 1;
-            low_reach = std::max(low_reach, boxes[i].max_coord(axis));
-        } else {
-            high.push_back(faces[i]);
-            high_reach = std::min(high_reach, boxes[i].min_coord(axis));
-        }
-    }
-    std::future<std::vector<FacePair>> low_pairs =
-        std::async(std::launch::async, [&] { return selfIntersectionsOnOneCore(mesh, low, embedded); });
-    std::vector<FacePair> pairs = selfIntersectionsOnOneCore(mesh, high, embedded);
-    std::vector<ToothMesh::FaceHandle> band;
-    for (std::size_t i = 0; i < faces.size(); ++i)
-        if (in_low[faces[i].idx()] ? boxes[i].max_coord(axis) >= high_reach : boxes[i].min_coord(axis) <= low_reach)
-            band.push_back(faces[i]);
-    for (const FacePair& pair : selfIntersectionsOnOneCore(mesh, band, embedded))
-        if (in_low[pair.first.idx()] != in_low[pair.second.idx()]) pairs.push_back(pair);
-    for (const FacePair& pair : low_pairs.get()) pairs.push_back(pair);
-    return pairs;
+    return selfIntersectionsAmong(mesh, faces, embeddedStars(mesh, faces));
 }
 
 std::vector<FacePair> selfIntersections(const ToothMesh& mesh) {

@@ -1014,7 +1014,20 @@ private:
             out_.outside_the_solid = static_cast<std::size_t>(std::count(outside.begin(), outside.end(), 1));
         }
         std::size_t pairs_kept = 0, through_kept = 0;
-        for (const auto& [f, g] : pairs) {
+        // Of each pair, the face in more of the crossings goes (one face can end several), the
+        // lower-numbered one of two in as many: a choice that does not hang on the order in which
+        // the pairs were found, nor on which face of a pair came first.
+        std::vector<int> crossings_of(enamel_.n_faces(), 0);
+        for (const auto& [f, g] : pairs) ++crossings_of[f.idx()], ++crossings_of[g.idx()];
+        std::vector<FacePair> ordered = pairs;
+        for (auto& [f, g] : ordered)
+            if (crossings_of[g.idx()] > crossings_of[f.idx()] || (crossings_of[g.idx()] == crossings_of[f.idx()] && g.idx() < f.idx()))
+                std::swap(f, g);
+        std::sort(ordered.begin(), ordered.end(), [&](const FacePair& a, const FacePair& b) {
+            if (crossings_of[a.first.idx()] != crossings_of[b.first.idx()]) return crossings_of[a.first.idx()] > crossings_of[b.first.idx()];
+            return std::make_pair(a.first.idx(), a.second.idx()) < std::make_pair(b.first.idx(), b.second.idx());
+        });
+        for (const auto& [f, g] : ordered) {
             if (leave_out[f.idx()] || leave_out[g.idx()]) continue;
             if (hasNoInside(f)) leave_out[f.idx()] = 1;
             else if (hasNoInside(g)) leave_out[g.idx()] = 1;

@@ -64,7 +64,9 @@ TEST(MeshIntersections, FindsTheCrossingsCgalFindsOnCrumpledSheets) {
         for (unsigned seed = 1; seed <= 2; ++seed) {
             const ToothMesh mesh = crumpledSheet(n, jitter, lift, seed);
             const auto expected = byCgal(mesh);
-            EXPECT_EQ(normalized(selfIntersections(mesh)), expected) << n << " x " << n << ", jitter " << jitter << ", seed " << seed;
+            const std::vector<FacePair> found = selfIntersections(mesh);
+            EXPECT_EQ(normalized(found), expected) << n << " x " << n << ", jitter " << jitter << ", seed " << seed;
+            EXPECT_EQ(found.size(), expected.size()) << "each pair once";
             most = std::max(most, expected.size());
         }
     EXPECT_GT(most, 100u);  // the sheets did cross
@@ -167,5 +169,23 @@ TEST(MeshIntersections, FindsWhatCgalFindsOnASphereWithADentPushedThroughIt) {
     }
     const auto expected = byCgal(mesh);
     EXPECT_GT(expected.size(), 20u);
+    EXPECT_EQ(normalized(selfIntersections(mesh)), expected);
+}
+
+// Boxes are met on a grid of cells about twice a typical face: a face far larger than the others
+// (a long sliver across the sheet, over hundreds of cells) is tested against every face instead,
+// and its crossings, with the sheet and with another such sliver, are those CGAL finds.
+TEST(MeshIntersections, FindsTheCrossingsOfLongSliversThroughASheet) {
+    ToothMesh mesh = crumpledSheet(40, 0.3, 0.2, 3);
+    auto sliver = [&](ToothMesh::Point a, ToothMesh::Point b, ToothMesh::Point c) {
+        mesh.add_face(mesh.add_vertex(a), mesh.add_vertex(b), mesh.add_vertex(c));
+    };
+    sliver({-2, 5.5f, -3}, {42, 30.5f, 3}, {42, 30.7f, 3.2f});    // along the sheet, through it
+    sliver({20.2f, -2, 2}, {20.4f, 42, -2}, {20.3f, 42, -1.8f});  // across it, and through the first
+    sliver({3, 3, 5}, {35, 36, 5.5f}, {35, 36.2f, 5.6f});          // high above it: crosses nothing
+    const auto expected = byCgal(mesh);
+    std::size_t with_slivers = 0;
+    for (const auto& [f, g] : expected) with_slivers += g >= int(mesh.n_faces()) - 3;
+    EXPECT_GT(with_slivers, 4u);
     EXPECT_EQ(normalized(selfIntersections(mesh)), expected);
 }
