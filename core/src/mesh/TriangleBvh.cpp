@@ -85,54 +85,73 @@ struct TriangleBvh::Builder {
     std::vector<glm::dvec3> centres;  // apart from the boxes: the sort reads only these
     std::vector<std::uint32_t> order;
 
+    // The bounds of a range of triangles: of their boxes, and of their centroids.
+    struct Bounds {
+        glm::dvec3 min{std::numeric_limits<double>::infinity()}, max{-std::numeric_limits<double>::infinity()};
+        glm::dvec3 low{std::numeric_limits<double>::infinity()}, high{-std::numeric_limits<double>::infinity()};
+        void add(const Bounds& other) {
+            min = glm::min(min, other.min), max = glm::max(max, other.max);
+            low = glm::min(low, other.low), high = glm::max(high, other.high);
+        }
+    };
+    Bounds boundsOf(std::uint32_t begin, std::uint32_t end) const {
+        Bounds bounds;
+        for (std::uint32_t i = begin; i < end; ++i) {
+            const Box& box = boxes[order[i]];
+            bounds.min = glm::min(bounds.min, box.min), bounds.max = glm::max(bounds.max, box.max);
+            bounds.low = glm::min(bounds.low, centres[order[i]]), bounds.high = glm::max(bounds.high, centres[order[i]]);
+        }
+        return bounds;
+    }
+
     // The nodes of the subtree over order[begin, end), depth first, with their second children's
     // indices local to `nodes` (they are offset when the subtree is appended to another).
-    void build(std::uint32_t begin, std::uint32_t end, std::vector<Node>& nodes) {
+    // `bounds`: the range's, as the split above it found them from its bins.
+    void build(std::uint32_t begin, std::uint32_t end, std::vector<Node>& nodes, const Bounds& bounds) {
         const std::uint32_t index = std::uint32_t(nodes.size());
         nodes.emplace_back();
-        const std::uint32_t middle = split(begin, end, nodes[index]);
+        Bounds first_bounds, second_bounds;
+        const std::uint32_t middle = split(begin, end, nodes[index], bounds, first_bounds, second_bounds);
         if (middle == begin) return;  // a leaf
-        build(begin, middle, nodes);  // the first child follows its parent
+        build(begin, middle, nodes, first_bounds);  // the first child follows its parent
         const std::uint32_t second = std::uint32_t(nodes.size());
-        build(middle, end, nodes);
+        build(middle, end, nodes, second_bounds);
         nodes[index].first = second, nodes[index].count = 0;
     }
 
-    // Bounds `node` over order[begin, end) and, unless it is small enough for a leaf (then it
-    // becomes one, and `begin` is returned), splits the range along the longest axis of the
-    // centroids: order[begin, middle) lie below the split.
-    std::uint32_t split(std::uint32_t begin, std::uint32_t end, Node& node) {
-        node.min = glm::dvec3(std::numeric_limits<double>::infinity());
-        node.max = -node.min;
-        glm::dvec3 low = node.min, high = node.max;
-        for (std::uint32_t i = begin; i < end; ++i) {
-            const Box& box = boxes[order[i]];
-            node.min = glm::min(node.min, box.min), node.max = glm::max(node.max, box.max);
-            low = glm::min(low, centres[order[i]]), high = glm::max(high, centres[order[i]]);
-        }
+    // Bounds `node` over order[begin, end) (whose bounds are `bounds`) and, unless it is small
+    // enough for a leaf (then it becomes one, and `begin` is returned), splits the range along the
+    // longest axis of the centroids: order[begin, middle) lie below the split, and the two sides'
+    // bounds are given back, from the bins of the split (a pass over the triangles the less at
+    // every level of the tree).
+    std::uint32_t split(std::uint32_t begin, std::uint32_t end, Node& node, const Bounds& bounds, Bounds& below, Bounds& above) {
+        node.min = bounds.min, node.max = bounds.max;
         if (end - begin <= kLeafSize) {
             node.first = begin, node.count = end - begin;
             return begin;
         }
-        const glm::dvec3 extent = high - low;
+        const glm::dvec3 extent = bounds.high - bounds.low;
         const int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : extent.y >= extent.z ? 1 : 2;
-        if (const std::uint32_t middle = splitBySurfaceArea(begin, end, axis, low[axis], extent[axis]); middle != 0)
+        if (const std::uint32_t middle = splitBySurfaceArea(begin, end, axis, bounds.low[axis], extent[axis], below, above); middle != 0)
             return middle;
         const std::uint32_t middle = begin + (end - begin) / 2;
         std::nth_element(order.begin() + begin, order.begin() + middle, order.begin() + end,
                          [this, axis](std::uint32_t a, std::uint32_t b) { return centres[a][axis] < centres[b][axis]; });
+        below = boundsOf(begin, middle), above = boundsOf(middle, end);
         return middle;
     }
 
     // The split along `axis` between bins of the centroids that least costs a search: the
     // surface area of each side's box times its triangles (a box is entered about as often as its
     // area says), over sixteen bins. Returns 0 where all centroids fall in one bin.
-    std::uint32_t splitBySurfaceArea(std::uint32_t begin, std::uint32_t end, int axis, double low, double extent) {
+    std::uint32_t splitBySurfaceArea(std::uint32_t begin, std::uint32_t end, int axis, double low, double extent, Bounds& below,
+                                     Bounds& above) {
         constexpr int kBins = 16;
         if (!(extent > 0.0)) return 0;
         struct Bin {
             glm::dvec3 min{std::numeric_limits<double>::infinity()}, max{-std::numeric_limits<double>::infinity()};
             std::uint32_t count = 0;
+            Bounds bounds;  // with the centroids'
         };
         std::array<Bin, kBins> bins;
         const double scale = kBins / extent;
@@ -141,7 +160,9 @@ struct TriangleBvh::Builder {
             Bin& bin = bins[std::size_t(binOf(order[i]))];
             const Box& box = boxes[order[i]];
             bin.min = glm::min(bin.min, box.min), bin.max = glm::max(bin.max, box.max), ++bin.count;
+            bin.bounds.low = glm::min(bin.bounds.low, centres[order[i]]), bin.bounds.high = glm::max(bin.bounds.high, centres[order[i]]);
         }
+        for (Bin& bin : bins) bin.bounds.min = bin.min, bin.bounds.max = bin.max;
         auto area = [](const glm::dvec3& min, const glm::dvec3& max) {
             const glm::dvec3 d = glm::max(max - min, glm::dvec3(0.0));
             return d.x * d.y + d.y * d.z + d.z * d.x;
@@ -169,6 +190,8 @@ struct TriangleBvh::Builder {
         if (best_plane < 0) return 0;
         const auto middle = std::partition(order.begin() + begin, order.begin() + end,
                                            [&](std::uint32_t t) { return binOf(t) < best_plane; });
+        below = Bounds(), above = Bounds();
+        for (int b = 0; b < kBins; ++b) (b < best_plane ? below : above).add(bins[std::size_t(b)].bounds);
         return std::uint32_t(middle - order.begin());
     }
 };
@@ -186,17 +209,19 @@ TriangleBvh::TriangleBvh(std::vector<Triangle> triangles) {
     }
     nodes_.reserve(2 * n / kLeafSize + 1);
     const std::uint32_t count = std::uint32_t(n);
+    const Builder::Bounds all = builder.boundsOf(0, std::uint32_t(n));
     if (n <= kParallelBuild) {
-        builder.build(0, count, nodes_);
+        builder.build(0, count, nodes_, all);
     } else {
         // The root's two subtrees side by side, one on each of two cores: they sort disjoint
         // ranges of the indices. The second's nodes follow the first's, their links offset.
         nodes_.emplace_back();
-        const std::uint32_t middle = builder.split(0, count, nodes_[0]);
+        Builder::Bounds first_bounds, second_bounds;
+        const std::uint32_t middle = builder.split(0, count, nodes_[0], all, first_bounds, second_bounds);
         std::vector<Node> second_nodes;
         second_nodes.reserve(n / kLeafSize + 1);
-        std::future<void> second = std::async(std::launch::async, [&] { builder.build(middle, count, second_nodes); });
-        builder.build(0, middle, nodes_);
+        std::future<void> second = std::async(std::launch::async, [&] { builder.build(middle, count, second_nodes, second_bounds); });
+        builder.build(0, middle, nodes_, first_bounds);
         second.get();
         const std::uint32_t offset = std::uint32_t(nodes_.size());
         for (Node node : second_nodes) {
