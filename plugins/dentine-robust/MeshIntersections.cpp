@@ -162,16 +162,18 @@ public:
         std::nth_element(extents.begin(), extents.begin() + std::ptrdiff_t(extents.size() / 2), extents.end());
         // Twice the typical box, and no more than about two million cells (an arch's grid).
         cell_ = std::max(2.0 * double(extents[extents.size() / 2]), 1e-30);
-        for (;;) {
+        for (int grown = 0; grown < 100; ++grown) {  // (a bound, for boxes that are not finite)
             double cells = 1.0;
             for (int a = 0; a < 3; ++a) cells *= std::floor((high[a] - low[a]) / cell_) + 1.0;
             if (cells <= 2e6) break;
             cell_ *= std::max(1.01, std::cbrt(cells / 2e6));
         }
+        if (!std::isfinite(cell_)) cell_ = std::numeric_limits<double>::max();
         per_cell_ = 1.0 / cell_;
         for (int a = 0; a < 3; ++a) {
             origin_[a] = low[a];
-            size_[a] = std::int32_t(std::floor((high[a] - low[a]) * per_cell_)) + 1;
+            const double cells = std::floor((high[a] - low[a]) * per_cell_) + 1.0;
+            size_[a] = cells >= 1.0 && cells <= 2e6 ? std::int32_t(cells) : 1;
         }
         // Each box's cells, from its lowest corner's to its highest's.
         std::vector<std::array<std::int32_t, 6>> spans(boxes.size());
@@ -247,8 +249,9 @@ private:
     // The cell along `axis` of a coordinate: the same for a box's corner wherever it is asked,
     // and never decreasing along the axis.
     std::int32_t cellOf(float x, int axis) const {
-        const double along = std::max((double(x) - origin_[axis]) * per_cell_, 0.0);  // (truncated: its floor)
-        return along >= double(size_[axis] - 1) ? size_[axis] - 1 : std::int32_t(along);
+        const double along = (double(x) - origin_[axis]) * per_cell_;
+        if (!(along > 0.0)) return 0;  // (and a coordinate that is no number)
+        return along < double(size_[axis] - 1) ? std::int32_t(along) : size_[axis] - 1;  // truncated: its floor
     }
 
     // A box as filed in a cell: itself, which box it is, and its lowest corner's cell.
