@@ -3,7 +3,6 @@
 #include "opal/util/ParallelFor.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/box_intersection_d.h>
 #include <CGAL/boost/graph/graph_traits_TriMesh_ArrayKernelT.h>
 
@@ -11,9 +10,8 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <mutex>
-#include <iterator>
 #include <limits>
+#include <mutex>
 #include <optional>
 #include <unordered_map>
 
@@ -161,15 +159,15 @@ public:
         }
         std::nth_element(extents.begin(), extents.begin() + std::ptrdiff_t(extents.size() / 2), extents.end());
         // Twice the typical box, and no more than about two million cells (an arch's grid).
-        cell_ = std::max(2.0 * double(extents[extents.size() / 2]), 1e-30);
+        double cell_size = std::max(2.0 * double(extents[extents.size() / 2]), 1e-30);
         for (int grown = 0; grown < 100; ++grown) {  // (a bound, for boxes that are not finite)
             double cells = 1.0;
-            for (int a = 0; a < 3; ++a) cells *= std::floor((high[a] - low[a]) / cell_) + 1.0;
+            for (int a = 0; a < 3; ++a) cells *= std::floor((high[a] - low[a]) / cell_size) + 1.0;
             if (cells <= 2e6) break;
-            cell_ *= std::max(1.01, std::cbrt(cells / 2e6));
+            cell_size *= std::max(1.01, std::cbrt(cells / 2e6));
         }
-        if (!std::isfinite(cell_)) cell_ = std::numeric_limits<double>::max();
-        per_cell_ = 1.0 / cell_;
+        if (!std::isfinite(cell_size)) cell_size = std::numeric_limits<double>::max();
+        per_cell_ = 1.0 / cell_size;
         for (int a = 0; a < 3; ++a) {
             origin_[a] = low[a];
             const double cells = std::floor((high[a] - low[a]) * per_cell_) + 1.0;
@@ -185,7 +183,7 @@ public:
                     for (std::int32_t x = span[0]; x <= span[3]; ++x)
                         visit((std::size_t(z) * std::size_t(size_[1]) + std::size_t(y)) * std::size_t(size_[0]) + std::size_t(x));
         };
-        std::vector<char> oversized(boxes.size(), 0);
+        oversized_.assign(boxes.size(), 0);
         for (std::size_t k = 0; k < boxes.size(); ++k) {
             std::array<std::int32_t, 6>& span = spans[k];
             std::int64_t covered = 1;
@@ -194,7 +192,7 @@ public:
                 covered *= span[std::size_t(a) + 3] - span[std::size_t(a)] + 1;
             }
             if (covered > 64) {
-                oversized[k] = 1, oversized_.push_back(std::uint32_t(k));
+                oversized_[k] = 1, oversized_list_.push_back(std::uint32_t(k));
                 continue;
             }
             forCells(span, [&](std::size_t cell) { ++count[cell + 1]; });
@@ -203,7 +201,7 @@ public:
         start_ = count;
         entries_.resize(count.back());
         for (std::size_t k = 0; k < boxes.size(); ++k)
-            if (!oversized[k])
+            if (!oversized_[k])
                 forCells(spans[k], [&](std::size_t cell) {
                     entries_[count[cell]++] = {boxes[k], std::uint32_t(k), {spans[k][0], spans[k][1], spans[k][2]}};
                 });
@@ -236,12 +234,10 @@ public:
             if (!pairs.empty()) visit(pairs);
         }, 4096);
         // The oversized boxes against every box (against each other once).
-        std::vector<char> is_oversized(boxes_.size(), 0);
-        for (const std::uint32_t k : oversized_) is_oversized[k] = 1;
         std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
-        for (const std::uint32_t k : oversized_)
+        for (const std::uint32_t k : oversized_list_)
             for (std::uint32_t j = 0; j < boxes_.size(); ++j)
-                if (j != k && (!is_oversized[j] || j > k) && overlap(boxes_[k], boxes_[j])) pairs.emplace_back(k, j);
+                if (j != k && (!oversized_[j] || j > k) && overlap(boxes_[k], boxes_[j])) pairs.emplace_back(k, j);
         if (!pairs.empty()) visit(pairs);
     }
 
@@ -262,11 +258,12 @@ private:
     };
 
     const std::vector<FloatBox>& boxes_;
-    double cell_ = 1.0, per_cell_ = 1.0, origin_[3] = {0.0, 0.0, 0.0};
+    double per_cell_ = 1.0, origin_[3] = {0.0, 0.0, 0.0};  // cells per unit of length
     std::int32_t size_[3] = {1, 1, 1};
     std::vector<std::uint32_t> start_;  // per cell, where its entries begin (one more at the end)
     std::vector<Entry> entries_;        // the boxes in each cell, cell after cell
-    std::vector<std::uint32_t> oversized_;
+    std::vector<char> oversized_;               // per box: kept aside, not filed in the cells
+    std::vector<std::uint32_t> oversized_list_;  // those boxes
 };
 
 // A face's corners in the order CGAL's self-intersection test reads them (the target of its
