@@ -149,9 +149,8 @@ struct TriangleBvh::Builder {
         constexpr int kBins = 16;
         if (!(extent > 0.0)) return 0;
         struct Bin {
-            glm::dvec3 min{std::numeric_limits<double>::infinity()}, max{-std::numeric_limits<double>::infinity()};
             std::uint32_t count = 0;
-            Bounds bounds;  // with the centroids'
+            Bounds bounds;  // of its triangles' boxes and centroids
         };
         std::array<Bin, kBins> bins;
         const double scale = kBins / extent;
@@ -159,10 +158,9 @@ struct TriangleBvh::Builder {
         for (std::uint32_t i = begin; i < end; ++i) {
             Bin& bin = bins[std::size_t(binOf(order[i]))];
             const Box& box = boxes[order[i]];
-            bin.min = glm::min(bin.min, box.min), bin.max = glm::max(bin.max, box.max), ++bin.count;
+            bin.bounds.min = glm::min(bin.bounds.min, box.min), bin.bounds.max = glm::max(bin.bounds.max, box.max), ++bin.count;
             bin.bounds.low = glm::min(bin.bounds.low, centres[order[i]]), bin.bounds.high = glm::max(bin.bounds.high, centres[order[i]]);
         }
-        for (Bin& bin : bins) bin.bounds.min = bin.min, bin.bounds.max = bin.max;
         auto area = [](const glm::dvec3& min, const glm::dvec3& max) {
             const glm::dvec3 d = glm::max(max - min, glm::dvec3(0.0));
             return d.x * d.y + d.y * d.z + d.z * d.x;
@@ -172,7 +170,7 @@ struct TriangleBvh::Builder {
         glm::dvec3 min(std::numeric_limits<double>::infinity()), max = -min;
         std::uint32_t count = 0;
         for (int b = 0; b + 1 < kBins; ++b) {
-            min = glm::min(min, bins[std::size_t(b)].min), max = glm::max(max, bins[std::size_t(b)].max);
+            min = glm::min(min, bins[std::size_t(b)].bounds.min), max = glm::max(max, bins[std::size_t(b)].bounds.max);
             count += bins[std::size_t(b)].count;
             left_cost[std::size_t(b)] = count ? area(min, max) * count : 0.0;
         }
@@ -180,7 +178,7 @@ struct TriangleBvh::Builder {
         double best = std::numeric_limits<double>::infinity();
         int best_plane = -1;
         for (int b = kBins - 1; b > 0; --b) {
-            min = glm::min(min, bins[std::size_t(b)].min), max = glm::max(max, bins[std::size_t(b)].max);
+            min = glm::min(min, bins[std::size_t(b)].bounds.min), max = glm::max(max, bins[std::size_t(b)].bounds.max);
             count += bins[std::size_t(b)].count;
             const std::uint32_t left_count = (end - begin) - count;
             if (count == 0 || left_count == 0) continue;
