@@ -28,8 +28,10 @@ opal_set_warnings(opal-cross-section)
 # The dentine's benchmarks and the table of docs/dentine.md (they need the tests' CGAL checks and
 # edits).
 if(TARGET opal-dentine-checks)
-  add_executable(opal-bench-dentine dentine_benchmark.cpp)
-  target_link_libraries(opal-bench-dentine PRIVATE opal-dentine-checks benchmark::benchmark)
+  # (With the robust builder's crossing check, MeshIntersections.cpp, as the dentine tests have it.)
+  add_executable(opal-bench-dentine dentine_benchmark.cpp ${PROJECT_SOURCE_DIR}/plugins/dentine-robust/MeshIntersections.cpp)
+  target_include_directories(opal-bench-dentine PRIVATE ${PROJECT_SOURCE_DIR}/plugins/dentine-robust)
+  target_link_libraries(opal-bench-dentine PRIVATE opal-dentine-checks benchmark::benchmark CGAL::CGAL)
   target_compile_definitions(opal-bench-dentine PRIVATE OPAL_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(opal-bench-dentine opal-importer-openmesh opal-dentine-robust opal-dentine-scaling)
   opal_set_warnings(opal-bench-dentine)

@@ -4,6 +4,7 @@
 //   build/release/bin/opal-bench-dentine --benchmark_repetitions=3
 // (The robust builder uses every hardware thread for its queries.)
 
+#include "MeshIntersections.h"
 #include "ToothEdits.h"
 
 #include "opal/app/SceneLoading.h"
@@ -163,6 +164,22 @@ void BM_TriangleBvhClearance(benchmark::State& state) {
     state.counters["queries"] = benchmark::Counter(double(state.iterations() * points.size()), benchmark::Counter::kIsRate);
 }
 
+// The crossing check of a whole robust dentine (the first check of the repair, step 6, and the
+// one that ends a build): every pair of its faces whose boxes overlap, with CGAL's exact tests.
+void BM_DentineSelfCrossings(benchmark::State& state) {
+    auto teeth = scanTeeth(state);
+    if (!teeth) return;
+    if (auto built = opal::buildDentine(plugins(), *teeth, "robust"); !built) {
+        state.SkipWithError(built.error().c_str());
+        return;
+    }
+    const opal::ToothMesh& dentine = *teeth->front().dentineShared();
+    std::size_t crossings = 0;
+    for (auto _ : state) crossings = opal::dentine::selfIntersections(dentine).size();
+    state.counters["crossings"] = double(crossings);
+    state.counters["triangles"] = double(dentine.n_faces());
+}
+
 void BM_RobustDentine(benchmark::State& state) { buildDentine(state, "robust"); }
 void BM_ScalingDentine(benchmark::State& state) { buildDentine(state, "scaling"); }
 
@@ -170,6 +187,7 @@ BENCHMARK(BM_RobustDentine)->DenseRange(0, 5)->Unit(benchmark::kMillisecond)->It
 BENCHMARK(BM_RobustDentineAfterLocalEdit)->DenseRange(0, 5)->Unit(benchmark::kMillisecond)->Iterations(6);
 BENCHMARK(BM_TriangleBvhBuild)->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TriangleBvhClearance)->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DentineSelfCrossings)->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ScalingDentine)->DenseRange(0, 5)->Unit(benchmark::kMillisecond)->Iterations(20);
 
 }  // namespace

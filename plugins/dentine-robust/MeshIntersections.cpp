@@ -144,7 +144,8 @@ bool overlap(const FloatBox& a, const FloatBox& b) {  // closed: boxes that touc
 // overlap (both lie in it), so once. (CGAL's box intersection, which sorts the boxes and scans
 // them along one axis after another, took three times as long on a crown's 48,000 faces.) The
 // grid is dense, its cells counted and filled in two passes; a box over many cells (a long
-// sliver's) is kept aside and tested against every box.
+// sliver's) is kept aside and tested against every box. Within a cell the boxes lie in the order
+// of their low x and each is swept against those that begin before it ends.
 class SurfaceGrid {
 public:
     explicit SurfaceGrid(const std::vector<FloatBox>& boxes) : boxes_(boxes) {
@@ -205,6 +206,14 @@ public:
                 forCells(spans[k], [&](std::size_t cell) {
                     entries_[count[cell]++] = {boxes[k], std::uint32_t(k), {spans[k][0], spans[k][1], spans[k][2]}};
                 });
+        // Each cell's boxes in the order of their low x, so that a box is compared only with the
+        // ones after it that begin before it ends (a sweep), not with all of the cell's.
+        parallelFor(cells, [&](std::size_t begin, std::size_t end) {
+            for (std::size_t c = begin; c < end; ++c)
+                if (start_[c + 1] - start_[c] > 1)
+                    std::sort(entries_.begin() + std::ptrdiff_t(start_[c]), entries_.begin() + std::ptrdiff_t(start_[c + 1]),
+                              [](const Entry& a, const Entry& b) { return a.box.low[0] < b.box.low[0]; });
+        }, 8192);
     }
 
     // Calls `visit(pairs)` with the pairs (i, j) of overlapping boxes, each pair once, a batch at
@@ -221,9 +230,12 @@ public:
                 const std::int32_t at[3] = {std::int32_t(c % std::size_t(size_[0])), std::int32_t(c / std::size_t(size_[0]) % std::size_t(size_[1])),
                                             std::int32_t(c / (std::size_t(size_[0]) * std::size_t(size_[1])))};
                 for (std::uint32_t i = first; i < last; ++i)
-                    for (std::uint32_t j = i + 1; j < last; ++j) {
+                    for (std::uint32_t j = i + 1; j < last && entries_[j].box.low[0] <= entries_[i].box.high[0]; ++j) {
                         const Entry &a = entries_[i], &b = entries_[j];
-                        if (!overlap(a.box, b.box)) continue;
+                        // (In x they overlap: b begins after a does, and before a ends.)
+                        if (!(a.box.low[1] <= b.box.high[1] && b.box.low[1] <= a.box.high[1] && a.box.low[2] <= b.box.high[2] &&
+                              b.box.low[2] <= a.box.high[2]))
+                            continue;
                         // Taken in the cell of the lowest corner of the overlap only (the cell of
                         // the larger of two coordinates is the larger of their cells).
                         if (std::max(a.lowest[0], b.lowest[0]) == at[0] && std::max(a.lowest[1], b.lowest[1]) == at[1] &&

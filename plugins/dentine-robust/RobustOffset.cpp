@@ -166,10 +166,14 @@ public:
         Stopwatch clock;
         if (Status reach = findWhatTheEditReaches(); !reach) return makeError(reach.error());
         out_.ms.reach = clock.lap();
+        // The hierarchies over the enamel depend on it alone: they are built while the
+        // directions are found (whose two scales take a core each, but leave gaps).
+        std::future<void> trees = std::async(std::launch::async, [this] { buildEnamelQueries(); });
         findDirections();
         out_.ms.directions = clock.lap();
+        trees.get();
         findRoom();
-        out_.ms.room = clock.lap() - out_.ms.trees;
+        out_.ms.room = clock.lap();
         findOffsets();
         out_.ms.offsets = clock.lap();
         moveOntoOffsetSurface();
@@ -334,9 +338,11 @@ private:
         }
     }
 
-    // 2. The room along each direction, against the enamel closed by its caps (a crown shell is
-    // closed at its margin).
-    void findRoom() {
+    // The questions asked of the enamel (EnamelQueries.h): over its triangles and over the caps
+    // that close its holes (a crown shell is closed at its margin). Reads the enamel and what the
+    // edit reaches only: it runs beside findDirections.
+    void buildEnamelQueries() {
+        Stopwatch trees;
         std::vector<std::array<glm::dvec3, 3>> caps;
         const std::vector<BoundaryLoop> loops = boundaryLoops(enamel_);
         // The enamel has an inside when its caps close it: no margin vertex is on two loops or
@@ -350,7 +356,6 @@ private:
             for (const auto& t : capTriangles(enamel_, loop))
                 caps.push_back({enamel_point_[loop.vertices[t[0]].idx()], enamel_point_[loop.vertices[t[1]].idx()],
                                 enamel_point_[loop.vertices[t[2]].idx()]});
-        Stopwatch trees;
         if (edit_ && kept_ && kept_->enamel_tree) {
             // After an edit, the last build's hierarchy refitted to the faces around the vertices
             // the edit moved.
@@ -362,6 +367,10 @@ private:
             queries_ = std::make_unique<EnamelQueries>(enamel_, std::move(caps), query_faces_);
         }
         out_.ms.trees = trees.lap();
+    }
+
+    // 2. The room along each direction, against the enamel closed by its caps.
+    void findRoom() {
         // The ray starts a little inside, so that it does not hit the faces around its own vertex.
         const double start = 1e-5 * boundingBox(enamel_).diagonal();
         parallelFor(n_, [&](std::size_t begin, std::size_t end) {
