@@ -8,9 +8,11 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <unordered_map>
@@ -507,10 +509,15 @@ std::vector<FacePair> selfIntersectionsOf(const ToothMesh& mesh, const std::vect
         if (!in_set[f.idx()]) is_moved[f.idx()] = in_set[f.idx()] = 1, set.push_back(f);
     const std::vector<Box> moved_boxes = faceBoxes(mesh, set);
     const BoxGrid grid(moved_boxes);
-    for (const auto f : scope) {
-        if (in_set[f.idx()]) continue;
-        if (grid.overlaps(faceBox(mesh, f))) in_set[f.idx()] = 1, set.push_back(f);
-    }
+    // (The scope's boxes asked on all cores: after a repair round, thousands of times as many as
+    // were moved. Then taken in the scope's order.)
+    std::vector<char> overlapping(scope.size(), 0);
+    parallelFor(scope.size(), [&](std::size_t begin, std::size_t end) {
+        for (std::size_t k = begin; k < end; ++k)
+            overlapping[k] = !in_set[scope[k].idx()] && grid.overlaps(faceBox(mesh, scope[k]));
+    }, 4096);
+    for (std::size_t k = 0; k < scope.size(); ++k)
+        if (overlapping[k] && !in_set[scope[k].idx()]) in_set[scope[k].idx()] = 1, set.push_back(scope[k]);
     std::vector<FacePair> pairs = selfIntersections(mesh, set);
     pairs.erase(std::remove_if(pairs.begin(), pairs.end(),
                                [&](const FacePair& pair) { return !is_moved[pair.first.idx()] && !is_moved[pair.second.idx()]; }),
@@ -525,20 +532,26 @@ std::vector<ToothMesh::FaceHandle> facesCrossing(const ToothMesh& inner, const s
     // The outer faces meet the inner ones on a hash grid of the inner boxes: after a local repair
     // those are few, and scattered over the tooth.
     const BoxGrid grid(inner_boxes);
-    std::vector<char> crossing(inner.n_faces(), 0);
-    for (const auto g : outer.faces()) {
-        std::optional<Kernel::Triangle_3> outer_triangle;  // made for the first box it overlaps
-        grid.forEachOverlap(faceBox(outer, g), [&](int k) {
-            const int f = inner_boxes[std::size_t(k)].info();
-            if (crossing[f]) return false;
-            if (!outer_triangle) outer_triangle = triangle(outer, g);
-            if (CGAL::do_intersect(triangle(inner, ToothMesh::FaceHandle(f)), *outer_triangle)) crossing[f] = 1;
-            return false;
-        });
-    }
+    // The outer faces on all cores; an inner face found crossing is not tested again (by any).
+    const std::unique_ptr<std::atomic<bool>[]> crossing(new std::atomic<bool>[inner.n_faces()]);
+    for (std::size_t i = 0; i < inner.n_faces(); ++i) crossing[i].store(false, std::memory_order_relaxed);
+    parallelFor(outer.n_faces(), [&](std::size_t begin, std::size_t end) {
+        for (std::size_t index = begin; index < end; ++index) {
+            const ToothMesh::FaceHandle g{int(index)};
+            std::optional<Kernel::Triangle_3> outer_triangle;  // made for the first box it overlaps
+            grid.forEachOverlap(faceBox(outer, g), [&](int k) {
+                const int f = inner_boxes[std::size_t(k)].info();
+                if (crossing[std::size_t(f)].load(std::memory_order_relaxed)) return false;
+                if (!outer_triangle) outer_triangle = triangle(outer, g);
+                if (CGAL::do_intersect(triangle(inner, ToothMesh::FaceHandle(f)), *outer_triangle))
+                    crossing[std::size_t(f)].store(true, std::memory_order_relaxed);
+                return false;
+            });
+        }
+    }, 4096);
     std::vector<ToothMesh::FaceHandle> crossing_faces;
-    for (std::size_t i = 0; i < crossing.size(); ++i)
-        if (crossing[i]) crossing_faces.emplace_back(int(i));
+    for (std::size_t i = 0; i < inner.n_faces(); ++i)
+        if (crossing[i].load(std::memory_order_relaxed)) crossing_faces.emplace_back(int(i));
     return crossing_faces;
 }
 

@@ -541,10 +541,11 @@ private:
         parallelFor(changed_faces_.size(), [&](std::size_t begin, std::size_t end) {
             for (std::size_t k = begin; k < end; ++k) verdict[k] = folded(changed_faces_[k].idx());
         }, 2048);
+        // Per face: whether it is folded, as last judged; whether its points moved this round.
+        std::vector<char> is_folded(enamel_.n_faces(), 0), moved(enamel_.n_faces(), 0);
         std::vector<int> folded_faces;
         for (std::size_t k = 0; k < changed_faces_.size(); ++k)
-            if (verdict[k]) folded_faces.push_back(changed_faces_[k].idx());
-        std::vector<int> face_stamp(enamel_.n_faces(), -1);
+            if (verdict[k]) folded_faces.push_back(changed_faces_[k].idx()), is_folded[changed_faces_[k].idx()] = 1;
         std::vector<char> in_region(n_, 0);
         // Folds that smoothing does not undo in a few rounds are left to the repair.
         std::size_t fewest_folded = std::numeric_limits<std::size_t>::max();
@@ -564,50 +565,41 @@ private:
             growRegion(adjacency_, 2, in_region, region);
             keepActive(region);
             smoothRegion(adjacency_, region, margin_, axis_, 4, position_);
-            // Repeated smoothing of a region that stays folded would draw it ever further in:
-            // no point goes further from its vertex than it may reach.
-            for (const auto v : region) keepInReach(v.idx());
-            // Smoothing draws the points of a concave stretch (under a fissure) towards the
-            // enamel: they move on to the offset surface again.
             parallelFor(region.size(), [&](std::size_t begin, std::size_t end) {
                 for (std::size_t k = begin; k < end; ++k) {
                     const std::size_t i = region[k].idx();
+                    // Repeated smoothing of a region that stays folded would draw it ever further
+                    // in: no point goes further from its vertex than it may reach.
+                    keepInReach(i);
+                    // Smoothing draws the points of a concave stretch (under a fissure) towards the
+                    // enamel: they move on to the offset surface again.
                     if (!margin_[i] && offset_[i] > 0.0) position_[i] = toOffset(i, position_[i]);
                 }
             });
-            // The faces around the points that moved get new normals; they and their
-            // neighbours are judged again.
-            std::vector<int> moved_faces;
-            for (const auto v : region) {
-                in_region[v.idx()] = 0;
-                for (const int f : adjacency_.faces(v.idx()))
-                    if (face_stamp[std::size_t(f)] != 2 * round) face_stamp[std::size_t(f)] = 2 * round, moved_faces.push_back(f);
-            }
-            parallelFor(moved_faces.size(), [&](std::size_t begin, std::size_t end) {
-                for (std::size_t k = begin; k < end; ++k) face_normal[std::size_t(moved_faces[k])] = faceNormal(moved_faces[k]);
-            }, 2048);
-            std::vector<int> judged;
-            auto toJudge = [&](int f) {
-                if (face_stamp[std::size_t(f)] == 2 * round + 1 || !is_changed[std::size_t(f)]) return;
-                face_stamp[std::size_t(f)] = 2 * round + 1;
-                judged.push_back(f);
-            };
-            for (const int f : moved_faces) {
-                toJudge(f);
-                for (const int g : adjacency_.across(f))
-                    if (g >= 0) toJudge(g);
-            }
-            verdict.assign(judged.size(), 0);
-            parallelFor(judged.size(), [&](std::size_t begin, std::size_t end) {
-                for (std::size_t k = begin; k < end; ++k) verdict[k] = folded(judged[k]);
-            }, 2048);
-            std::vector<int> still_folded;
-            for (std::size_t k = 0; k < judged.size(); ++k)
-                if (verdict[k]) still_folded.push_back(judged[k]);
-            // Folded faces away from the moved points stay folded (inactive ones, after an edit).
-            for (const int f : folded_faces)
-                if (face_stamp[std::size_t(f)] != 2 * round + 1) still_folded.push_back(f);
-            folded_faces.swap(still_folded);
+            // The faces around the points that moved get new normals; they and their neighbours
+            // are judged again, the others keep their verdicts (inactive ones, after an edit).
+            // (Each a sweep over all faces on both cores: cheaper than gathering the few thousand
+            // faces around the region one by one on one.)
+            const std::size_t face_count = enamel_.n_faces();
+            parallelFor(face_count, [&](std::size_t begin, std::size_t end) {
+                for (std::size_t f = begin; f < end; ++f) {
+                    const std::array<int, 3>& c = adjacency_.corners(int(f));
+                    moved[f] = in_region[std::size_t(c[0])] | in_region[std::size_t(c[1])] | in_region[std::size_t(c[2])];
+                    if (moved[f]) face_normal[f] = faceNormal(int(f));
+                }
+            }, 8192);
+            for (const auto v : region) in_region[v.idx()] = 0;
+            parallelFor(face_count, [&](std::size_t begin, std::size_t end) {
+                for (std::size_t f = begin; f < end; ++f) {
+                    if (!is_changed[f]) continue;
+                    bool judged = moved[f];
+                    for (const int g : adjacency_.across(int(f))) judged = judged || (g >= 0 && moved[std::size_t(g)]);
+                    if (judged) is_folded[f] = folded(int(f));
+                }
+            }, 8192);
+            folded_faces.clear();
+            for (std::size_t f = 0; f < face_count; ++f)
+                if (is_folded[f]) folded_faces.push_back(int(f));
         }
     }
 

@@ -83,3 +83,20 @@ TEST(ParallelFor, LoopsFromSeveralThreadsAtOnceEachVisitEveryIndexOnce) {
     for (std::size_t l = 0; l < loops; ++l)
         for (std::size_t i = 0; i < count; ++i) ASSERT_EQ(visits[l][i].load(), int(rounds)) << "loop " << l << ", index " << i;
 }
+
+// Short loops one after another, as the untangling runs them: the pool's threads join some of
+// them while they look out for the next and sleep between others, and a loop its caller finishes
+// before they wake is not run twice nor waited for. Each visits its indices once, whichever
+// thread took them, and none is left waiting.
+TEST(ParallelFor, ManyShortLoopsInARowEachVisitEveryIndexOnce) {
+    constexpr std::size_t count = 4096, loops = 3000;
+    std::vector<std::atomic<int>> visits(count);
+    for (std::size_t l = 0; l < loops; ++l) {
+        parallelFor(count, [&](std::size_t begin, std::size_t end) {
+            for (std::size_t i = begin; i < end; ++i) visits[i].fetch_add(1, std::memory_order_relaxed);
+        }, 1024);
+        // Now and then a pause longer than the threads look out for: the next loop wakes them.
+        if (l % 500 == 0) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    for (std::size_t i = 0; i < count; ++i) ASSERT_EQ(visits[i].load(), int(loops)) << "index " << i;
+}

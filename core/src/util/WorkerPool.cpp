@@ -1,6 +1,7 @@
 #include "opal/util/WorkerPool.h"
 
 #include <algorithm>
+#include <chrono>
 
 namespace opal {
 
@@ -8,7 +9,14 @@ namespace {
 // Set on the pool's threads, and on a caller while it runs its part of a loop: a loop inside
 // a loop runs otherwise (the caller holds the pool, and trying its lock again would be undefined).
 thread_local bool inside_the_pool = false;
-}
+
+// How long a thread that finished its part of a loop looks out for the next one before it sleeps.
+// Waking a sleeping thread takes tens of microseconds on a small virtual machine (65 µs a loop on
+// the 2-core one of docs/performance.md), longer than many of the untangling's loops; the loops of
+// a build come one after another, so a thread that stays awake this long joins the next at once.
+// It yields while it waits, so any other thread that has work gets the core.
+constexpr auto kLookOut = std::chrono::microseconds(200);
+}  // namespace
 
 WorkerPool& WorkerPool::shared() {
     static WorkerPool pool;
@@ -26,15 +34,26 @@ bool WorkerPool::help(std::size_t helpers, const std::function<void()>& work) {
     helpers = std::min(helpers, threads_.size());
     {
         std::lock_guard lock(state_);
-        work_ = &work, helpers_ = helpers, running_ = helpers;
-        ++generation_;
+        work_ = &work, helpers_ = helpers, open_ = true, joined_ = 0;
+        published_.store(++generation_, std::memory_order_release);
     }
     wake_.notify_all();
     inside_the_pool = true;
     work();
     inside_the_pool = false;
+    // The loop is closed: a thread that wakes only now has nothing left to take, and does not join
+    // (the caller does not wait for it); those that joined are waited for.
     std::unique_lock lock(state_);
-    done_.wait(lock, [&] { return running_ == 0; });
+    open_ = false;
+    if (joined_.load() > 0) {
+        // Those that joined are finishing their last chunks: looked out for (kLookOut) before
+        // sleeping, as the helpers look out for loops.
+        lock.unlock();
+        const auto until = std::chrono::steady_clock::now() + kLookOut;
+        while (joined_.load(std::memory_order_acquire) > 0 && std::chrono::steady_clock::now() < until) std::this_thread::yield();
+        lock.lock();
+        done_.wait(lock, [&] { return joined_.load() == 0; });
+    }
     work_ = nullptr;
     return true;
 }
@@ -44,15 +63,24 @@ void WorkerPool::serve(std::size_t index) {
     std::uint64_t seen = 0;
     std::unique_lock lock(state_);
     for (;;) {
-        wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
+        if (!stop_ && generation_ == seen) {
+            // Awake for a while first (kLookOut), then asleep until the next loop.
+            lock.unlock();
+            const auto until = std::chrono::steady_clock::now() + kLookOut;
+            while (published_.load(std::memory_order_acquire) == seen && std::chrono::steady_clock::now() < until)
+                std::this_thread::yield();
+            lock.lock();
+            wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
+        }
         if (stop_) return;
         seen = generation_;
-        if (index >= helpers_) continue;  // not asked for this loop
+        if (index >= helpers_ || !open_) continue;  // not asked for this loop, or it is over
+        ++joined_;
         const std::function<void()>& work = *work_;
         lock.unlock();
         work();
         lock.lock();
-        if (--running_ == 0) done_.notify_all();
+        if (joined_.fetch_sub(1, std::memory_order_acq_rel) == 1 && !open_) done_.notify_all();
     }
 }
 
@@ -60,6 +88,7 @@ WorkerPool::~WorkerPool() {
     {
         std::lock_guard lock(state_);
         stop_ = true;
+        published_.fetch_add(1, std::memory_order_release);
     }
     wake_.notify_all();
     for (std::thread& thread : threads_) thread.join();

@@ -3,6 +3,7 @@
 // to start on a small machine, and the dentine's untangling alone runs a hundred short loops a
 // build: started afresh for each, the threads cost more than the loops gained.
 
+#include <atomic>
 #include <condition_variable>
 #include <cstddef>
 #include <cstdint>
@@ -18,11 +19,14 @@ public:
     // The pool of all threads but one (the caller's), started at the first loop.
     static WorkerPool& shared();
 
-    // Runs `work` on up to `helpers` of the pool's threads and on the calling thread, and
-    // returns once every one of them has returned from it. Returns false at once, having run
-    // nothing, where the pool is busy with another loop (one on another thread) or where it is
-    // asked from one of its own threads (a loop inside a loop): the caller then runs its loop
-    // otherwise.
+    // Runs `work` on the calling thread and on those of up to `helpers` of the pool's threads
+    // that join before the caller's own run of it returns, and returns once each of them has
+    // returned from it too. `work` must therefore be one that any thread may run, all of it or
+    // none (parallelFor's: take the next chunk until none is left): a helper that wakes after
+    // the caller finished it does not run it, and the caller does not wait for one to wake.
+    // Returns false at once, having run nothing, where the pool is busy with another loop (one on
+    // another thread) or where it is asked from one of its own threads (a loop inside a loop): the
+    // caller then runs its loop otherwise.
     bool help(std::size_t helpers, const std::function<void()>& work);
 
     ~WorkerPool();
@@ -35,8 +39,11 @@ private:
     std::mutex state_;  // guards what follows
     std::condition_variable wake_, done_;
     const std::function<void()>* work_ = nullptr;
-    std::size_t helpers_ = 0, running_ = 0;
-    std::uint64_t generation_ = 0;
+    std::size_t helpers_ = 0;                // asked for the loop
+    std::atomic<std::size_t> joined_{0};     // running it now (changed under state_)
+    bool open_ = false;                     // the caller is still running its part
+    std::uint64_t generation_ = 0;          // one more for each loop
+    std::atomic<std::uint64_t> published_{0};  // generation_, for threads looking out without the lock
     bool stop_ = false;
     std::vector<std::thread> threads_;
 };
