@@ -218,10 +218,11 @@ public:
         }, 8192);
     }
 
-    // Calls `visit(pairs)` with the pairs (i, j) of overlapping boxes, each pair once, a batch at
-    // a time from several threads at once.
-    template <class Visit>
-    void forEachOverlap(Visit&& visit) const {
+    // Calls `visit(pairs)` with the pairs (i, j) of overlapping boxes that `keep(i, j)` keeps, each
+    // pair once, a batch at a time from several threads at once. (`keep` is asked as each pair is
+    // found, so that those it drops, most of them, are never gathered.)
+    template <class Keep, class Visit>
+    void forEachOverlap(Keep&& keep, Visit&& visit) const {
         if (boxes_.empty()) return;
         const std::size_t cells = start_.size() - 1;
         parallelFor(cells, [&](std::size_t begin, std::size_t end) {
@@ -241,7 +242,7 @@ public:
                         // Taken in the cell of the lowest corner of the overlap only (the cell of
                         // the larger of two coordinates is the larger of their cells).
                         if (std::max(a.lowest[0], b.lowest[0]) == at[0] && std::max(a.lowest[1], b.lowest[1]) == at[1] &&
-                            std::max(a.lowest[2], b.lowest[2]) == at[2])
+                            std::max(a.lowest[2], b.lowest[2]) == at[2] && keep(a.index, b.index))
                             pairs.emplace_back(a.index, b.index);
                     }
             }
@@ -251,7 +252,7 @@ public:
         std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
         for (const std::uint32_t k : oversized_list_)
             for (std::uint32_t j = 0; j < boxes_.size(); ++j)
-                if (j != k && (!oversized_[j] || j > k) && overlap(boxes_[k], boxes_[j])) pairs.emplace_back(k, j);
+                if (j != k && (!oversized_[j] || j > k) && overlap(boxes_[k], boxes_[j]) && keep(k, j)) pairs.emplace_back(k, j);
         if (!pairs.empty()) visit(pairs);
     }
 
@@ -454,16 +455,24 @@ std::vector<FacePair> selfIntersectionsAmong(const ToothMesh& mesh, const std::v
         }
         return above == 3 || below == 3;
     };
+    // A pair is tested unless it is ruled out: faces around an embedded star, or faces apart
+    // that lie clearly aside.
+    auto mayMeet = [&](std::uint32_t i, std::uint32_t j) {
+        const std::uint32_t a = boxed[i], b = boxed[j];
+        const std::array<int, 3> &f = indices[a], &g = indices[b];
+        bool shared = false;
+        for (const int u : f)
+            if (u == g[0] || u == g[1] || u == g[2]) {
+                if (embedded[std::size_t(u)]) return false;
+                shared = true;
+            }
+        return shared || !(clearlyAside(a, b) || clearlyAside(b, a));
+    };
     std::mutex found;
-    SurfaceGrid(boxes).forEachOverlap([&](std::vector<std::pair<std::uint32_t, std::uint32_t>>& overlapping) {
+    SurfaceGrid(boxes).forEachOverlap(mayMeet, [&](std::vector<std::pair<std::uint32_t, std::uint32_t>>& overlapping) {
         std::vector<FacePair> crossing;
         for (const auto& [i, j] : overlapping) {
             const std::uint32_t a = boxed[i], b = boxed[j];
-            const std::array<int, 3> &f = indices[a], &g = indices[b];
-            bool shared = false, ruled_out = false;
-            for (const int u : f)
-                if (u == g[0] || u == g[1] || u == g[2]) shared = true, ruled_out = ruled_out || embedded[std::size_t(u)];
-            if (ruled_out || (!shared && (clearlyAside(a, b) || clearlyAside(b, a)))) continue;
             if (facesIntersect(corners[a], corners[b])) crossing.emplace_back(faces[a], faces[b]);
         }
         const std::lock_guard<std::mutex> lock(found);

@@ -166,12 +166,10 @@ public:
         Stopwatch clock;
         if (Status reach = findWhatTheEditReaches(); !reach) return makeError(reach.error());
         out_.ms.reach = clock.lap();
-        // The hierarchies over the enamel depend on it alone: they are built while the
-        // directions are found (whose two scales take a core each, but leave gaps).
-        std::future<void> trees = std::async(std::launch::async, [this] { buildEnamelQueries(); });
         findDirections();
         out_.ms.directions = clock.lap();
-        trees.get();
+        buildEnamelQueries();
+        out_.ms.trees = clock.lap();
         findRoom();
         out_.ms.room = clock.lap();
         findOffsets();
@@ -339,10 +337,8 @@ private:
     }
 
     // The questions asked of the enamel (EnamelQueries.h): over its triangles and over the caps
-    // that close its holes (a crown shell is closed at its margin). Reads the enamel and what the
-    // edit reaches only: it runs beside findDirections.
+    // that close its holes (a crown shell is closed at its margin).
     void buildEnamelQueries() {
-        Stopwatch trees;
         std::vector<std::array<glm::dvec3, 3>> caps;
         const std::vector<BoundaryLoop> loops = boundaryLoops(enamel_);
         // The enamel has an inside when its caps close it: no margin vertex is on two loops or
@@ -366,7 +362,6 @@ private:
         } else {
             queries_ = std::make_unique<EnamelQueries>(enamel_, std::move(caps), query_faces_);
         }
-        out_.ms.trees = trees.lap();
     }
 
     // 2. The room along each direction, against the enamel closed by its caps.

@@ -64,8 +64,7 @@ struct RobustOffsetReport {
     std::size_t outside_the_solid = 0;
     // Wall-clock time of each step, in ms (steps 1-6 of the list above; setup: the tooth's frame
     // and eq. 5 at each vertex; reach: what an edit reaches; trees: the hierarchies over the
-    // enamel's triangles, built while the directions are found; room: from the end of the
-    // directions, waiting for the trees too).
+    // enamel's triangles).
     struct StepTimes {
         double setup = 0, reach = 0, directions = 0, trees = 0, room = 0, offsets = 0, onto_offset = 0, untangle = 0,
                repair = 0;

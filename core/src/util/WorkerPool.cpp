@@ -11,11 +11,11 @@ namespace {
 thread_local bool inside_the_pool = false;
 
 // How long a thread that finished its part of a loop looks out for the next one before it sleeps.
-// Waking a sleeping thread takes tens of microseconds on a small virtual machine (65 µs a loop on
-// the 2-core one of docs/performance.md), longer than many of the untangling's loops; the loops of
-// a build come one after another, so a thread that stays awake this long joins the next at once.
-// It yields while it waits, so any other thread that has work gets the core.
-constexpr auto kLookOut = std::chrono::microseconds(200);
+// Waking a sleeping thread takes tens of microseconds on a small virtual machine, longer than many
+// of the untangling's loops, which come one after another: a thread still awake joins the next at
+// once. It yields while it waits, so that another thread with work gets the core. (200 µs was no
+// faster for the crowns, and leaves the core later to the threads a build starts of its own.)
+constexpr auto kLookOut = std::chrono::microseconds(50);
 }  // namespace
 
 WorkerPool& WorkerPool::shared() {
