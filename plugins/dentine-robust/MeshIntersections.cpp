@@ -281,6 +281,110 @@ private:
     std::vector<std::uint32_t> oversized_list_;  // those boxes
 };
 
+// A face's box in floats, from its corners as they are stored (so exact).
+FloatBox floatFaceBox(const ToothMesh& mesh, ToothMesh::FaceHandle f) {
+    FloatBox box{};
+    int k = 0;
+    for (const auto v : mesh.fv_range(f)) {
+        const auto& q = mesh.point(v);
+        for (int a = 0; a < 3; ++a) box.low[a] = k ? std::min(box.low[a], q[a]) : q[a], box.high[a] = k ? std::max(box.high[a], q[a]) : q[a];
+        ++k;
+    }
+    return box;
+}
+
+// The cells of a uniform grid that some boxes cover, as flags: a box that overlaps one of them
+// shares a cell with it (the cell of the lowest corner of where they overlap), so a box in no
+// covered cell overlaps none of them, which a few flags tell. (A box over very many cells is
+// kept aside and tried against each box; a box asked about over very many cells may overlap.)
+class CoveredCells {
+public:
+    explicit CoveredCells(const std::vector<FloatBox>& boxes) {
+        if (boxes.empty()) return;
+        std::vector<float> extents;
+        extents.reserve(boxes.size());
+        for (int a = 0; a < 3; ++a) low_[a] = boxes[0].low[a], high_[a] = boxes[0].high[a];
+        for (const FloatBox& box : boxes) {
+            extents.push_back(std::max({box.high[0] - box.low[0], box.high[1] - box.low[1], box.high[2] - box.low[2]}));
+            for (int a = 0; a < 3; ++a) low_[a] = std::min(low_[a], box.low[a]), high_[a] = std::max(high_[a], box.high[a]);
+        }
+        std::nth_element(extents.begin(), extents.begin() + std::ptrdiff_t(extents.size() / 2), extents.end());
+        // Twice the typical box, as the crossing check's grid, and no more than about two
+        // million cells.
+        double cell_size = std::max(2.0 * double(extents[extents.size() / 2]), 1e-30);
+        for (int grown = 0; grown < 100; ++grown) {  // (a bound, for boxes that are not finite)
+            double cells = 1.0;
+            for (int a = 0; a < 3; ++a) cells *= std::floor((double(high_[a]) - double(low_[a])) / cell_size) + 1.0;
+            if (cells <= 2e6) break;
+            cell_size *= std::max(1.01, std::cbrt(cells / 2e6));
+        }
+        if (!std::isfinite(cell_size)) cell_size = std::numeric_limits<double>::max();
+        per_cell_ = 1.0 / cell_size;
+        for (int a = 0; a < 3; ++a) {
+            const double cells = std::floor((double(high_[a]) - double(low_[a])) * per_cell_) + 1.0;
+            size_[a] = cells >= 1.0 && cells <= 2e6 ? std::int32_t(cells) : 1;
+        }
+        covered_.assign(std::size_t(size_[0]) * std::size_t(size_[1]) * std::size_t(size_[2]), 0);
+        for (const FloatBox& box : boxes) {
+            std::int32_t span[6];
+            if (!spanOf(box, span)) {
+                large_.push_back(box);
+                continue;
+            }
+            forCells(span, [&](std::size_t cell) {
+                covered_[cell] = 1;
+                return false;
+            });
+        }
+    }
+
+    // False only where `box` overlaps none of the boxes.
+    bool mayOverlap(const FloatBox& box) const {
+        if (covered_.empty() && large_.empty()) return false;
+        for (const FloatBox& other : large_)
+            if (overlap(box, other)) return true;
+        if (covered_.empty()) return false;
+        const FloatBox all{{low_[0], low_[1], low_[2]}, {high_[0], high_[1], high_[2]}};
+        if (!overlap(box, all)) return false;
+        std::int32_t span[6];
+        if (!spanOf(box, span)) return true;
+        return forCells(span, [&](std::size_t cell) { return covered_[cell] != 0; });
+    }
+
+private:
+    // The cells from the box's lowest corner's to its highest's (clamped to the grid: monotone
+    // along each axis), unless there are more than 4,096 of them.
+    bool spanOf(const FloatBox& box, std::int32_t span[6]) const {
+        std::int64_t cells = 1;
+        for (int a = 0; a < 3; ++a) {
+            span[a] = cellOf(box.low[a], a), span[a + 3] = cellOf(box.high[a], a);
+            cells *= span[a + 3] - span[a] + 1;
+        }
+        return cells <= 4096;
+    }
+    std::int32_t cellOf(float x, int axis) const {
+        const double along = (double(x) - double(low_[axis])) * per_cell_;
+        if (!(along > 0.0)) return 0;  // (and a coordinate that is no number)
+        return along < double(size_[axis] - 1) ? std::int32_t(along) : size_[axis] - 1;
+    }
+    // Calls `visit(cell)` for the span's cells until it returns true; whether it did.
+    template <class Visit>
+    bool forCells(const std::int32_t span[6], Visit&& visit) const {
+        for (std::int32_t z = span[2]; z <= span[5]; ++z)
+            for (std::int32_t y = span[1]; y <= span[4]; ++y)
+                for (std::int32_t x = span[0]; x <= span[3]; ++x)
+                    if (visit((std::size_t(z) * std::size_t(size_[1]) + std::size_t(y)) * std::size_t(size_[0]) + std::size_t(x)))
+                        return true;
+        return false;
+    }
+
+    float low_[3] = {0, 0, 0}, high_[3] = {0, 0, 0};
+    double per_cell_ = 1.0;
+    std::int32_t size_[3] = {1, 1, 1};
+    std::vector<char> covered_;
+    std::vector<FloatBox> large_;
+};
+
 // A face's corners in the order CGAL's self-intersection test reads them (the target of its
 // half-edge, the next target, the half-edge's source), by index and as points.
 struct FaceCorners {
@@ -507,23 +611,23 @@ std::vector<FacePair> selfIntersections(const ToothMesh& mesh) {
 std::vector<FacePair> selfIntersectionsOf(const ToothMesh& mesh, const std::vector<ToothMesh::FaceHandle>& moved,
                                           const std::vector<ToothMesh::FaceHandle>& scope) {
     if (moved.empty()) return {};
-    // The moved faces and the faces of the scope whose boxes overlap theirs, tested as one set by
-    // CGAL (which knows how faces that share an edge or a corner may meet); of its pairs, those
-    // with a moved face are kept. The overlaps are found on a hash grid of the moved boxes: the
-    // scope's faces are many and the moved few, which CGAL's box intersection (sorting both) does
-    // not profit from.
+    // The moved faces and the faces of the scope that may overlap them, tested as one set (as
+    // CGAL would, knowing how faces that share an edge or a corner may meet); of its pairs, those
+    // with a moved face are kept. "May": whose boxes share a cell of a grid with a moved face's
+    // box (CoveredCells); a few more faces than those whose boxes overlap one, and a pair with a
+    // moved face that crosses is among their pairs all the same.
     std::vector<char> is_moved(mesh.n_faces(), 0), in_set(mesh.n_faces(), 0);
     std::vector<ToothMesh::FaceHandle> set;
+    std::vector<FloatBox> moved_boxes;
     for (const auto f : moved)
-        if (!in_set[f.idx()]) is_moved[f.idx()] = in_set[f.idx()] = 1, set.push_back(f);
-    const std::vector<Box> moved_boxes = faceBoxes(mesh, set);
-    const BoxGrid grid(moved_boxes);
+        if (!in_set[f.idx()]) is_moved[f.idx()] = in_set[f.idx()] = 1, set.push_back(f), moved_boxes.push_back(floatFaceBox(mesh, f));
+    const CoveredCells covered(moved_boxes);
     // (The scope's boxes asked on all cores: after a repair round, thousands of times as many as
     // were moved. Then taken in the scope's order.)
     std::vector<char> overlapping(scope.size(), 0);
     parallelFor(scope.size(), [&](std::size_t begin, std::size_t end) {
         for (std::size_t k = begin; k < end; ++k)
-            overlapping[k] = !in_set[scope[k].idx()] && grid.overlaps(faceBox(mesh, scope[k]));
+            overlapping[k] = !in_set[scope[k].idx()] && covered.mayOverlap(floatFaceBox(mesh, scope[k]));
     }, 4096);
     for (std::size_t k = 0; k < scope.size(); ++k)
         if (overlapping[k] && !in_set[scope[k].idx()]) in_set[scope[k].idx()] = 1, set.push_back(scope[k]);
