@@ -139,6 +139,21 @@ bool overlap(const FloatBox& a, const FloatBox& b) {  // closed: boxes that touc
            a.low[2] <= b.high[2] && b.low[2] <= a.high[2];
 }
 
+// The cells of a grid over boxes of a surface (their largest extents `extents`, reordered here)
+// spread over [low, high]: twice the typical box (a surface's faces are alike in size), and no
+// more than about two million cells (an arch's grid).
+double gridCellSize(std::vector<float>& extents, const double low[3], const double high[3]) {
+    std::nth_element(extents.begin(), extents.begin() + std::ptrdiff_t(extents.size() / 2), extents.end());
+    double cell_size = std::max(2.0 * double(extents[extents.size() / 2]), 1e-30);
+    for (int grown = 0; grown < 100; ++grown) {  // (a bound, for boxes that are not finite)
+        double cells = 1.0;
+        for (int a = 0; a < 3; ++a) cells *= std::floor((high[a] - low[a]) / cell_size) + 1.0;
+        if (cells <= 2e6) break;
+        cell_size *= std::max(1.01, std::cbrt(cells / 2e6));
+    }
+    return std::isfinite(cell_size) ? cell_size : std::numeric_limits<double>::max();
+}
+
 // The boxes of a surface's faces on a uniform grid, to find each two that overlap. A surface's
 // faces are alike in size and spread over it, so that a grid whose cells are twice the typical
 // box holds a handful in each cell it crosses: the pairs of a cell are all its overlaps there,
@@ -160,17 +175,7 @@ public:
             extents.push_back(std::max({box.high[0] - box.low[0], box.high[1] - box.low[1], box.high[2] - box.low[2]}));
             for (int a = 0; a < 3; ++a) low[a] = std::min(low[a], double(box.low[a])), high[a] = std::max(high[a], double(box.high[a]));
         }
-        std::nth_element(extents.begin(), extents.begin() + std::ptrdiff_t(extents.size() / 2), extents.end());
-        // Twice the typical box, and no more than about two million cells (an arch's grid).
-        double cell_size = std::max(2.0 * double(extents[extents.size() / 2]), 1e-30);
-        for (int grown = 0; grown < 100; ++grown) {  // (a bound, for boxes that are not finite)
-            double cells = 1.0;
-            for (int a = 0; a < 3; ++a) cells *= std::floor((high[a] - low[a]) / cell_size) + 1.0;
-            if (cells <= 2e6) break;
-            cell_size *= std::max(1.01, std::cbrt(cells / 2e6));
-        }
-        if (!std::isfinite(cell_size)) cell_size = std::numeric_limits<double>::max();
-        per_cell_ = 1.0 / cell_size;
+        per_cell_ = 1.0 / gridCellSize(extents, low, high);
         for (int a = 0; a < 3; ++a) {
             origin_[a] = low[a];
             const double cells = std::floor((high[a] - low[a]) * per_cell_) + 1.0;
@@ -308,18 +313,8 @@ public:
             extents.push_back(std::max({box.high[0] - box.low[0], box.high[1] - box.low[1], box.high[2] - box.low[2]}));
             for (int a = 0; a < 3; ++a) low_[a] = std::min(low_[a], box.low[a]), high_[a] = std::max(high_[a], box.high[a]);
         }
-        std::nth_element(extents.begin(), extents.begin() + std::ptrdiff_t(extents.size() / 2), extents.end());
-        // Twice the typical box, as the crossing check's grid, and no more than about two
-        // million cells.
-        double cell_size = std::max(2.0 * double(extents[extents.size() / 2]), 1e-30);
-        for (int grown = 0; grown < 100; ++grown) {  // (a bound, for boxes that are not finite)
-            double cells = 1.0;
-            for (int a = 0; a < 3; ++a) cells *= std::floor((double(high_[a]) - double(low_[a])) / cell_size) + 1.0;
-            if (cells <= 2e6) break;
-            cell_size *= std::max(1.01, std::cbrt(cells / 2e6));
-        }
-        if (!std::isfinite(cell_size)) cell_size = std::numeric_limits<double>::max();
-        per_cell_ = 1.0 / cell_size;
+        const double low[3] = {low_[0], low_[1], low_[2]}, high[3] = {high_[0], high_[1], high_[2]};
+        per_cell_ = 1.0 / gridCellSize(extents, low, high);
         for (int a = 0; a < 3; ++a) {
             const double cells = std::floor((double(high_[a]) - double(low_[a])) * per_cell_) + 1.0;
             size_[a] = cells >= 1.0 && cells <= 2e6 ? std::int32_t(cells) : 1;
