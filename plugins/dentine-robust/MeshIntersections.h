@@ -18,7 +18,7 @@ std::vector<FacePair> selfIntersections(const ToothMesh& mesh);
 
 // The pairs with a face among `moved` and the other among `moved` or `scope`: after some faces
 // moved, the crossings that can have appeared, at a cost that follows `moved` (only the faces of
-// `scope` whose boxes overlap a moved face's are tested).
+// `scope` whose boxes share a cell of a grid with a moved face's box are tested).
 std::vector<FacePair> selfIntersectionsOf(const ToothMesh& mesh, const std::vector<ToothMesh::FaceHandle>& moved,
                                           const std::vector<ToothMesh::FaceHandle>& scope);
 
