@@ -51,8 +51,8 @@ std::vector<Box> faceBoxes(const ToothMesh& mesh, const Faces& faces) {
     return boxes;
 }
 
-// Boxes on a uniform hash grid whose cells are about as large as the typical box: whether a box
-// overlaps any of them costs a few cell lookups.
+// Boxes on a uniform hash grid whose cells are about as large as the typical box: which of them a
+// box overlaps costs a few cell lookups.
 class BoxGrid {
 public:
     explicit BoxGrid(const std::vector<Box>& boxes) : boxes_(boxes) {
@@ -72,10 +72,6 @@ public:
                     return false;
                 });
         }
-    }
-
-    bool overlaps(const CGAL::Bbox_3& box) const {
-        return forEachOverlap(box, [](int) { return true; });
     }
 
     // Calls `visit(k)` for each box k that overlaps `box` (a box in several cells may come more
@@ -139,20 +135,75 @@ bool overlap(const FloatBox& a, const FloatBox& b) {  // closed: boxes that touc
            a.low[2] <= b.high[2] && b.low[2] <= a.high[2];
 }
 
-// The cells of a grid over boxes of a surface (their largest extents `extents`, reordered here)
-// spread over [low, high]: twice the typical box (a surface's faces are alike in size), and no
-// more than about two million cells (an arch's grid).
-double gridCellSize(std::vector<float>& extents, const double low[3], const double high[3]) {
-    std::nth_element(extents.begin(), extents.begin() + std::ptrdiff_t(extents.size() / 2), extents.end());
-    double cell_size = std::max(2.0 * double(extents[extents.size() / 2]), 1e-30);
-    for (int grown = 0; grown < 100; ++grown) {  // (a bound, for boxes that are not finite)
-        double cells = 1.0;
-        for (int a = 0; a < 3; ++a) cells *= std::floor((high[a] - low[a]) / cell_size) + 1.0;
-        if (cells <= 2e6) break;
-        cell_size *= std::max(1.01, std::cbrt(cells / 2e6));
+// A uniform grid over boxes of a surface: cells twice the typical box (a surface's faces are
+// alike in size), and no more than about two million of them (an arch's grid). Which cell a
+// coordinate falls in along an axis is the same wherever it is asked and never decreases along
+// the axis (clamped to the grid), so two boxes that overlap share the cell of the lowest corner of
+// where they do.
+struct UniformCells {
+    FloatBox bounds{};  // of all the boxes
+    double origin[3] = {0.0, 0.0, 0.0}, per_cell = 1.0;  // cells per unit of length
+    std::int32_t size[3] = {1, 1, 1};
+
+    UniformCells() = default;
+    explicit UniformCells(const std::vector<FloatBox>& boxes) {
+        if (boxes.empty()) return;
+        std::vector<float> extents;
+        extents.reserve(boxes.size());
+        bounds = boxes[0];
+        for (const FloatBox& box : boxes) {
+            extents.push_back(std::max({box.high[0] - box.low[0], box.high[1] - box.low[1], box.high[2] - box.low[2]}));
+            for (int a = 0; a < 3; ++a) bounds.low[a] = std::min(bounds.low[a], box.low[a]), bounds.high[a] = std::max(bounds.high[a], box.high[a]);
+        }
+        std::nth_element(extents.begin(), extents.begin() + std::ptrdiff_t(extents.size() / 2), extents.end());
+        double cell_size = std::max(2.0 * double(extents[extents.size() / 2]), 1e-30);
+        for (int grown = 0; grown < 100; ++grown) {  // (a bound, for boxes that are not finite)
+            double cells = 1.0;
+            for (int a = 0; a < 3; ++a) cells *= std::floor((double(bounds.high[a]) - double(bounds.low[a])) / cell_size) + 1.0;
+            if (cells <= 2e6) break;
+            cell_size *= std::max(1.01, std::cbrt(cells / 2e6));
+        }
+        if (!std::isfinite(cell_size)) cell_size = std::numeric_limits<double>::max();
+        per_cell = 1.0 / cell_size;
+        for (int a = 0; a < 3; ++a) {
+            origin[a] = bounds.low[a];
+            const double cells = std::floor((double(bounds.high[a]) - double(bounds.low[a])) * per_cell) + 1.0;
+            size[a] = cells >= 1.0 && cells <= 2e6 ? std::int32_t(cells) : 1;
+        }
     }
-    return std::isfinite(cell_size) ? cell_size : std::numeric_limits<double>::max();
-}
+
+    std::size_t count() const { return std::size_t(size[0]) * std::size_t(size[1]) * std::size_t(size[2]); }
+
+    // The cell along `axis` of a coordinate (truncated: its floor).
+    std::int32_t cellOf(float x, int axis) const {
+        const double along = (double(x) - origin[axis]) * per_cell;
+        if (!(along > 0.0)) return 0;  // (and a coordinate that is no number)
+        return along < double(size[axis] - 1) ? std::int32_t(along) : size[axis] - 1;
+    }
+
+    // A box's cells, from its lowest corner's to its highest's (x, y, z low, then high), and how
+    // many they are.
+    std::int64_t spanOf(const FloatBox& box, std::int32_t span[6]) const {
+        std::int64_t cells = 1;
+        for (int a = 0; a < 3; ++a) {
+            span[a] = cellOf(box.low[a], a), span[a + 3] = cellOf(box.high[a], a);
+            cells *= span[a + 3] - span[a] + 1;
+        }
+        return cells;
+    }
+
+    // Calls `visit(cell)` for the span's cells, in memory order, until it returns true; whether it
+    // did.
+    template <class Visit>
+    bool forCells(const std::int32_t span[6], Visit&& visit) const {
+        for (std::int32_t z = span[2]; z <= span[5]; ++z)
+            for (std::int32_t y = span[1]; y <= span[4]; ++y)
+                for (std::int32_t x = span[0]; x <= span[3]; ++x)
+                    if (visit((std::size_t(z) * std::size_t(size[1]) + std::size_t(y)) * std::size_t(size[0]) + std::size_t(x)))
+                        return true;
+        return false;
+    }
+};
 
 // The boxes of a surface's faces on a uniform grid, to find each two that overlap. A surface's
 // faces are alike in size and spread over it, so that a grid whose cells are twice the typical
@@ -165,53 +216,27 @@ double gridCellSize(std::vector<float>& extents, const double low[3], const doub
 // of their low x and each is swept against those that begin before it ends.
 class SurfaceGrid {
 public:
-    explicit SurfaceGrid(const std::vector<FloatBox>& boxes) : boxes_(boxes) {
+    explicit SurfaceGrid(const std::vector<FloatBox>& boxes) : boxes_(boxes), grid_(boxes) {
         if (boxes.empty()) return;
-        std::vector<float> extents;
-        extents.reserve(boxes.size());
-        double low[3], high[3];
-        for (int a = 0; a < 3; ++a) low[a] = boxes[0].low[a], high[a] = boxes[0].high[a];
-        for (const FloatBox& box : boxes) {
-            extents.push_back(std::max({box.high[0] - box.low[0], box.high[1] - box.low[1], box.high[2] - box.low[2]}));
-            for (int a = 0; a < 3; ++a) low[a] = std::min(low[a], double(box.low[a])), high[a] = std::max(high[a], double(box.high[a]));
-        }
-        per_cell_ = 1.0 / gridCellSize(extents, low, high);
-        for (int a = 0; a < 3; ++a) {
-            origin_[a] = low[a];
-            const double cells = std::floor((high[a] - low[a]) * per_cell_) + 1.0;
-            size_[a] = cells >= 1.0 && cells <= 2e6 ? std::int32_t(cells) : 1;
-        }
-        // Each box's cells, from its lowest corner's to its highest's.
         std::vector<std::array<std::int32_t, 6>> spans(boxes.size());
-        const std::size_t cells = std::size_t(size_[0]) * std::size_t(size_[1]) * std::size_t(size_[2]);
+        const std::size_t cells = grid_.count();
         std::vector<std::uint32_t> count(cells + 1, 0);
-        auto forCells = [&](const std::array<std::int32_t, 6>& span, auto&& visit) {
-            for (std::int32_t z = span[2]; z <= span[5]; ++z)
-                for (std::int32_t y = span[1]; y <= span[4]; ++y)
-                    for (std::int32_t x = span[0]; x <= span[3]; ++x)
-                        visit((std::size_t(z) * std::size_t(size_[1]) + std::size_t(y)) * std::size_t(size_[0]) + std::size_t(x));
-        };
         oversized_.assign(boxes.size(), 0);
         for (std::size_t k = 0; k < boxes.size(); ++k) {
-            std::array<std::int32_t, 6>& span = spans[k];
-            std::int64_t covered = 1;
-            for (int a = 0; a < 3; ++a) {
-                span[std::size_t(a)] = cellOf(boxes[k].low[a], a), span[std::size_t(a) + 3] = cellOf(boxes[k].high[a], a);
-                covered *= span[std::size_t(a) + 3] - span[std::size_t(a)] + 1;
-            }
-            if (covered > 64) {
+            if (grid_.spanOf(boxes[k], spans[k].data()) > 64) {
                 oversized_[k] = 1, oversized_list_.push_back(std::uint32_t(k));
                 continue;
             }
-            forCells(span, [&](std::size_t cell) { ++count[cell + 1]; });
+            grid_.forCells(spans[k].data(), [&](std::size_t cell) { return ++count[cell + 1], false; });
         }
         for (std::size_t c = 1; c < count.size(); ++c) count[c] += count[c - 1];
         start_ = count;
         entries_.resize(count.back());
         for (std::size_t k = 0; k < boxes.size(); ++k)
             if (!oversized_[k])
-                forCells(spans[k], [&](std::size_t cell) {
+                grid_.forCells(spans[k].data(), [&](std::size_t cell) {
                     entries_[count[cell]++] = {boxes[k], std::uint32_t(k), {spans[k][0], spans[k][1], spans[k][2]}};
+                    return false;
                 });
         // Each cell's boxes in the order of their low x, so that a box is compared only with the
         // ones after it that begin before it ends (a sweep), not with all of the cell's.
@@ -235,8 +260,8 @@ public:
             for (std::size_t c = begin; c < end; ++c) {
                 const std::uint32_t first = start_[c], last = start_[c + 1];
                 if (last - first < 2) continue;
-                const std::int32_t at[3] = {std::int32_t(c % std::size_t(size_[0])), std::int32_t(c / std::size_t(size_[0]) % std::size_t(size_[1])),
-                                            std::int32_t(c / (std::size_t(size_[0]) * std::size_t(size_[1])))};
+                const std::size_t nx = std::size_t(grid_.size[0]), ny = std::size_t(grid_.size[1]);
+                const std::int32_t at[3] = {std::int32_t(c % nx), std::int32_t(c / nx % ny), std::int32_t(c / (nx * ny))};
                 for (std::uint32_t i = first; i < last; ++i)
                     for (std::uint32_t j = i + 1; j < last && entries_[j].box.low[0] <= entries_[i].box.high[0]; ++j) {
                         const Entry &a = entries_[i], &b = entries_[j];
@@ -262,14 +287,6 @@ public:
     }
 
 private:
-    // The cell along `axis` of a coordinate: the same for a box's corner wherever it is asked,
-    // and never decreasing along the axis.
-    std::int32_t cellOf(float x, int axis) const {
-        const double along = (double(x) - origin_[axis]) * per_cell_;
-        if (!(along > 0.0)) return 0;  // (and a coordinate that is no number)
-        return along < double(size_[axis] - 1) ? std::int32_t(along) : size_[axis] - 1;  // truncated: its floor
-    }
-
     // A box as filed in a cell: itself, which box it is, and its lowest corner's cell.
     struct Entry {
         FloatBox box;
@@ -278,8 +295,7 @@ private:
     };
 
     const std::vector<FloatBox>& boxes_;
-    double per_cell_ = 1.0, origin_[3] = {0.0, 0.0, 0.0};  // cells per unit of length
-    std::int32_t size_[3] = {1, 1, 1};
+    UniformCells grid_;
     std::vector<std::uint32_t> start_;  // per cell, where its entries begin (one more at the end)
     std::vector<Entry> entries_;        // the boxes in each cell, cell after cell
     std::vector<char> oversized_;               // per box: kept aside, not filed in the cells
@@ -304,78 +320,31 @@ FloatBox floatFaceBox(const ToothMesh& mesh, ToothMesh::FaceHandle f) {
 // kept aside and tried against each box; a box asked about over very many cells may overlap.)
 class CoveredCells {
 public:
-    explicit CoveredCells(const std::vector<FloatBox>& boxes) {
+    explicit CoveredCells(const std::vector<FloatBox>& boxes) : grid_(boxes) {
         if (boxes.empty()) return;
-        std::vector<float> extents;
-        extents.reserve(boxes.size());
-        for (int a = 0; a < 3; ++a) low_[a] = boxes[0].low[a], high_[a] = boxes[0].high[a];
-        for (const FloatBox& box : boxes) {
-            extents.push_back(std::max({box.high[0] - box.low[0], box.high[1] - box.low[1], box.high[2] - box.low[2]}));
-            for (int a = 0; a < 3; ++a) low_[a] = std::min(low_[a], box.low[a]), high_[a] = std::max(high_[a], box.high[a]);
-        }
-        const double low[3] = {low_[0], low_[1], low_[2]}, high[3] = {high_[0], high_[1], high_[2]};
-        per_cell_ = 1.0 / gridCellSize(extents, low, high);
-        for (int a = 0; a < 3; ++a) {
-            const double cells = std::floor((double(high_[a]) - double(low_[a])) * per_cell_) + 1.0;
-            size_[a] = cells >= 1.0 && cells <= 2e6 ? std::int32_t(cells) : 1;
-        }
-        covered_.assign(std::size_t(size_[0]) * std::size_t(size_[1]) * std::size_t(size_[2]), 0);
+        covered_.assign(grid_.count(), 0);
         for (const FloatBox& box : boxes) {
             std::int32_t span[6];
-            if (!spanOf(box, span)) {
+            if (grid_.spanOf(box, span) > 4096) {
                 large_.push_back(box);
                 continue;
             }
-            forCells(span, [&](std::size_t cell) {
-                covered_[cell] = 1;
-                return false;
-            });
+            grid_.forCells(span, [&](std::size_t cell) { return covered_[cell] = 1, false; });
         }
     }
 
     // False only where `box` overlaps none of the boxes.
     bool mayOverlap(const FloatBox& box) const {
-        if (covered_.empty() && large_.empty()) return false;
         for (const FloatBox& other : large_)
             if (overlap(box, other)) return true;
-        if (covered_.empty()) return false;
-        const FloatBox all{{low_[0], low_[1], low_[2]}, {high_[0], high_[1], high_[2]}};
-        if (!overlap(box, all)) return false;
+        if (covered_.empty() || !overlap(box, grid_.bounds)) return false;
         std::int32_t span[6];
-        if (!spanOf(box, span)) return true;
-        return forCells(span, [&](std::size_t cell) { return covered_[cell] != 0; });
+        if (grid_.spanOf(box, span) > 4096) return true;
+        return grid_.forCells(span, [&](std::size_t cell) { return covered_[cell] != 0; });
     }
 
 private:
-    // The cells from the box's lowest corner's to its highest's (clamped to the grid: monotone
-    // along each axis), unless there are more than 4,096 of them.
-    bool spanOf(const FloatBox& box, std::int32_t span[6]) const {
-        std::int64_t cells = 1;
-        for (int a = 0; a < 3; ++a) {
-            span[a] = cellOf(box.low[a], a), span[a + 3] = cellOf(box.high[a], a);
-            cells *= span[a + 3] - span[a] + 1;
-        }
-        return cells <= 4096;
-    }
-    std::int32_t cellOf(float x, int axis) const {
-        const double along = (double(x) - double(low_[axis])) * per_cell_;
-        if (!(along > 0.0)) return 0;  // (and a coordinate that is no number)
-        return along < double(size_[axis] - 1) ? std::int32_t(along) : size_[axis] - 1;
-    }
-    // Calls `visit(cell)` for the span's cells until it returns true; whether it did.
-    template <class Visit>
-    bool forCells(const std::int32_t span[6], Visit&& visit) const {
-        for (std::int32_t z = span[2]; z <= span[5]; ++z)
-            for (std::int32_t y = span[1]; y <= span[4]; ++y)
-                for (std::int32_t x = span[0]; x <= span[3]; ++x)
-                    if (visit((std::size_t(z) * std::size_t(size_[1]) + std::size_t(y)) * std::size_t(size_[0]) + std::size_t(x)))
-                        return true;
-        return false;
-    }
-
-    float low_[3] = {0, 0, 0}, high_[3] = {0, 0, 0};
-    double per_cell_ = 1.0;
-    std::int32_t size_[3] = {1, 1, 1};
+    UniformCells grid_;
     std::vector<char> covered_;
     std::vector<FloatBox> large_;
 };
