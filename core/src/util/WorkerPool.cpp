@@ -16,6 +16,13 @@ thread_local bool inside_the_pool = false;
 // once. It yields while it waits, so that another thread with work gets the core. (200 µs was no
 // faster for the crowns, and leaves the core later to the threads a build starts of its own.)
 constexpr auto kLookOut = std::chrono::microseconds(50);
+
+// Waits, yielding, until `done()` or kLookOut has passed.
+template <class Done>
+void lookOut(Done&& done) {
+    const auto until = std::chrono::steady_clock::now() + kLookOut;
+    while (!done() && std::chrono::steady_clock::now() < until) std::this_thread::yield();
+}
 }  // namespace
 
 WorkerPool& WorkerPool::shared() {
@@ -49,8 +56,7 @@ bool WorkerPool::help(std::size_t helpers, const std::function<void()>& work) {
         // Those that joined are finishing their last chunks: looked out for (kLookOut) before
         // sleeping, as the helpers look out for loops.
         lock.unlock();
-        const auto until = std::chrono::steady_clock::now() + kLookOut;
-        while (joined_.load(std::memory_order_acquire) > 0 && std::chrono::steady_clock::now() < until) std::this_thread::yield();
+        lookOut([&] { return joined_.load(std::memory_order_acquire) == 0; });
         lock.lock();
         done_.wait(lock, [&] { return joined_.load() == 0; });
     }
@@ -66,9 +72,7 @@ void WorkerPool::serve(std::size_t index) {
         if (!stop_ && generation_ == seen) {
             // Awake for a while first (kLookOut), then asleep until the next loop.
             lock.unlock();
-            const auto until = std::chrono::steady_clock::now() + kLookOut;
-            while (published_.load(std::memory_order_acquire) == seen && std::chrono::steady_clock::now() < until)
-                std::this_thread::yield();
+            lookOut([&] { return published_.load(std::memory_order_acquire) != seen; });
             lock.lock();
             wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
         }
