@@ -16,6 +16,7 @@ add_library(opal-core SHARED
   src/mesh/VertexClustering.cpp
   src/mesh/LabelPaint.cpp
   src/mesh/TriangleBvh.cpp
+  src/mesh/PatchedTriangleBvh.cpp
   src/mesh/MeshAdjacency.cpp
   src/scene/ToothKind.cpp
   src/scene/Material.cpp

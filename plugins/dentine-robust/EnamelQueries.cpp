@@ -1,5 +1,6 @@
 #include "EnamelQueries.h"
 
+#include "opal/mesh/PatchedTriangleBvh.h"
 #include "opal/mesh/TriangleBvh.h"
 
 #include <glm/geometric.hpp>
@@ -13,7 +14,7 @@ namespace opal::dentine {
 // doubles serve. (The crossings, which are decisions, are found with CGAL's exact predicates:
 // MeshIntersections.cpp.)
 struct EnamelQueries::Trees {
-    std::shared_ptr<const TriangleBvh> surface;
+    std::shared_ptr<const PatchedTriangleBvh> surface;
     std::unique_ptr<TriangleBvh> caps;
     bool whole = false;  // the surface's hierarchy covers all of the enamel, in face order
 };
@@ -43,24 +44,22 @@ EnamelQueries::EnamelQueries(const ToothMesh& enamel, std::vector<std::array<glm
     }
     trees_->whole = faces.empty();
     // (TriangleBvh builds a large hierarchy's two halves on two cores; the caps' is small.)
-    trees_->surface = std::make_shared<const TriangleBvh>(std::move(surface));
+    trees_->surface = std::make_shared<const PatchedTriangleBvh>(std::move(surface));
     trees_->caps = std::make_unique<TriangleBvh>(std::move(caps));
 }
 
 EnamelQueries::EnamelQueries(const ToothMesh& enamel, std::vector<std::array<glm::dvec3, 3>> caps,
-                             const TriangleBvh& whole_enamel_before, const std::vector<ToothMesh::FaceHandle>& moved)
+                             const PatchedTriangleBvh& whole_enamel_before, const std::vector<ToothMesh::FaceHandle>& moved)
     : trees_(new Trees) {
     std::vector<std::pair<int, TriangleBvh::Triangle>> moved_triangles;
     moved_triangles.reserve(moved.size());
     for (const auto f : moved) moved_triangles.emplace_back(f.idx(), triangleOf(enamel, f));
-    auto surface = std::make_shared<TriangleBvh>(whole_enamel_before);
-    surface->moveTriangles(moved_triangles);
-    trees_->surface = std::move(surface);
+    trees_->surface = std::make_shared<const PatchedTriangleBvh>(whole_enamel_before.replaced(moved_triangles));
     trees_->whole = true;
     trees_->caps = std::make_unique<TriangleBvh>(std::move(caps));
 }
 
-std::shared_ptr<const TriangleBvh> EnamelQueries::wholeEnamel() const {
+std::shared_ptr<const PatchedTriangleBvh> EnamelQueries::wholeEnamel() const {
     return trees_->whole ? trees_->surface : nullptr;
 }
 

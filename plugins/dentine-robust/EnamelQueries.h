@@ -13,7 +13,7 @@
 #include <vector>
 
 namespace opal {
-class TriangleBvh;
+class PatchedTriangleBvh;
 }
 
 namespace opal::dentine {
@@ -25,9 +25,9 @@ public:
     EnamelQueries(const ToothMesh& enamel, std::vector<std::array<glm::dvec3, 3>> caps,
                   const std::vector<ToothMesh::FaceHandle>& faces = {});
     // After an edit: the hierarchy over the whole enamel as it was before (`wholeEnamel` of the
-    // last build), refitted to the faces the edit `moved`, instead of one built anew.
+    // last build), with the faces the edit `moved` replaced, instead of one built anew.
     EnamelQueries(const ToothMesh& enamel, std::vector<std::array<glm::dvec3, 3>> caps,
-                  const TriangleBvh& whole_enamel_before, const std::vector<ToothMesh::FaceHandle>& moved);
+                  const PatchedTriangleBvh& whole_enamel_before, const std::vector<ToothMesh::FaceHandle>& moved);
     ~EnamelQueries();
     EnamelQueries(const EnamelQueries&) = delete;
     EnamelQueries& operator=(const EnamelQueries&) = delete;
@@ -56,7 +56,7 @@ public:
 
     // The hierarchy over the whole enamel (its triangles in face order), for the next edit; null
     // when it was built over a part of it.
-    std::shared_ptr<const TriangleBvh> wholeEnamel() const;
+    std::shared_ptr<const PatchedTriangleBvh> wholeEnamel() const;
 
 private:
     struct Trees;

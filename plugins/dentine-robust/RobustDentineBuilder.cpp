@@ -32,38 +32,49 @@ std::pair<double, double> heightRange(const ToothMesh& mesh, const glm::dvec3& a
 bool sameHeightRange(const ToothMesh& a, const ToothMesh& b, const glm::dvec3& axis) {
     return heightRange(a, axis) == heightRange(b, axis);
 }
+
+
+// An edit's update or, where it cannot separate its crossings (against the dentine kept around
+// it, which it may not move), the whole built anew. (One result, assigned only when the update
+// fails: OpenMesh's meshes have no moves, and each copy of a 48k-triangle dentine costs a
+// millisecond or two.)
+Result<ToothMesh> updatedOrBuiltAnew(const Tooth& tooth, const EnamelThickness& thickness, const LocalEdit& edit,
+                                     RobustOffsetReport& report, OffsetState& state) {
+    Result<ToothMesh> dentine = offsetDentine(tooth.enamel(), tooth.heightAxis(), thickness, {}, &report, &edit, &state);
+    if (!dentine) dentine = offsetDentine(tooth.enamel(), tooth.heightAxis(), thickness, {}, &report, nullptr, &state);
+    return dentine;
+}
 }  // namespace
+
+Result<ToothMesh> RobustDentineBuilder::dentineOf(const Tooth& tooth, const EnamelThickness& thickness, std::uint64_t connectivity,
+                                                  RobustOffsetReport& report, std::shared_ptr<const OffsetState>& kept_state) const {
+    // An edit of a tooth built lately (at most a quarter of its vertices moved) is updated where
+    // it reaches.
+    const auto previous = recent_.find(tooth, connectivity, thickness, 0.25);
+    if (previous && previous->moved.empty()) {
+        kept_state = previous->state;
+        return Result<ToothMesh>(std::in_place, *previous->dentine);
+    }
+    // What the build finds at each vertex is kept with its dentine, for the next edit.
+    auto state = std::make_shared<OffsetState>();
+    kept_state = state;
+    // A dentine with faces left out (where the scan has no inside) is updated only with the last
+    // build's state, which says which faces stay out where the edit does not reach.
+    const bool faces_known = previous && (previous->dentine->n_faces() == tooth.enamel().n_faces() ||
+                                          (previous->state && previous->state->left_out.size() == tooth.enamel().n_faces()));
+    if (previous && faces_known && sameHeightRange(*previous->enamel, tooth.enamel(), tooth.heightAxis())) {
+        const LocalEdit edit{*previous->enamel, *previous->dentine, previous->moved, previous->state.get()};
+        return updatedOrBuiltAnew(tooth, thickness, edit, report, *state);
+    }
+    return offsetDentine(tooth.enamel(), tooth.heightAxis(), thickness, {}, &report, nullptr, state.get());
+}
 
 Result<ToothMesh> RobustDentineBuilder::doBuild(const Tooth& tooth, const EnamelThickness& thickness) const {
     const auto start = std::chrono::steady_clock::now();
     RobustOffsetReport report;
-    Result<ToothMesh> dentine = makeError("not built");
-    // An edit of a tooth built lately (at most a quarter of its vertices moved) is updated where
-    // it reaches.
-    const std::uint64_t connectivity = RecentDentines::connectivityOf(tooth.enamel());
-    const auto previous = recent_.find(tooth, connectivity, thickness, 0.25);
-    // What the build finds at each vertex is kept with its dentine, for the next edit.
     std::shared_ptr<const OffsetState> kept_state;
-    if (previous && previous->moved.empty()) {
-        dentine = ToothMesh(*previous->dentine);
-        kept_state = previous->state;
-    } else {
-        auto state = std::make_shared<OffsetState>();
-        // A dentine with faces left out (where the scan has no inside) is updated only with the
-        // last build's state, which says which faces stay out where the edit does not reach.
-        const bool faces_known = previous && (previous->dentine->n_faces() == tooth.enamel().n_faces() ||
-                                              (previous->state && previous->state->left_out.size() == tooth.enamel().n_faces()));
-        if (previous && faces_known && sameHeightRange(*previous->enamel, tooth.enamel(), tooth.heightAxis())) {
-            const LocalEdit edit{*previous->enamel, *previous->dentine, previous->moved, previous->state.get()};
-            dentine = offsetDentine(tooth.enamel(), tooth.heightAxis(), thickness, {}, &report, &edit, state.get());
-            // Where the update of the part an edit reaches cannot separate its crossings (against
-            // the dentine kept around it, which it may not move), the whole is built anew.
-            if (!dentine) dentine = offsetDentine(tooth.enamel(), tooth.heightAxis(), thickness, {}, &report, nullptr, state.get());
-        } else {
-            dentine = offsetDentine(tooth.enamel(), tooth.heightAxis(), thickness, {}, &report, nullptr, state.get());
-        }
-        kept_state = std::move(state);
-    }
+    const std::uint64_t connectivity = RecentDentines::connectivityOf(tooth.enamel());
+    Result<ToothMesh> dentine = dentineOf(tooth, thickness, connectivity, report, kept_state);
     if (!dentine) return dentine;
     const double offset_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     if (report.scan_crossings > 0)

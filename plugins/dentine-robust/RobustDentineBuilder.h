@@ -18,6 +18,11 @@ class RobustDentineBuilder final : public QObject, public DentineBuilder {
 private:
     std::string doMethod() const override { return "robust"; }
     Result<ToothMesh> doBuild(const Tooth& tooth, const EnamelThickness& thickness) const override;
+    // The dentine of `tooth` (whose enamel's connectivity is `connectivity`): the one built lately
+    // if the tooth has not changed since, updated where an edit reaches, or built anew;
+    // `kept_state` receives what the build found at each vertex, for the next edit.
+    Result<ToothMesh> dentineOf(const Tooth& tooth, const EnamelThickness& thickness, std::uint64_t connectivity,
+                                RobustOffsetReport& report, std::shared_ptr<const OffsetState>& kept_state) const;
 
     mutable RecentDentines recent_;
 };

@@ -7,10 +7,10 @@
 #include "SmoothedNormals.h"
 
 #include "opal/layers/EnamelThickness.h"
-#include "opal/layers/ToothFrame.h"
 #include "opal/mesh/BoundaryLoops.h"
 #include "opal/mesh/MeshAdjacency.h"
 #include "opal/mesh/MeshGeometry.h"
+#include "opal/mesh/PatchedTriangleBvh.h"
 #include "opal/mesh/TriangleBvh.h"
 #include "opal/util/ParallelFor.h"
 
@@ -142,16 +142,17 @@ std::vector<char> facesNear(const ToothMesh& mesh, const std::vector<glm::dvec3>
 // enamel's, per vertex: its point, whether it is on a margin, its t, and what the steps find
 // (direction, room, offset, the dentine point itself).
 class DentineOffset {
+    static constexpr double kKeptDirectionCosine = 0.9998;  // cos 0.02
 public:
     DentineOffset(const ToothMesh& enamel, const glm::dvec3& height_axis, const EnamelThickness& thickness,
                   const RobustOffsetOptions& options, RobustOffsetReport& out, const LocalEdit* edit)
         : enamel_(enamel), adjacency_(enamel), options_(options), out_(out), edit_(edit),
           kept_(edit && edit->previous_state ? edit->previous_state : nullptr), n_(enamel.n_vertices()),
-          frame_(layers::toothFrame(enamel, height_axis)), target_(layers::enamelThickness(enamel, frame_, thickness)),
+          target_(layers::enamelThickness(enamel, height_axis, thickness)),
           axis_(glm::normalize(height_axis)), enamel_point_(n_), margin_(n_, 0), active_(n_, 1), warm_(n_, 0),
           position_(n_), inward_(n_), room_(n_, std::numeric_limits<double>::infinity()), offset_(n_), clear_at_(n_),
           clear_by_(n_, -std::numeric_limits<double>::infinity()) {
-        for (const auto v : enamel.vertices()) enamel_point_[v.idx()] = toGlm(enamel.point(v));
+        for (const auto v : enamel.vertices()) enamel_point_[v.idx()] = toGlm(enamel.point(v)), bounds_.extend(enamel_point_[v.idx()]);
         for (const auto v : enamel.vertices()) margin_[v.idx()] = enamel.is_boundary(v) && marginPlaneLeadsInward(v);
         t_low_ = *std::min_element(target_.begin(), target_.end());
         t_high_ = *std::max_element(target_.begin(), target_.end());
@@ -162,11 +163,17 @@ public:
         return {inward_, room_, offset_, queries_ ? queries_->wholeEnamel() : nullptr, left_out_, no_inside_zone_};
     }
 
-    Result<ToothMesh> run() {
+    // (Each mesh is returned as a prvalue or by the name every return gives, never copied: the
+    // meshes have no moves.)
+    Result<ToothMesh> run(OffsetState* state) {
         Stopwatch clock;
         if (Status reach = findWhatTheEditReaches(); !reach) return makeError(reach.error());
         out_.ms.reach = clock.lap();
         findDirections();
+        // With the last build's state: of the vertices the edit reaches, those whose dentine it
+        // left as it was are kept.
+        if (kept_) keepWhatTheEditLeftAlone();
+        findChangedFaces();
         out_.ms.directions = clock.lap();
         buildEnamelQueries();
         out_.ms.trees = clock.lap();
@@ -179,9 +186,7 @@ public:
         untangle();
         keepInsideCaps();
         out_.ms.untangle = clock.lap();
-        Result<ToothMesh> dentine = repair();
-        out_.ms.repair = clock.lap();
-        return dentine;
+        return repair(clock, state);
     }
 
 private:
@@ -247,10 +252,12 @@ private:
     Status findWhatTheEditReaches() {
         if (edit_) {
             std::vector<glm::dvec3> seeds;
-            Aabb box = boundingBox(enamel_);
+            Aabb box = bounds_;
             box.extend(boundingBox(edit_->previous_enamel));
+            moved_by_edit_.assign(n_, 0);
             for (const int i : edit_->moved) {
                 if (i < 0 || std::size_t(i) >= n_) return makeError("the edit moved a vertex the enamel does not have");
+                moved_by_edit_[std::size_t(i)] = 1;
                 seeds.push_back(enamel_point_[i]);
                 seeds.push_back(toGlm(edit_->previous_enamel.point(VertexHandle(i))));
             }
@@ -287,15 +294,64 @@ private:
                         break;
                     }
         }
-        out_.recomputed_vertices = std::size_t(std::count(active_.begin(), active_.end(), 1));
-        // The faces whose dentine is recomputed: all, or those with a corner the edit reaches.
-        for (const auto f : enamel_.faces())
-            for (const auto v : enamel_.fv_range(f))
-                if (active_[v.idx()]) {
-                    changed_faces_.push_back(f);
-                    break;
-                }
         return Status::success();
+    }
+
+    // The faces whose dentine is recomputed: all, or those with a corner the edit reaches.
+    void findChangedFaces() {
+        out_.recomputed_vertices = std::size_t(std::count(active_.begin(), active_.end(), 1));
+        for (std::size_t f = 0; f < adjacency_.faceCount(); ++f) {
+            const std::array<int, 3>& c = adjacency_.corners(int(f));
+            if (active_[std::size_t(c[0])] || active_[std::size_t(c[1])] || active_[std::size_t(c[2])]) changed_faces_.emplace_back(int(f));
+        }
+    }
+
+    // With the last build's state, a vertex the edit did not move whose direction it left as it
+    // was (beyond t of it over the surface, or turned by less than kKeptDirectionCosine) keeps its
+    // dentine point exactly, unless the edit changed what that point was made of: its room (its
+    // ray met a face the edit moved, where the face was or where it is: its room, offset and
+    // point are found again), or the enamel near its point (a moved face within 1.1 o and an edge
+    // of it, where its distance to the enamel may have changed: it moves on from where it was; the
+    // faces of the points kept lie clear of the moved enamel). A point kept where it was is the one
+    // the last build found, which re-untangling would otherwise draw away, edit after edit. On the
+    // 48k-triangle U3 crown a stroke over 5% of it recomputes 2.6k of the 15k vertices within
+    // 2.5 t of it.
+    void keepWhatTheEditLeftAlone() {
+        std::vector<VertexHandle> moved;
+        bool margin_moved = false;
+        for (const int i : edit_->moved) moved.emplace_back(i), margin_moved = margin_moved || enamel_.is_boundary(VertexHandle(i));
+        // The moved faces where they are and where they were.
+        std::vector<TriangleBvh::Triangle> triangles;
+        double longest = 0.0;
+        for (const auto f : facesTouching(enamel_, moved, {})) {
+            TriangleBvh::Triangle now, before;
+            int k = 0;
+            for (const auto v : enamel_.fv_range(f)) now[k] = enamel_point_[v.idx()], before[k++] = toGlm(edit_->previous_enamel.point(v));
+            for (const auto& t : {now, before}) {
+                triangles.push_back(t);
+                for (int a = 0; a < 3; ++a) longest = std::max(longest, glm::length(t[a] - t[(a + 1) % 3]));
+            }
+        }
+        const TriangleBvh moved_faces(std::move(triangles));
+        const double start = 1e-5 * bounds_.diagonal();
+        std::vector<char> new_room(n_, 0), near_moved(n_, 0);
+        parallelFor(n_, [&](std::size_t begin, std::size_t end) {
+            for (std::size_t i = begin; i < end; ++i) {
+                if (!active_[i] || !warm_[i]) continue;
+                const glm::dvec3& d = kept_->inward[i];
+                // (A cap moved with the margin: its rays are cast again, as the enamel's faces are
+                // not the only walls they meet.)
+                const double farthest = std::min(4.0 * target_[i], kept_->room[i]) * (1.0 + 1e-9) + start;
+                new_room[i] = margin_moved || (glm::length(d) > 0.0 && moved_faces.firstHit(enamel_point_[i] + start * d, d, farthest));
+                const double near = 1.1 * kept_->offset[i] + longest;
+                near_moved[i] = moved_faces.closest(position_[i], near * near).triangle >= 0;
+            }
+        });
+        for (std::size_t i = 0; i < n_; ++i) {
+            if (!active_[i] || !warm_[i]) continue;
+            if (new_room[i]) warm_[i] = 0;
+            else if (!near_moved[i]) active_[i] = 0;
+        }
     }
 
     // 1. The inward directions: the reversed normals at the scale of the enamel thickness
@@ -333,6 +389,12 @@ private:
             if (margin_[i]) d = inMarginPlane(d, axis_);
             const double length = glm::length(d);
             inward_[i] = length > 0.0 ? d / length : glm::dvec3(0.0);
+            // After an edit, a vertex it did not move whose direction turned by less than a
+            // fiftieth of a radian (its point would move by a fiftieth of o) keeps its direction,
+            // and with it perhaps its point (keepWhatTheEditLeftAlone): most of those within t of
+            // the edit, whose smoothed normals take in the moved faces' but hardly turn.
+            if (kept_ && !moved_by_edit_[i] && glm::dot(inward_[i], kept_->inward[i]) >= kKeptDirectionCosine)
+                inward_[i] = kept_->inward[i], warm_[i] = 1;
         }
     }
 
@@ -353,7 +415,7 @@ private:
                 caps.push_back({enamel_point_[loop.vertices[t[0]].idx()], enamel_point_[loop.vertices[t[1]].idx()],
                                 enamel_point_[loop.vertices[t[2]].idx()]});
         if (edit_ && kept_ && kept_->enamel_tree) {
-            // After an edit, the last build's hierarchy refitted to the faces around the vertices
+            // After an edit, the last build's hierarchy patched with the faces around the vertices
             // the edit moved.
             std::vector<VertexHandle> moved;
             for (const int i : edit_->moved) moved.emplace_back(i);
@@ -367,7 +429,7 @@ private:
     // 2. The room along each direction, against the enamel closed by its caps.
     void findRoom() {
         // The ray starts a little inside, so that it does not hit the faces around its own vertex.
-        const double start = 1e-5 * boundingBox(enamel_).diagonal();
+        const double start = 1e-5 * bounds_.diagonal();
         parallelFor(n_, [&](std::size_t begin, std::size_t end) {
             for (std::size_t i = begin; i < end; ++i) {
                 if (kept_ && (!active_[i] || warm_[i])) {
@@ -518,13 +580,12 @@ private:
         // The normals and the folds are found once, then after each round again only where
         // its points moved: a face's fold depends on its own normal and its neighbours'.
         // (On both cores: the faces are gathered first, each once, then measured and judged.)
-        std::vector<char> is_changed(enamel_.n_faces(), 0), needs_normal(enamel_.n_faces(), 0);
+        std::vector<char> needs_normal(enamel_.n_faces(), 0);
         std::vector<int> measured;
         auto measure = [&](int f) {
             if (!needs_normal[std::size_t(f)]) needs_normal[std::size_t(f)] = 1, measured.push_back(f);
         };
         for (const auto f : changed_faces_) {
-            is_changed[f.idx()] = 1;
             measure(f.idx());
             for (const int g : adjacency_.across(f.idx()))
                 if (g >= 0) measure(g);
@@ -573,28 +634,29 @@ private:
             });
             // The faces around the points that moved get new normals; they and their neighbours
             // are judged again, the others keep their verdicts (inactive ones, after an edit).
-            // (Each a sweep over all faces on both cores: cheaper than gathering the few thousand
-            // faces around the region one by one on one.)
-            const std::size_t face_count = enamel_.n_faces();
-            parallelFor(face_count, [&](std::size_t begin, std::size_t end) {
-                for (std::size_t f = begin; f < end; ++f) {
+            // (Each a sweep over the faces with a recomputed corner, and their neighbours, on both
+            // cores: cheaper than gathering the few thousand faces around the region one by one on
+            // one. The region's points are recomputed ones: their faces are among those.)
+            parallelFor(measured.size(), [&](std::size_t begin, std::size_t end) {
+                for (std::size_t k = begin; k < end; ++k) {
+                    const std::size_t f = std::size_t(measured[k]);
                     const std::array<int, 3>& c = adjacency_.corners(int(f));
                     moved[f] = in_region[std::size_t(c[0])] | in_region[std::size_t(c[1])] | in_region[std::size_t(c[2])];
                     if (moved[f]) face_normal[f] = faceNormal(int(f));
                 }
             }, 8192);
             for (const auto v : region) in_region[v.idx()] = 0;
-            parallelFor(face_count, [&](std::size_t begin, std::size_t end) {
-                for (std::size_t f = begin; f < end; ++f) {
-                    if (!is_changed[f]) continue;
+            parallelFor(changed_faces_.size(), [&](std::size_t begin, std::size_t end) {
+                for (std::size_t k = begin; k < end; ++k) {
+                    const std::size_t f = std::size_t(changed_faces_[k].idx());
                     bool judged = moved[f];
                     for (const int g : adjacency_.across(int(f))) judged = judged || (g >= 0 && moved[std::size_t(g)]);
                     if (judged) is_folded[f] = folded(int(f));
                 }
             }, 8192);
             folded_faces.clear();
-            for (std::size_t f = 0; f < face_count; ++f)
-                if (is_folded[f]) folded_faces.push_back(int(f));
+            for (const auto f : changed_faces_)
+                if (is_folded[f.idx()]) folded_faces.push_back(f.idx());
         }
     }
 
@@ -604,7 +666,7 @@ private:
     // Returns the vertices it moved.
     std::vector<VertexHandle> keepInsideCaps() {
         if (!closable_) return {};
-        const double start = 1e-5 * boundingBox(enamel_).diagonal();
+        const double start = 1e-5 * bounds_.diagonal();
         std::vector<char> moved_back(n_, 0);
         parallelFor(n_, [&](std::size_t begin, std::size_t end) {
             for (std::size_t i = begin; i < end; ++i) {
@@ -667,7 +729,7 @@ private:
     // longest edge over √3), less how far they have moved since.
     std::vector<FaceHandle> mayTouchTheEnamel(const std::vector<FaceHandle>& faces) const {
         // The dentine's corners are stored in floats: a margin for their rounding.
-        const double rounding = 1e-6 * boundingBox(enamel_).diagonal();
+        const double rounding = 1e-6 * bounds_.diagonal();
         std::vector<FaceHandle> left;
         for (const auto f : faces) {
             std::array<glm::dvec3, 3> p;
@@ -765,8 +827,10 @@ private:
     // the crossing is smoothed, and after a few rounds its displacements are also shrunk. After
     // the first full check (CGAL, exact predicates) only the faces the last repair moved, and
     // those still crossing, are checked again, against all the others.
-    Result<ToothMesh> repair() {
-        ToothMesh dentine = enamel_;
+    // With `state`, what the build found at each vertex is given it, for the next edit.
+    Result<ToothMesh> repair(Stopwatch& clock, OffsetState* state) {
+        Result<ToothMesh> built(std::in_place, enamel_);
+        ToothMesh& dentine = *built;
         placeAll(dentine);
         // After an edit, a recomputed point within a thousandth of t of where it was goes back
         // there exactly (the recomputation differs by the rounding of its grids and trees): a face
@@ -960,12 +1024,17 @@ private:
         no_inside_zone_ = scan_crossing_zone.empty() ? kept_zone : scan_crossing_zone;
         if (!pairs_left.empty() || !through_left.empty() || !no_inside_zone_.empty() || !stays_out.empty()) {
             leaveOutWhereThereIsNoInside(dentine, scan_crossing_zone, !no_inside_zone_.empty(), pairs_left, through_left, stays_out);
-            if (out_.inherited_crossings > 0 && scan_crossing_zone.empty())
-                return makeError("the dentine offset still intersects itself in " + std::to_string(out_.inherited_crossings) +
-                                 " places after " + std::to_string(round) + " rounds of repair");
+            if (out_.inherited_crossings > 0 && scan_crossing_zone.empty()) {
+                built = makeError("the dentine offset still intersects itself in " + std::to_string(out_.inherited_crossings) +
+                                  " places after " + std::to_string(round) + " rounds of repair");
+                out_.ms.repair = clock.lap();
+                return built;
+            }
         }
         recomputeNormals(dentine);
-        return dentine;
+        if (state) *state = this->state();
+        out_.ms.repair = clock.lap();
+        return built;
     }
 
     // 7. Where the scan bounds no solid (within 2 t of where it crosses itself, or of where it
@@ -1048,15 +1117,16 @@ private:
     const LocalEdit* edit_;
     const OffsetState* kept_;  // the last build's directions, rooms and offsets (after an edit)
     const std::size_t n_;
-    const layers::ToothFrame frame_;
     const std::vector<double> target_;  // t(v), eq. 5
     const glm::dvec3 axis_;
     double t_low_ = 0.0, t_high_ = 0.0;
     std::vector<glm::dvec3> enamel_point_;
+    Aabb bounds_;  // of the enamel
     std::vector<char> margin_;
     std::vector<char> active_;               // recomputed (all, but after an edit)
     std::vector<char> may_repair_;           // after an edit: within 3 t of it
     std::vector<char> warm_;                 // recomputed from where it was (after an edit, away from it)
+    std::vector<char> moved_by_edit_;        // after an edit: the vertices it moved
     std::vector<FaceHandle> query_faces_;    // the enamel asked about (empty: all)
     std::vector<FaceHandle> changed_faces_;  // with a recomputed corner
     std::vector<glm::dvec3> position_;       // the dentine's points
@@ -1096,9 +1166,7 @@ Result<ToothMesh> offsetDentine(const ToothMesh& enamel, const glm::dvec3& heigh
     Stopwatch setup;
     DentineOffset offset(enamel, height_axis, thickness, options, out, edit);
     out.ms.setup = setup.lap();
-    Result<ToothMesh> dentine = offset.run();
-    if (dentine && state) *state = offset.state();
-    return dentine;
+    return offset.run(state);
 }
 
 }  // namespace opal::dentine

@@ -34,7 +34,7 @@
 #include <vector>
 
 namespace opal {
-class TriangleBvh;
+class PatchedTriangleBvh;
 }
 
 namespace opal::dentine {
@@ -85,13 +85,15 @@ struct RobustOffsetOptions {
 };
 
 // What a build found at each vertex, kept for the next edit of the tooth: the points farther
-// than t from the edit keep their directions, rooms and offsets (an edit changes them there by
-// less than the smoothing of the directions does), and the enamel's hierarchy is refitted.
+// than t from the edit, and nearer ones whose direction it turns by less than 0.02 rad, keep
+// their directions, rooms and offsets (an edit changes them there by less than the smoothing of
+// the directions does), and the enamel's hierarchy is patched.
 struct OffsetState {
     std::vector<glm::dvec3> inward;
     std::vector<double> room, offset;
-    // The hierarchy over the enamel's triangles, refitted after the edit instead of built anew.
-    std::shared_ptr<const TriangleBvh> enamel_tree;
+    // The hierarchy over the enamel's triangles, patched with the faces the next edit moves
+    // instead of built anew.
+    std::shared_ptr<const PatchedTriangleBvh> enamel_tree;
     // Per enamel face, where the scan has no inside: the faces left out of the dentine (those the
     // edit does not reach stay out), and those around the scan's own crossings. Empty if none.
     std::vector<char> left_out, no_inside_zone;
@@ -100,7 +102,10 @@ struct OffsetState {
 // An edit that moved some of the enamel's vertices (the mesh is otherwise the same): the
 // dentine is recomputed where the edit can reach (about 2.5 t around the moved vertices, where
 // they are and where they were) and kept from `previous_dentine` elsewhere; farther than t from
-// the edit, from where it was and, with `previous_state`, along its directions.
+// the edit, from where it was and, with `previous_state`, along its directions. With
+// `previous_state`, of the points within reach only those the edit changed are recomputed: the
+// points it moved, those whose direction turned or whose room changed, and those that a moved
+// face came near (or left); the others keep their point exactly.
 struct LocalEdit {
     const ToothMesh& previous_enamel;
     const ToothMesh& previous_dentine;

@@ -61,6 +61,12 @@ TEST(EnamelThickness, GrowsLinearlyFromTheCervicalEndToTheCrown) {
     EXPECT_EQ(per_vertex.size(), mesh.n_vertices());
     EXPECT_NEAR(*std::min_element(per_vertex.begin(), per_vertex.end()), 0.5, 1e-5);
     EXPECT_NEAR(*std::max_element(per_vertex.begin(), per_vertex.end()), 2.0, 1e-5);
+    // From the height axis alone, the same to the last bit (the heights are the frame's y), and
+    // along an axis not of unit length, to its rounding.
+    EXPECT_EQ(enamelThickness(mesh, axis, range), per_vertex);
+    const auto along_longer_axis = enamelThickness(mesh, 3.0 * axis, range);
+    ASSERT_EQ(along_longer_axis.size(), per_vertex.size());
+    for (std::size_t i = 0; i < per_vertex.size(); ++i) EXPECT_NEAR(along_longer_axis[i], per_vertex[i], 1e-9);
 }
 
 TEST(DentineScaling, FollowsEquationsSixToEightOnAConvexTooth) {

@@ -1,3 +1,4 @@
+#include "opal/mesh/PatchedTriangleBvh.h"
 #include "opal/mesh/TriangleBvh.h"
 
 #include <glm/geometric.hpp>
@@ -32,6 +33,27 @@ double bruteForceSquaredDistance(const std::vector<TriangleBvh::Triangle>& trian
         best = std::min(best, glm::dot(q - p, q - p));
     }
     return best;
+}
+
+// Where the ray first meets a triangle within `farthest`, of every triangle, by a test on its
+// plane and its edges (u, v, 1 - u - v >= 0) other than the hierarchy's.
+std::optional<double> bruteForceFirstHit(const std::vector<TriangleBvh::Triangle>& triangles, const glm::dvec3& origin,
+                                         const glm::dvec3& direction, double farthest) {
+    std::optional<double> first;
+    for (const auto& t : triangles) {
+        const glm::dvec3 n = glm::cross(t[1] - t[0], t[2] - t[0]);
+        const double along = glm::dot(n, direction);
+        if (std::abs(along) < 1e-300) continue;
+        const double distance = glm::dot(n, t[0] - origin) / along;
+        if (distance < 0.0 || distance > farthest) continue;
+        const glm::dvec3 x = origin + distance * direction;
+        const double area2 = glm::dot(n, n);
+        const double u = glm::dot(glm::cross(t[2] - t[1], x - t[1]), n) / area2;
+        const double v = glm::dot(glm::cross(t[0] - t[2], x - t[2]), n) / area2;
+        if (u < 0.0 || v < 0.0 || u + v > 1.0) continue;
+        if (!first || distance < *first) first = distance;
+    }
+    return first;
 }
 }  // namespace
 
@@ -135,8 +157,8 @@ TEST(TriangleBvh, FarFromTheOriginPointsAHairAboveTheTrianglesFindWhatSearchingE
 // between two planes across its triangles' mean normal as well as by its box: a point hovering
 // over it is ruled out by the planes long before by the box. Over a wavy sheet far from the
 // origin (where the planes' heights, measured in floats, are coarsest), at heights from a hair to
-// a few waves, and again after a bump was pushed up out of it (a refit keeps each subtree's
-// normal but must bound the moved triangles anew), the answers are those of every triangle.
+// a few waves, and again after a bump was pushed up out of it (its triangles replaced: the planes
+// of the hierarchy built before still bound the others), the answers are those of every triangle.
 TEST(TriangleBvh, OverAWavySurfaceFarFromTheOriginItFindsWhatSearchingEveryTriangleFinds) {
     const glm::dvec3 far_away(2000.0, -1500.0, 1800.0);
     constexpr int kGrid = 100;
@@ -154,7 +176,7 @@ TEST(TriangleBvh, OverAWavySurfaceFarFromTheOriginItFindsWhatSearchingEveryTrian
             triangles.push_back({point(i, j, 0.0), point(i + 1, j, 0.0), point(i + 1, j + 1, 0.0)});
             triangles.push_back({point(i, j, 0.0), point(i + 1, j + 1, 0.0), point(i, j + 1, 0.0)});
         }
-    TriangleBvh bvh(triangles);
+    PatchedTriangleBvh bvh(triangles);
     std::mt19937 random(23);
     std::uniform_int_distribution<std::size_t> any(0, triangles.size() - 1);
     std::uniform_real_distribution<double> unit(0.0, 1.0), exponent(-6.0, 0.5);
@@ -187,7 +209,8 @@ TEST(TriangleBvh, OverAWavySurfaceFarFromTheOriginItFindsWhatSearchingEveryTrian
             for (const std::size_t k : {first, first + 1}) moved.emplace_back(int(k), triangles[k]), bumped.push_back(k);
         }
     ASSERT_GT(moved.size(), 500u);
-    bvh.moveTriangles(moved);
+    bvh = bvh.replaced(moved);
+    ASSERT_EQ(bvh.replacedCount(), moved.size());
     askAround(bumped);
 }
 
@@ -204,21 +227,7 @@ TEST(TriangleBvh, ARayMeetsFirstTheTriangleThatSearchingEveryTriangleFindsFirst)
         const glm::dvec3 direction = query % 2 ? glm::normalize((aim[0] + aim[1] + aim[2]) / 3.0 - origin)
                                                : glm::normalize(glm::dvec3(axis(random), axis(random), axis(random)));
         const double farthest = reach(random);
-        // Every triangle, by the same test on its plane and its edges (u, v, 1 - u - v >= 0).
-        std::optional<double> truth;
-        for (const auto& t : triangles) {
-            const glm::dvec3 n = glm::cross(t[1] - t[0], t[2] - t[0]);
-            const double along = glm::dot(n, direction);
-            if (std::abs(along) < 1e-300) continue;
-            const double distance = glm::dot(n, t[0] - origin) / along;
-            if (distance < 0.0 || distance > farthest) continue;
-            const glm::dvec3 x = origin + distance * direction;
-            const double area2 = glm::dot(n, n);
-            const double u = glm::dot(glm::cross(t[2] - t[1], x - t[1]), n) / area2;
-            const double v = glm::dot(glm::cross(t[0] - t[2], x - t[2]), n) / area2;
-            if (u < 0.0 || v < 0.0 || u + v > 1.0) continue;
-            if (!truth || distance < *truth) truth = distance;
-        }
+        const std::optional<double> truth = bruteForceFirstHit(triangles, origin, direction, farthest);
         const std::optional<double> found = bvh.firstHit(origin, direction, farthest);
         ASSERT_EQ(found.has_value(), truth.has_value()) << "query " << query;
         if (truth) {
@@ -228,39 +237,6 @@ TEST(TriangleBvh, ARayMeetsFirstTheTriangleThatSearchingEveryTriangleFindsFirst)
     }
     EXPECT_GT(hits, 100);  // both answers were asked for
     EXPECT_LT(hits, 450);
-}
-
-// More triangles than one core builds alone (the root's halves are built side by side), a tenth
-// of them then moved as an edit moves a scan's vertices: the refitted hierarchy finds what
-// searching every moved triangle finds, for points and for rays aimed at moved triangles.
-TEST(TriangleBvh, AfterSomeTrianglesMoveItFindsWhatSearchingEveryTriangleFinds) {
-    std::mt19937 random(17);
-    auto triangles = scatteredTriangles(random, 12000);
-    TriangleBvh bvh(triangles);
-    std::uniform_real_distribution<double> shift(-3.0, 3.0), around(-12.0, 12.0);
-    std::vector<std::pair<int, TriangleBvh::Triangle>> moved;
-    for (std::size_t i = 0; i < triangles.size(); i += 10) {
-        const glm::dvec3 by(shift(random), shift(random), shift(random));
-        for (glm::dvec3& corner : triangles[i]) corner += by;
-        moved.emplace_back(int(i), triangles[i]);
-    }
-    bvh.moveTriangles(moved);
-    for (int query = 0; query < 300; ++query) {
-        // Half the points next to a moved triangle, where it was not before.
-        const auto& near_moved = triangles[std::size_t(query) * 10 % triangles.size()];
-        const glm::dvec3 p = query % 2 ? near_moved[0] + glm::dvec3(0.05, -0.03, 0.02)
-                                       : glm::dvec3(around(random), around(random), around(random));
-        const double truth = bruteForceSquaredDistance(triangles, p);
-        const TriangleBvh::Closest found = bvh.closest(p);
-        ASSERT_GE(found.triangle, 0);
-        EXPECT_NEAR(found.squared_distance, truth, 1e-12 * (1.0 + truth)) << "query " << query;
-        // A ray from afar at the centre of a moved triangle meets a triangle no farther than it.
-        const glm::dvec3 centre = (near_moved[0] + near_moved[1] + near_moved[2]) / 3.0;
-        const glm::dvec3 origin = centre + glm::dvec3(0.0, 0.0, 40.0);
-        const std::optional<double> hit = bvh.firstHit(origin, glm::dvec3(0.0, 0.0, -1.0), 100.0);
-        ASSERT_TRUE(hit.has_value()) << "query " << query;
-        EXPECT_LE(*hit, 40.0 + 1e-9);
-    }
 }
 
 TEST(TriangleBvh, AnEmptySetHasNothingNear) {
@@ -317,4 +293,103 @@ TEST(TriangleBvh, ARaysSignedCrossingsAreTheWindingNumberOfAClosedSurface) {
         EXPECT_EQ(bvh.signedCrossings({-0.5, 1.0, 1.0}, d), 0) << "outside";
         EXPECT_EQ(bvh.signedCrossings({2.5, 0.5, 0.5}, d), 0) << "outside, beside both";
     }
+}
+
+// More triangles than one core builds alone (the root's halves are built side by side), a tenth
+// of them then moved as an edit moves a scan's vertices, then another tenth, some of them moved
+// again, as the next edit does: the patched hierarchy finds what searching every triangle as it
+// is finds, for points and for rays, near the moved triangles and anywhere.
+TEST(PatchedTriangleBvh, AfterEditsItFindsWhatSearchingEveryTriangleAsItIsFinds) {
+    std::mt19937 random(17);
+    auto triangles = scatteredTriangles(random, 12000);
+    PatchedTriangleBvh bvh(triangles);
+    std::uniform_real_distribution<double> shift(-3.0, 3.0), around(-12.0, 12.0), axis(-1.0, 1.0);
+    auto edit = [&](std::size_t first, std::size_t step) {
+        std::vector<std::pair<int, TriangleBvh::Triangle>> moved;
+        for (std::size_t i = first; i < triangles.size(); i += step) {
+            const glm::dvec3 by(shift(random), shift(random), shift(random));
+            for (glm::dvec3& corner : triangles[i]) corner += by;
+            moved.emplace_back(int(i), triangles[i]);
+        }
+        bvh = bvh.replaced(moved);
+    };
+    int hits = 0;  // of the rays: both answers are asked for
+    auto expectAsEveryTriangle = [&](std::size_t step) {
+        for (int query = 0; query < 300; ++query) {
+            // Half the points next to a moved triangle, where it was not before.
+            const auto& near_moved = triangles[std::size_t(query) * step % triangles.size()];
+            const glm::dvec3 p = query % 2 ? near_moved[0] + glm::dvec3(0.05, -0.03, 0.02)
+                                           : glm::dvec3(around(random), around(random), around(random));
+            const double truth = bruteForceSquaredDistance(triangles, p);
+            const TriangleBvh::Closest found = bvh.closest(p);
+            ASSERT_GE(found.triangle, 0);
+            EXPECT_EQ(found.squared_distance, truth) << "query " << query;
+            const auto& t = triangles[std::size_t(found.triangle)];
+            const glm::dvec3 q = closestPointOnTriangle(p, t[0], t[1], t[2]);
+            EXPECT_EQ(glm::dot(q - p, q - p), truth) << "the triangle found is one that close";
+            // Rays from the point, every other one aimed at the moved triangle's centre.
+            const glm::dvec3 centre = (near_moved[0] + near_moved[1] + near_moved[2]) / 3.0;
+            const glm::dvec3 direction = query % 2 ? glm::normalize(glm::dvec3(axis(random), axis(random), axis(random)))
+                                                   : glm::normalize(centre - p);
+            const std::optional<double> first_truth = bruteForceFirstHit(triangles, p, direction, 40.0);
+            const std::optional<double> hit = bvh.firstHit(p, direction, 40.0);
+            ASSERT_EQ(hit.has_value(), first_truth.has_value()) << "query " << query;
+            if (hit) {
+                EXPECT_NEAR(*hit, *first_truth, 1e-9) << "query " << query;
+                ++hits;
+            }
+        }
+    };
+    edit(0, 10);
+    EXPECT_EQ(bvh.replacedCount(), 1201u);
+    expectAsEveryTriangle(10);
+    edit(5, 20);  // half of them new, half moved again
+    EXPECT_EQ(bvh.replacedCount(), 1801u);
+    expectAsEveryTriangle(20);
+    EXPECT_GT(hits, 150);
+    EXPECT_LT(hits, 550);
+}
+
+// A box's surface of which one side moved out, then five of its six sides moved by an edit, more
+// than a quarter of its triangles: built anew (nothing left patched), with the answers of the
+// triangles as they are.
+TEST(PatchedTriangleBvh, ARaysSignedCrossingsFollowTheReplacedTrianglesAndManyReplacedAreBuiltAnew) {
+    // 1200 triangles, 200 to a side.
+    std::vector<TriangleBvh::Triangle> surface = boxSurface({0, 0, 0}, {2, 2, 2}, 10);
+    PatchedTriangleBvh bvh(surface);
+    const glm::dvec3 d = glm::normalize(glm::dvec3(0.5377, 0.8163, 0.2108));
+    const glm::dvec3 beyond_the_side(2.5, 1.0, 1.0);
+    EXPECT_EQ(bvh.signedCrossings(beyond_the_side, d), 0);
+    // The side at x = 2 pushed out to x = 3, its neighbours' edges stretched: a box [0, 3] x [0, 2]².
+    auto stretched = [&](double to) {
+        std::vector<std::pair<int, TriangleBvh::Triangle>> moved;
+        for (std::size_t i = 0; i < surface.size(); ++i) {
+            TriangleBvh::Triangle t = surface[i];
+            bool any = false;
+            for (glm::dvec3& corner : t)
+                if (corner.x > 1.99) corner.x = to, any = true;
+            if (any) moved.emplace_back(int(i), t);
+        }
+        return moved;
+    };
+    const PatchedTriangleBvh out = bvh.replaced(stretched(3.0));
+    EXPECT_EQ(out.replacedCount(), 280u) << "the side and its neighbours' edge triangles";
+    EXPECT_EQ(out.signedCrossings(beyond_the_side, d), 1) << "inside the box pushed out";
+    EXPECT_EQ(out.signedCrossings({1.0, 1.0, 1.0}, d), 1);
+    EXPECT_EQ(bvh.signedCrossings(beyond_the_side, d), 0) << "the hierarchy replaced from is as it was";
+    // Every triangle but one side's moved: more than a quarter, built anew.
+    std::vector<std::pair<int, TriangleBvh::Triangle>> all;
+    for (std::size_t i = 200; i < surface.size(); ++i) {
+        TriangleBvh::Triangle t = surface[i];
+        for (glm::dvec3& corner : t) corner += glm::dvec3(0.0, 0.0, 10.0);
+        all.emplace_back(int(i), t);
+    }
+    const PatchedTriangleBvh rebuilt = out.replaced(all);
+    EXPECT_EQ(rebuilt.replacedCount(), 0u);
+    EXPECT_EQ(rebuilt.size(), surface.size());
+    // The first side's triangles as the first edit left them, the others moved up by 10.
+    const TriangleBvh::Closest near_first_side = rebuilt.closest({-0.5, 1.0, 1.0});
+    EXPECT_EQ(near_first_side.squared_distance, 0.25);
+    EXPECT_LT(near_first_side.triangle, 200);
+    EXPECT_EQ(rebuilt.closest({1.0, 1.0, 12.5}).squared_distance, 0.25) << "the top, moved up by 10";
 }

@@ -285,10 +285,10 @@ std::uint32_t TriangleBvh::buildWide(std::uint32_t binary) {
     return index;
 }
 
-void TriangleBvh::fitWideBoxes(const std::vector<char>* moved) {
+void TriangleBvh::fitWideBoxes() {
     const float inf = std::numeric_limits<float>::infinity();
     // Each binary node's triangles, a range of triangles_ (the build laid them out depth
-    // first), and (for a build) the sum of their normals weighted by their areas, from the
+    // first), and the sum of their normals weighted by their areas, from the
     // leaves up.
     struct Span {
         std::uint32_t begin = 0, end = 0;
@@ -301,7 +301,7 @@ void TriangleBvh::fitWideBoxes(const std::vector<char>* moved) {
         Span& span = spans[k];
         if (node.count > 0) {
             span.begin = node.first, span.end = node.first + node.count;
-            for (std::uint32_t i = span.begin; i < span.end && !moved; ++i) {
+            for (std::uint32_t i = span.begin; i < span.end; ++i) {
                 const Triangle& t = triangles_[i].corners;
                 const glm::dvec3 cross = glm::cross(t[1] - t[0], t[2] - t[0]);
                 span.weighted_normal += cross, span.area += glm::length(cross);
@@ -310,13 +310,6 @@ void TriangleBvh::fitWideBoxes(const std::vector<char>* moved) {
             const Span &first = spans[k + 1], &second = spans[node.first];
             span = {first.begin, second.end, first.weighted_normal + second.weighted_normal, first.area + second.area};
         }
-    }
-    // After a refit: the moved triangles before each position of triangles_, to tell whether a
-    // slot holds one.
-    std::vector<std::uint32_t> moved_before;
-    if (moved) {
-        moved_before.assign(triangles_.size() + 1, 0);
-        for (std::size_t i = 0; i < triangles_.size(); ++i) moved_before[i + 1] = moved_before[i] + ((*moved)[i] ? 1 : 0);
     }
     // The planes are padded like the boxes, for the arithmetic of their heights (the search
     // allows for its own, in floats).
@@ -333,12 +326,9 @@ void TriangleBvh::fitWideBoxes(const std::vector<char>* moved) {
         glm::vec3 normal(0.0f);
         if (wide.source[k] != kEmptySlot) {
             const Span& span = spans[wide.source[k]];
-            if (moved && moved_before[span.end] == moved_before[span.begin]) return;  // its slab is as it was
-            // A build takes the mean normal where the triangles agree on one (their summed
-            // normal more than half their area); a refit keeps the slot's (any normal bounds
-            // them) and measures the planes again.
-            if (moved) normal = glm::vec3(wide.normal_x[k], wide.normal_y[k], wide.normal_z[k]);
-            else if (glm::length(span.weighted_normal) > 0.5 * span.area) normal = glm::vec3(glm::normalize(span.weighted_normal));
+            // The mean normal where the triangles agree on one (their summed normal more than
+            // half their area).
+            if (glm::length(span.weighted_normal) > 0.5 * span.area) normal = glm::vec3(glm::normalize(span.weighted_normal));
         }
         wide.normal_x[k] = normal.x, wide.normal_y[k] = normal.y, wide.normal_z[k] = normal.z;
         if (normal == glm::vec3(0.0f)) {  // no slab
@@ -364,36 +354,48 @@ void TriangleBvh::fitWideBoxes(const std::vector<char>* moved) {
     }, 256);
 }
 
-void TriangleBvh::moveTriangles(const std::vector<std::pair<int, Triangle>>& moved) {
-    std::vector<char> moved_slots(triangles_.size(), 0);
-    for (const auto& [original, corners] : moved) {
-        const std::uint32_t slot = slot_[std::size_t(original)];
-        triangles_[slot] = item(corners, original), moved_slots[slot] = 1;
-    }
-    // Children follow their parents in the array: from the last node back, each box is the union
-    // of its triangles' (a leaf) or of its children's, which are refitted by then.
-    for (std::size_t k = nodes_.size(); k-- > 0;) {
-        Node& node = nodes_[k];
-        if (node.count > 0) {
-            node.min = glm::dvec3(std::numeric_limits<double>::infinity()), node.max = -node.min;
-            for (std::uint32_t i = node.first; i < node.first + node.count; ++i)
-                for (const glm::dvec3& corner : triangles_[i].corners)
-                    node.min = glm::min(node.min, corner), node.max = glm::max(node.max, corner);
-        } else {
-            const Node &first = nodes_[k + 1], &second = nodes_[node.first];
-            node.min = glm::min(first.min, second.min), node.max = glm::max(first.max, second.max);
-        }
-    }
-    fitWideBoxes(&moved_slots);
-}
-
 TriangleBvh::Item TriangleBvh::item(const Triangle& corners, int original) {
     const glm::dvec3 cross = glm::cross(corners[1] - corners[0], corners[2] - corners[0]);
     const double length = glm::length(cross);
     return {corners, length > 0.0 ? cross / length : glm::dvec3(0.0), original};
 }
 
-TriangleBvh::Closest TriangleBvh::closest(const glm::dvec3& p, double bound2) const {
+namespace {
+// The queries' filters: every triangle, or all but those flagged.
+struct SkipNone {
+    bool operator()(int) const { return false; }
+};
+struct SkipFlagged {
+    const std::vector<char>& flagged;
+    bool operator()(int original) const { return flagged[std::size_t(original)] != 0; }
+};
+}  // namespace
+
+TriangleBvh::Closest TriangleBvh::closest(const glm::dvec3& p, double bound2) const { return closest(p, bound2, SkipNone{}); }
+
+TriangleBvh::Closest TriangleBvh::closest(const glm::dvec3& p, double bound2, const std::vector<char>& skipped) const {
+    return closest(p, bound2, SkipFlagged{skipped});
+}
+
+std::optional<double> TriangleBvh::firstHit(const glm::dvec3& origin, const glm::dvec3& direction, double farthest) const {
+    return firstHit(origin, direction, farthest, SkipNone{});
+}
+
+std::optional<double> TriangleBvh::firstHit(const glm::dvec3& origin, const glm::dvec3& direction, double farthest,
+                                            const std::vector<char>& skipped) const {
+    return firstHit(origin, direction, farthest, SkipFlagged{skipped});
+}
+
+int TriangleBvh::signedCrossings(const glm::dvec3& origin, const glm::dvec3& direction) const {
+    return signedCrossings(origin, direction, SkipNone{});
+}
+
+int TriangleBvh::signedCrossings(const glm::dvec3& origin, const glm::dvec3& direction, const std::vector<char>& skipped) const {
+    return signedCrossings(origin, direction, SkipFlagged{skipped});
+}
+
+template <class Skip>
+TriangleBvh::Closest TriangleBvh::closest(const glm::dvec3& p, double bound2, const Skip& skip) const {
     Closest best;
     best.squared_distance = bound2;
     if (wide_.empty()) return best;
@@ -463,6 +465,7 @@ TriangleBvh::Closest TriangleBvh::closest(const glm::dvec3& p, double bound2) co
             const int k = near.slot[j];
             if (node.count[k] == 0 || near.key[j] >= best.squared_distance) continue;
             for (std::uint32_t i = node.child[k]; i < node.child[k] + node.count[k]; ++i) {
+                if (skip(triangles_[i].original)) continue;
                 const Triangle& t = triangles_[i].corners;
                 const double to_plane = glm::dot(p - t[0], triangles_[i].normal);
                 if (to_plane * to_plane >= best.squared_distance) continue;
@@ -500,7 +503,9 @@ std::optional<RayHit> rayMeets(const TriangleBvh::Triangle& t, const glm::dvec3&
 }
 }  // namespace
 
-std::optional<double> TriangleBvh::firstHit(const glm::dvec3& origin, const glm::dvec3& direction, double farthest) const {
+template <class Skip>
+std::optional<double> TriangleBvh::firstHit(const glm::dvec3& origin, const glm::dvec3& direction, double farthest,
+                                            const Skip& skip) const {
     if (wide_.empty()) return std::nullopt;
     // The slabs of a node's four boxes side by side, in floats. An axis the ray runs across gets
     // a step too small to matter rather than an infinite one (whose product with zero is no
@@ -567,8 +572,9 @@ std::optional<double> TriangleBvh::firstHit(const glm::dvec3& origin, const glm:
             const int k = met.slot[j];
             if (node.count[k] == 0 || met.key[j] > best) continue;
             for (std::uint32_t i = node.child[k]; i < node.child[k] + node.count[k]; ++i)
-                if (const std::optional<RayHit> hit = rayMeets(triangles_[i].corners, origin, direction);
-                    hit && hit->distance >= 0.0 && hit->distance <= best)
+                if (skip(triangles_[i].original)) continue;
+                else if (const std::optional<RayHit> hit = rayMeets(triangles_[i].corners, origin, direction);
+                         hit && hit->distance >= 0.0 && hit->distance <= best)
                     best = hit->distance, found = true;
         }
     }
@@ -576,7 +582,8 @@ std::optional<double> TriangleBvh::firstHit(const glm::dvec3& origin, const glm:
     return best;
 }
 
-int TriangleBvh::signedCrossings(const glm::dvec3& origin, const glm::dvec3& direction) const {
+template <class Skip>
+int TriangleBvh::signedCrossings(const glm::dvec3& origin, const glm::dvec3& direction, const Skip& skip) const {
     if (nodes_.empty()) return 0;
     const glm::dvec3 inverse = 1.0 / direction;
     auto meets = [&](const Node& node) {
@@ -593,7 +600,8 @@ int TriangleBvh::signedCrossings(const glm::dvec3& origin, const glm::dvec3& dir
         const Node& node = nodes_[index];
         if (node.count > 0) {
             for (std::uint32_t i = node.first; i < node.first + node.count; ++i)
-                if (const std::optional<RayHit> hit = rayMeets(triangles_[i].corners, origin, direction); hit && hit->distance > 0.0)
+                if (skip(triangles_[i].original)) continue;
+                else if (const std::optional<RayHit> hit = rayMeets(triangles_[i].corners, origin, direction); hit && hit->distance > 0.0)
                     crossings += hit->leaving ? 1 : -1;
             continue;
         }

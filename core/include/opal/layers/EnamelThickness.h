@@ -21,5 +21,8 @@ double enamelThicknessAt(const ToothFrame& frame, const EnamelThickness& range, 
 
 // Per vertex of the mesh, in vertex order.
 std::vector<double> enamelThickness(const ToothMesh& mesh, const ToothFrame& frame, const EnamelThickness& range);
+// The same from the height axis alone: eq. 5 reads only the heights along it (the frame's y),
+// which spares finding the rest of the frame (its horizontal axes and barycentre).
+std::vector<double> enamelThickness(const ToothMesh& mesh, const glm::dvec3& height_axis, const EnamelThickness& range);
 
 }  // namespace opal::layers

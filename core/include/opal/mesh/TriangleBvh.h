@@ -11,8 +11,7 @@
 // in one array in depth-first order. A search takes the nearer child first and skips a subtree as
 // soon as its box (or, for the closest point, the slab between two planes around its triangles)
 // lies beyond the best distance so far, and a triangle as soon as its plane does, before its
-// closest point is sought. Read-only once built (but for `moveTriangles`): queries are
-// safe from several threads.
+// closest point is sought. Read-only once built: queries are safe from several threads.
 
 #include <glm/vec3.hpp>
 
@@ -53,13 +52,18 @@ public:
     // overlaps itself (a ray through an edge or a corner may count it twice).
     int signedCrossings(const glm::dvec3& origin, const glm::dvec3& direction) const;
 
+    // The same questions of all the triangles but those flagged in `skipped` (a flag for each
+    // triangle given): of a hierarchy whose triangles an edit replaced, the ones it kept, without
+    // building it again (the replaced ones are another's: opal/mesh/PatchedTriangleBvh.h).
+    Closest closest(const glm::dvec3& p, double bound2, const std::vector<char>& skipped) const;
+    std::optional<double> firstHit(const glm::dvec3& origin, const glm::dvec3& direction, double farthest,
+                                   const std::vector<char>& skipped) const;
+    int signedCrossings(const glm::dvec3& origin, const glm::dvec3& direction, const std::vector<char>& skipped) const;
+
     std::size_t size() const { return triangles_.size(); }
 
-    // Gives the triangles `moved` (indices into the triangles given) new corners and refits the
-    // boxes of the hierarchy to them, keeping its structure: after an edit that moved a few
-    // vertices, a fraction of the cost of building it again. Its queries stay exact; only their
-    // speed suffers if the triangles moved far.
-    void moveTriangles(const std::vector<std::pair<int, Triangle>>& moved);
+    // The corners of triangle `index` (of those given).
+    const Triangle& triangle(int index) const { return triangles_[slot_[std::size_t(index)]].corners; }
 
 private:
     struct Node {
@@ -99,16 +103,20 @@ private:
         float normal_x[4], normal_y[4], normal_z[4], plane_low[4], plane_high[4];
         std::uint32_t child[4];   // an inner child's wide node, or a leaf's first triangle
         std::uint32_t count[4];   // a leaf's triangles; 0 for an inner child or an empty slot
-        std::uint32_t source[4];  // the binary node in each slot (kEmptySlot if none), for refitting
+        std::uint32_t source[4];  // the binary node in each slot (kEmptySlot if none)
     };
     static constexpr std::uint32_t kEmptySlot = 0xffffffffu;
     std::uint32_t buildWide(std::uint32_t binary);
-    // The wide nodes' boxes and slabs, from the binary nodes' boxes and the triangles; with
-    // `moved` (a flag for each triangle of triangles_), a refit: only the slabs over a moved
-    // triangle are measured again, across the normals they had.
-    void fitWideBoxes(const std::vector<char>* moved = nullptr);
+    // The wide nodes' boxes and slabs, from the binary nodes' boxes and the triangles.
+    void fitWideBoxes();
 
     struct Builder;
+    template <class Skip>
+    Closest closest(const glm::dvec3& p, double bound2, const Skip& skip) const;
+    template <class Skip>
+    std::optional<double> firstHit(const glm::dvec3& origin, const glm::dvec3& direction, double farthest, const Skip& skip) const;
+    template <class Skip>
+    int signedCrossings(const glm::dvec3& origin, const glm::dvec3& direction, const Skip& skip) const;
 
     std::vector<Item> triangles_;
     std::vector<Node> nodes_;

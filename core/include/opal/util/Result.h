@@ -19,6 +19,11 @@ class [[nodiscard]] Result {
 public:
     Result(T value) : state_(std::move(value)) {}
     Result(Error error) : state_(std::move(error)) {}
+    // The value made in place from `args`: for a type whose moves copy (OpenMesh's meshes have
+    // none), the one copy instead of two. (Returned by name from every return of a function, it
+    // is then not copied again.)
+    template <typename... Args>
+    explicit Result(std::in_place_t, Args&&... args) : state_(std::in_place_index<0>, std::forward<Args>(args)...) {}
 
     bool ok() const { return std::holds_alternative<T>(state_); }
     explicit operator bool() const { return ok(); }
