@@ -363,14 +363,14 @@ private:
         std::vector<char> wanted = active_;
         if (kept_)
             for (std::size_t i = 0; i < n_; ++i) wanted[i] = active_[i] && !warm_[i];
-        // The two scales side by side, one on each core.
+        // The two scales side by side, one on each core, from the same samples of the faces.
+        const FaceNormalSamples samples = faceNormalSamples(enamel_, adjacency_, query_faces_);
         std::future<std::vector<glm::dvec3>> high_future;
         if (t_high_ > 1.05 * t_low_)
             high_future = std::async(std::launch::async, [&] {
-                return smoothedNormals(enamel_, options_.direction_scale * t_high_, query_faces_, wanted);
+                return smoothedNormals(enamel_, samples, options_.direction_scale * t_high_, wanted);
             });
-        const std::vector<glm::dvec3> smooth_low =
-            smoothedNormals(enamel_, options_.direction_scale * t_low_, query_faces_, wanted);
+        const std::vector<glm::dvec3> smooth_low = smoothedNormals(enamel_, samples, options_.direction_scale * t_low_, wanted);
         const std::vector<glm::dvec3> smooth_high = high_future.valid() ? high_future.get() : smooth_low;
         for (const auto v : enamel_.vertices()) {
             const std::size_t i = v.idx();

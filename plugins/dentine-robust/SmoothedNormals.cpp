@@ -1,6 +1,7 @@
 #include "SmoothedNormals.h"
 
 #include "opal/mesh/MeshGeometry.h"
+#include "opal/util/ParallelFor.h"
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
@@ -115,20 +116,39 @@ double meanEdgeLength(const ToothMesh& mesh) {
 }
 }  // namespace
 
-std::vector<glm::dvec3> smoothedNormals(const ToothMesh& mesh, double scale, const std::vector<ToothMesh::FaceHandle>& faces,
+FaceNormalSamples faceNormalSamples(const ToothMesh& mesh, const MeshAdjacency& adjacency,
+                                    const std::vector<ToothMesh::FaceHandle>& faces) {
+    FaceNormalSamples samples;
+    samples.faces = faces.empty() ? std::vector<ToothMesh::FaceHandle>(mesh.faces_begin(), mesh.faces_end()) : faces;
+    const std::size_t n = samples.faces.size();
+    samples.centre.resize(n), samples.area_normal.resize(n);
+    // (On all cores: the corners in the order the mesh's circulators give them, so that the sums
+    // are the same to the last bit however they are read.)
+    parallelFor(n, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t k = begin; k < end; ++k) {
+            const std::array<int, 3>& c = adjacency.corners(samples.faces[k].idx());
+            const glm::dvec3 p0 = toGlm(mesh.point(ToothMesh::VertexHandle(c[0]))), p1 = toGlm(mesh.point(ToothMesh::VertexHandle(c[1]))),
+                             p2 = toGlm(mesh.point(ToothMesh::VertexHandle(c[2])));
+            samples.centre[k] = (p0 + p1 + p2) / 3.0;
+            // Half the cross product: the face's area times its unit normal.
+            samples.area_normal[k] = 0.5 * glm::cross(p1 - p0, p2 - p0);
+        }
+    }, 4096);
+    for (const auto f : samples.faces)
+        for (const int v : adjacency.corners(f.idx())) samples.bounds.extend(toGlm(mesh.point(ToothMesh::VertexHandle(v))));
+    samples.mean_edge_length = meanEdgeLength(mesh);
+    return samples;
+}
+
+std::vector<glm::dvec3> smoothedNormals(const ToothMesh& mesh, const FaceNormalSamples& samples, double scale,
                                         const std::vector<char>& wanted) {
-    std::vector<ToothMesh::FaceHandle> all;
-    if (faces.empty()) all.assign(mesh.faces_begin(), mesh.faces_end());
-    const std::vector<ToothMesh::FaceHandle>& used = faces.empty() ? all : faces;
-    Aabb box;
-    for (const auto f : used)
-        for (const auto v : mesh.fv_range(f)) box.extend(toGlm(mesh.point(v)));
+    Aabb box = samples.bounds;
     // The blur (four passes of [1 2 1]) and the trilinear splat and read give a standard
     // deviation of about 1.5 cells. A grid finer than half the mesh's triangles smooths nothing
     // more (a scale below the triangles leaves the normals as they are), and the grid is kept
     // under about a million cells (an arch's grid is then still finer than its teeth).
     constexpr double kCellsPerScale = 1.0 / 1.5;
-    double spacing = std::max({scale * kCellsPerScale, 0.5 * meanEdgeLength(mesh), 1e-9});
+    double spacing = std::max({scale * kCellsPerScale, 0.5 * samples.mean_edge_length, 1e-9});
     const glm::dvec3 extent = box.extent();
     const double cells = (extent.x / spacing + 5) * (extent.y / spacing + 5) * (extent.z / spacing + 5);
     if (cells > 1e6) spacing *= std::cbrt(cells / 1e6);
@@ -147,16 +167,13 @@ std::vector<glm::dvec3> smoothedNormals(const ToothMesh& mesh, double scale, con
         box.max = glm::min(box.max, around.max + glm::dvec3(6.0 * spacing));
     }
     VectorGrid grid(box, spacing);
-    for (const auto f : used) {
-        std::array<glm::dvec3, 3> p;
-        int k = 0;
-        for (const auto v : mesh.fv_range(f)) p[k++] = toGlm(mesh.point(v));
-        const glm::dvec3 centre = (p[0] + p[1] + p[2]) / 3.0;
+    for (std::size_t k = 0; k < samples.faces.size(); ++k) {
+        const glm::dvec3& centre = samples.centre[k];
         if (glm::any(glm::lessThan(centre, box.min)) || glm::any(glm::greaterThan(centre, box.max))) continue;
-        // Half the cross product: the face's area times its unit normal.
-        grid.splat(centre, 0.5 * glm::cross(p[1] - p[0], p[2] - p[0]));
+        grid.splat(centre, samples.area_normal[k]);
     }
     grid.blur();
+    // (On one core: a build asks for its two scales side by side, one on each.)
     std::vector<glm::dvec3> normals(mesh.n_vertices());
     for (const auto v : mesh.vertices()) {
         const glm::dvec3 own = glm::normalize(toGlm(mesh.normal(v)));

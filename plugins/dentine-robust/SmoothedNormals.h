@@ -6,6 +6,8 @@
 // than about one radian over a distance t. Spatial rather than along the surface, so it costs
 // the same for any scale; where the two sides of a thin wall cancel, the vertex keeps its own.
 
+#include "opal/mesh/MeshAdjacency.h"
+#include "opal/mesh/MeshGeometry.h"
 #include "opal/mesh/ToothMesh.h"
 
 #include <glm/vec3.hpp>
@@ -14,11 +16,22 @@
 
 namespace opal::dentine {
 
+// What the smoothing spreads: the area-weighted normals of the mesh's faces (or of `faces`, around
+// an edit) at their centres and the box of their corners, found once for every scale asked (a build
+// asks two), and the mesh's mean edge length.
+struct FaceNormalSamples {
+    std::vector<ToothMesh::FaceHandle> faces;
+    std::vector<glm::dvec3> centre, area_normal;  // per face of `faces`
+    Aabb bounds;
+    double mean_edge_length = 0.0;
+};
+FaceNormalSamples faceNormalSamples(const ToothMesh& mesh, const MeshAdjacency& adjacency,
+                                    const std::vector<ToothMesh::FaceHandle>& faces = {});
+
 // Unit outward normals, one per vertex in vertex order, averaged with a Gaussian-like weight of
-// standard deviation about `scale` (mm). With `faces` (around an edit), from those faces only,
-// and read only at the vertices marked in `wanted` (the others get their own normal).
-std::vector<glm::dvec3> smoothedNormals(const ToothMesh& mesh, double scale,
-                                        const std::vector<ToothMesh::FaceHandle>& faces = {},
+// standard deviation about `scale` (mm), from the samples' faces, and read only at the vertices
+// marked in `wanted` (the others get their own normal).
+std::vector<glm::dvec3> smoothedNormals(const ToothMesh& mesh, const FaceNormalSamples& samples, double scale,
                                         const std::vector<char>& wanted = {});
 
 }  // namespace opal::dentine

@@ -448,7 +448,7 @@ TEST_F(DentineGuarantees, AnEditIsUpdatedWhereItReachesAndKeepsTheGuarantees) {
     std::sort(deviation.begin(), deviation.end());
     const double p95 = deviation[deviation.size() * 95 / 100], p99 = deviation[deviation.size() * 99 / 100];
     std::printf("local update against a full build: p95 %.4f, p99 %.4f, max %.4f of t\n", p95, p99, deviation.back());
-    // (On this stroke: 1.7% of t at the 95th percentile, 5.5% at the 99th, 19% at most.)
+    // (On this stroke: 2.1% of t at the 95th percentile, 6.8% at the 99th, 22% at most.)
     EXPECT_LT(p95, 0.05);
     EXPECT_LT(p99, 0.15);
     EXPECT_LT(deviation.back(), 0.5);
