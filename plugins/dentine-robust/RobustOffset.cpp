@@ -730,19 +730,24 @@ private:
     std::vector<FaceHandle> mayTouchTheEnamel(const std::vector<FaceHandle>& faces) const {
         // The dentine's corners are stored in floats: a margin for their rounding.
         const double rounding = 1e-6 * bounds_.diagonal();
-        std::vector<FaceHandle> left;
-        for (const auto f : faces) {
-            std::array<glm::dvec3, 3> p;
-            double clearance = std::numeric_limits<double>::infinity();
-            int k = 0;
-            for (const auto v : enamel_.fv_range(f)) {
-                const std::size_t i = v.idx();
-                p[k++] = position_[i];
-                clearance = std::min(clearance, clear_by_[i] - glm::length(position_[i] - clear_at_[i]));
+        std::vector<char> may_touch(faces.size(), 0);
+        parallelFor(faces.size(), [&](std::size_t begin, std::size_t end) {
+            for (std::size_t k = begin; k < end; ++k) {
+                std::array<glm::dvec3, 3> p;
+                double clearance = std::numeric_limits<double>::infinity();
+                const std::array<int, 3>& corners = adjacency_.corners(faces[k].idx());
+                for (std::size_t c = 0; c < 3; ++c) {
+                    const std::size_t i = std::size_t(corners[c]);
+                    p[c] = position_[i];
+                    clearance = std::min(clearance, clear_by_[i] - glm::length(position_[i] - clear_at_[i]));
+                }
+                const double longest = std::max({glm::length(p[1] - p[0]), glm::length(p[2] - p[1]), glm::length(p[0] - p[2])});
+                may_touch[k] = !(clearance > longest / std::sqrt(3.0) + rounding);
             }
-            const double longest = std::max({glm::length(p[1] - p[0]), glm::length(p[2] - p[1]), glm::length(p[0] - p[2])});
-            if (!(clearance > longest / std::sqrt(3.0) + rounding)) left.push_back(f);
-        }
+        }, 8192);
+        std::vector<FaceHandle> left;
+        for (std::size_t k = 0; k < faces.size(); ++k)
+            if (may_touch[k]) left.push_back(faces[k]);
         return left;
     }
 
@@ -900,12 +905,11 @@ private:
         } best;
         bool tried_last_resort = false;
         for (;;) {
-            // The two checks read the same meshes and nothing else: one on each core.
-            std::future<std::vector<FaceHandle>> through_future =
-                std::async(std::launch::async, [&] { return throughTheEnamel(dentine, checked_against_enamel); });
+            // (The two checks one after the other, each on both cores: side by side, each of their
+            // loops took threads of its own.)
+            std::vector<FaceHandle> through_enamel = throughTheEnamel(dentine, checked_against_enamel);
             std::vector<FacePair> crossings =
                 checking_all ? selfIntersections(dentine, checked) : selfIntersectionsOf(dentine, checked, all_faces);
-            std::vector<FaceHandle> through_enamel = through_future.get();
             bool zone_found_now = false;
             if (round == options_.scan_crossings_round && scan_crossing_zone.empty() && !crossings.empty()) {
                 if (!kept_zone.empty()) {
