@@ -146,7 +146,7 @@ class DentineOffset {
 public:
     DentineOffset(const ToothMesh& enamel, const glm::dvec3& height_axis, const EnamelThickness& thickness,
                   const RobustOffsetOptions& options, RobustOffsetReport& out, const LocalEdit* edit)
-        : enamel_(enamel), adjacency_(enamel), options_(options), out_(out), edit_(edit),
+        : enamel_(enamel), adjacency_owner_(adjacencyOf(enamel, edit)), adjacency_(*adjacency_owner_), options_(options), out_(out), edit_(edit),
           kept_(edit && edit->previous_state ? edit->previous_state : nullptr), n_(enamel.n_vertices()),
           target_(layers::enamelThickness(enamel, height_axis, thickness)),
           axis_(glm::normalize(height_axis)), enamel_point_(n_), margin_(n_, 0), active_(n_, 1), warm_(n_, 0),
@@ -160,7 +160,7 @@ public:
 
     // What this build found at each vertex, for the next edit.
     OffsetState state() const {
-        return {inward_, room_, offset_, queries_ ? queries_->wholeEnamel() : nullptr, left_out_, no_inside_zone_};
+        return {inward_, room_, offset_, queries_ ? queries_->wholeEnamel() : nullptr, adjacency_owner_, left_out_, no_inside_zone_};
     }
 
     // (Each mesh is returned as a prvalue or by the name every return gives, never copied: the
@@ -190,6 +190,13 @@ public:
     }
 
 private:
+    // The enamel's neighbourhoods: after an edit, the last build's (an edit moves vertices, and
+    // the mesh is otherwise the same).
+    static std::shared_ptr<const MeshAdjacency> adjacencyOf(const ToothMesh& enamel, const LocalEdit* edit) {
+        if (edit && edit->previous_state && edit->previous_state->adjacency) return edit->previous_state->adjacency;
+        return std::make_shared<const MeshAdjacency>(enamel);
+    }
+
     // A boundary vertex keeps to the margin's plane (a crown shell's cervical line, which the
     // dentine's follows) only where that plane leads into the tooth under each face around it.
     // Where it does not (an intraoral scan's ragged gum cut, which runs over the lingual floor and
@@ -287,12 +294,10 @@ private:
                     if (source[w.idx()] < 0 && glm::length(enamel_point_[w.idx()] - enamel_point_[source[i]]) < t_high_)
                         source[w.idx()] = source[i], front.push_back(w.idx());
             }
-            for (const auto f : enamel_.faces())
-                for (const auto v : enamel_.fv_range(f))
-                    if (asked[v.idx()]) {
-                        query_faces_.push_back(f);
-                        break;
-                    }
+            for (std::size_t f = 0; f < adjacency_.faceCount(); ++f) {
+                const std::array<int, 3>& c = adjacency_.corners(int(f));
+                if (asked[std::size_t(c[0])] || asked[std::size_t(c[1])] || asked[std::size_t(c[2])]) query_faces_.emplace_back(int(f));
+            }
         }
         return Status::success();
     }
@@ -1115,7 +1120,8 @@ private:
 
     const ToothMesh& enamel_;
     // The enamel's neighbourhoods, which the dentine shares until faces are left out (step 7).
-    const MeshAdjacency adjacency_;
+    const std::shared_ptr<const MeshAdjacency> adjacency_owner_;
+    const MeshAdjacency& adjacency_;
     const RobustOffsetOptions& options_;
     RobustOffsetReport& out_;
     const LocalEdit* edit_;
@@ -1165,7 +1171,9 @@ Result<ToothMesh> offsetDentine(const ToothMesh& enamel, const glm::dvec3& heigh
          edit->previous_state->offset.size() != n ||
          (!edit->previous_state->left_out.empty() && edit->previous_state->left_out.size() != enamel.n_faces()) ||
          (!edit->previous_state->no_inside_zone.empty() && edit->previous_state->no_inside_zone.size() != enamel.n_faces()) ||
-         (edit->previous_state->enamel_tree && edit->previous_state->enamel_tree->size() != enamel.n_faces())))
+         (edit->previous_state->enamel_tree && edit->previous_state->enamel_tree->size() != enamel.n_faces()) ||
+         (edit->previous_state->adjacency && (edit->previous_state->adjacency->vertexCount() != n ||
+                                              edit->previous_state->adjacency->faceCount() != enamel.n_faces()))))
         return makeError("the edit's previous state does not match the enamel");
     Stopwatch setup;
     DentineOffset offset(enamel, height_axis, thickness, options, out, edit);

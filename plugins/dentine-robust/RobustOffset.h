@@ -34,6 +34,7 @@
 #include <vector>
 
 namespace opal {
+class MeshAdjacency;
 class PatchedTriangleBvh;
 }
 
@@ -94,6 +95,8 @@ struct OffsetState {
     // The hierarchy over the enamel's triangles, patched with the faces the next edit moves
     // instead of built anew.
     std::shared_ptr<const PatchedTriangleBvh> enamel_tree;
+    // The enamel's neighbourhoods, which an edit (it moves vertices only) leaves as they were.
+    std::shared_ptr<const MeshAdjacency> adjacency;
     // Per enamel face, where the scan has no inside: the faces left out of the dentine (those the
     // edit does not reach stay out), and those around the scan's own crossings. Empty if none.
     std::vector<char> left_out, no_inside_zone;
