@@ -756,6 +756,34 @@ private:
         return left;
     }
 
+    // The dentine's normals, as recomputeNormals makes them (the area-weighted face normals summed
+    // at each vertex), on both cores from the enamel's neighbourhoods; where faces were left out,
+    // from its own.
+    void placeNormals(ToothMesh& dentine) const {
+        if (dentine.n_faces() != adjacency_.faceCount()) {
+            recomputeNormals(dentine);
+            return;
+        }
+        std::vector<OpenMesh::Vec3f> cross(dentine.n_faces());
+        parallelFor(dentine.n_faces(), [&](std::size_t begin, std::size_t end) {
+            for (std::size_t f = begin; f < end; ++f) {
+                const std::array<int, 3>& c = adjacency_.corners(int(f));
+                const OpenMesh::Vec3f& a = dentine.point(VertexHandle(c[0]));
+                cross[f] = OpenMesh::cross(dentine.point(VertexHandle(c[1])) - a, dentine.point(VertexHandle(c[2])) - a);
+                const float length = cross[f].norm();
+                dentine.set_normal(FaceHandle(int(f)), length > 0.f ? cross[f] / length : OpenMesh::Vec3f(0.f, 0.f, 1.f));
+            }
+        }, 8192);
+        parallelFor(n_, [&](std::size_t begin, std::size_t end) {
+            for (std::size_t i = begin; i < end; ++i) {
+                OpenMesh::Vec3f sum(0.f);
+                for (const int f : adjacency_.faces(int(i))) sum += cross[std::size_t(f)];
+                const float length = sum.norm();
+                dentine.set_normal(VertexHandle(int(i)), length > 0.f ? sum / length : OpenMesh::Vec3f(0.f, 0.f, 1.f));
+            }
+        }, 8192);
+    }
+
     // The dentine mesh's points set to the points found (position_).
     void placeAll(ToothMesh& dentine) const {
         for (std::size_t i = 0; i < n_; ++i) dentine.set_point(VertexHandle(int(i)), toVec3f(position_[i]));
@@ -1040,7 +1068,7 @@ private:
                 return built;
             }
         }
-        recomputeNormals(dentine);
+        placeNormals(dentine);
         if (state) *state = this->state();
         out_.ms.repair = clock.lap();
         return built;
