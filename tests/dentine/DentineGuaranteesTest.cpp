@@ -420,7 +420,7 @@ TEST_F(DentineGuarantees, AnEditIsUpdatedWhereItReachesAndKeepsTheGuarantees) {
     // dentine is the one built before; under it, it has moved with it.
     const ToothMesh& enamel_before = teeth.front().enamel();
     const double far = 4.0 * tooth.enamelThickness().t_max_mm;
-    std::size_t kept = 0, far_vertices = 0, moved_near = 0, near_vertices = 0;
+    std::size_t kept = 0, far_vertices = 0, moved_near = 0, near_vertices = 0, changed_in_reach = 0, in_reach = 0;
     std::vector<glm::dvec3> moved_enamel;
     for (const auto v : tooth.enamel().vertices())
         if (tooth.enamel().point(v) != enamel_before.point(v)) moved_enamel.push_back(toGlm(tooth.enamel().point(v)));
@@ -430,11 +430,18 @@ TEST_F(DentineGuarantees, AnEditIsUpdatedWhereItReachesAndKeepsTheGuarantees) {
         for (const auto& p : moved_enamel) nearest = std::min(nearest, glm::length(toGlm(tooth.enamel().point(v)) - p));
         const bool same = tooth.dentineShared()->point(v) == before->point(v);
         if (nearest > far) ++far_vertices, kept += same;
+        if (nearest > 0.0 && nearest <= 2.5 * tooth.enamelThickness().t_max_mm) ++in_reach, changed_in_reach += !same;
         if (nearest == 0.0) ++near_vertices, moved_near += !same;
     }
     EXPECT_GT(far_vertices, tooth.enamel().n_vertices() / 4);
     EXPECT_EQ(kept, far_vertices) << "an edit changed the dentine far from it";
     EXPECT_GT(moved_near, near_vertices / 2) << "the dentine under the edit did not follow it";
+    // Within its reach, the edit changes the dentine only where it changed what the dentine is
+    // made of (the directions, rooms and enamel near the points): most of it is kept exactly.
+    // (On this stroke 254 of 1,734; recomputing every point within reach from where it was
+    // changed 548.)
+    std::printf("an edit changed %zu of the %zu dentine points within 2.5 t of it that it did not move\n", changed_in_reach, in_reach);
+    EXPECT_LT(changed_in_reach, in_reach / 5);
 
     // And it is the dentine a full build gives the edited tooth, to within a small part of t.
     std::vector<Tooth> rebuilt = {checks::thickened(edited, 1).front()};
