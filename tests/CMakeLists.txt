@@ -24,8 +24,10 @@ endfunction()
 opal_add_test(opal-unit-tests
   SOURCES unit/RenderGraphTest.cpp unit/CameraTest.cpp unit/LayerGeometryTest.cpp unit/MaterialParametersTest.cpp unit/MeshCleanupTest.cpp unit/SceneTest.cpp unit/PluginKindTest.cpp unit/BoundaryLoopsTest.cpp unit/BrushTest.cpp unit/SurfacePickTest.cpp unit/MaterialControlsTest.cpp unit/LabelRegionsTest.cpp unit/EffectSettingsTest.cpp unit/VertexClusteringTest.cpp unit/NumberListTest.cpp unit/LabelPaintTest.cpp unit/TriangleBvhTest.cpp unit/ParallelForTest.cpp unit/MeshAdjacencyTest.cpp
           unit/NoInsideTest.cpp ${CMAKE_SOURCE_DIR}/plugins/dentine-robust/NoInside.cpp
+          unit/RecentDentinesTest.cpp ${CMAKE_SOURCE_DIR}/plugins/dentine-robust/RecentDentines.cpp
   LIBRARIES GTest::gtest_main)
-# A plugin's geometry that needs no plugin host (NoInside.cpp: plain OpenMesh), tested directly.
+# A plugin's parts that need no plugin host (NoInside.cpp: plain OpenMesh; RecentDentines.cpp),
+# tested directly.
 target_include_directories(opal-unit-tests PRIVATE ${CMAKE_SOURCE_DIR}/plugins/dentine-robust)
 opal_add_test(opal-reliability-tests SOURCES reliability/AtomicSaveTest.cpp reliability/SessionMeshReaderTest.cpp LIBRARIES GTest::gtest_main)
 opal_add_test(opal-optics-tests SOURCES optics/OpticsTest.cpp LIBRARIES GTest::gtest_main)

@@ -43,7 +43,8 @@ private:
         glm::dvec3 height_axis{0.0};
         EnamelThickness thickness;
     };
-    static constexpr std::size_t kKept = 32;  // a full arch of separate teeth, twice
+    static constexpr std::size_t kKept = 32;         // a full arch of separate teeth, twice
+    static constexpr std::size_t kKeptOfOneMesh = 2;  // versions of one mesh
 
     mutable std::mutex mutex_;
     std::deque<Entry> entries_;
