@@ -39,10 +39,10 @@ void RecentDentines::remember(const Tooth& tooth, std::uint64_t connectivity, co
     Entry entry{tooth.enamelShared(), std::move(dentine), std::move(state), connectivity, tooth.heightAxis(), thickness};
     std::lock_guard lock(mutex_);
     entries_.push_back(std::move(entry));
-    // Of one mesh (one tooth, edit after edit, or at other thicknesses) the newest few only: an
-    // undo finds the last of them as it was, and anything older is an edit of the newest. A crown
-    // sculpted stroke after stroke would otherwise fill the memory with all its last versions,
-    // each with its hierarchy (16 MB for the 48k U3 crown).
+    // Of one mesh (one tooth, edit after edit, or at other thicknesses) the newest few only:
+    // `find` takes the newest version it may update, and an older one only where the newer differ
+    // from the tooth by more than it may. A crown sculpted stroke after stroke would otherwise fill
+    // the memory with all its last versions, each with its hierarchy (16 MB for the 48k U3 crown).
     std::size_t same_mesh = 0;
     for (auto older = entries_.rbegin(); older != entries_.rend(); ++older)
         if (older->connectivity == connectivity && ++same_mesh > kKeptOfOneMesh) {

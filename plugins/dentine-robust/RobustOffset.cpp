@@ -294,10 +294,7 @@ private:
                     if (source[w.idx()] < 0 && glm::length(enamel_point_[w.idx()] - enamel_point_[source[i]]) < t_high_)
                         source[w.idx()] = source[i], front.push_back(w.idx());
             }
-            for (std::size_t f = 0; f < adjacency_.faceCount(); ++f) {
-                const std::array<int, 3>& c = adjacency_.corners(int(f));
-                if (asked[std::size_t(c[0])] || asked[std::size_t(c[1])] || asked[std::size_t(c[2])]) query_faces_.emplace_back(int(f));
-            }
+            query_faces_ = facesWithACornerIn(asked);
         }
         return Status::success();
     }
@@ -305,10 +302,17 @@ private:
     // The faces whose dentine is recomputed: all, or those with a corner the edit reaches.
     void findChangedFaces() {
         out_.recomputed_vertices = std::size_t(std::count(active_.begin(), active_.end(), 1));
+        changed_faces_ = facesWithACornerIn(active_);
+    }
+
+    // The faces with a corner among the vertices `marked`, in face order.
+    std::vector<FaceHandle> facesWithACornerIn(const std::vector<char>& marked) const {
+        std::vector<FaceHandle> faces;
         for (std::size_t f = 0; f < adjacency_.faceCount(); ++f) {
             const std::array<int, 3>& c = adjacency_.corners(int(f));
-            if (active_[std::size_t(c[0])] || active_[std::size_t(c[1])] || active_[std::size_t(c[2])]) changed_faces_.emplace_back(int(f));
+            if (marked[std::size_t(c[0])] || marked[std::size_t(c[1])] || marked[std::size_t(c[2])]) faces.emplace_back(int(f));
         }
+        return faces;
     }
 
     // With the last build's state, a vertex the edit did not move whose direction it left as it
@@ -756,34 +760,6 @@ private:
         return left;
     }
 
-    // The dentine's normals, as recomputeNormals makes them (the area-weighted face normals summed
-    // at each vertex), on both cores from the enamel's neighbourhoods; where faces were left out,
-    // from its own.
-    void placeNormals(ToothMesh& dentine) const {
-        if (dentine.n_faces() != adjacency_.faceCount()) {
-            recomputeNormals(dentine);
-            return;
-        }
-        std::vector<OpenMesh::Vec3f> cross(dentine.n_faces());
-        parallelFor(dentine.n_faces(), [&](std::size_t begin, std::size_t end) {
-            for (std::size_t f = begin; f < end; ++f) {
-                const std::array<int, 3>& c = adjacency_.corners(int(f));
-                const OpenMesh::Vec3f& a = dentine.point(VertexHandle(c[0]));
-                cross[f] = OpenMesh::cross(dentine.point(VertexHandle(c[1])) - a, dentine.point(VertexHandle(c[2])) - a);
-                const float length = cross[f].norm();
-                dentine.set_normal(FaceHandle(int(f)), length > 0.f ? cross[f] / length : OpenMesh::Vec3f(0.f, 0.f, 1.f));
-            }
-        }, 8192);
-        parallelFor(n_, [&](std::size_t begin, std::size_t end) {
-            for (std::size_t i = begin; i < end; ++i) {
-                OpenMesh::Vec3f sum(0.f);
-                for (const int f : adjacency_.faces(int(i))) sum += cross[std::size_t(f)];
-                const float length = sum.norm();
-                dentine.set_normal(VertexHandle(int(i)), length > 0.f ? sum / length : OpenMesh::Vec3f(0.f, 0.f, 1.f));
-            }
-        }, 8192);
-    }
-
     // The dentine mesh's points set to the points found (position_).
     void placeAll(ToothMesh& dentine) const {
         for (std::size_t i = 0; i < n_; ++i) dentine.set_point(VertexHandle(int(i)), toVec3f(position_[i]));
@@ -1068,7 +1044,7 @@ private:
                 return built;
             }
         }
-        placeNormals(dentine);
+        recomputeNormals(dentine);
         if (state) *state = this->state();
         out_.ms.repair = clock.lap();
         return built;

@@ -1,7 +1,5 @@
 #include "opal/mesh/PatchedTriangleBvh.h"
 
-#include <algorithm>
-
 namespace opal {
 
 PatchedTriangleBvh::PatchedTriangleBvh(std::vector<Triangle> triangles)
@@ -21,7 +19,7 @@ PatchedTriangleBvh PatchedTriangleBvh::replaced(const std::vector<std::pair<int,
             corners[std::size_t(latest[std::size_t(index)])] = triangle;
         }
     };
-    for (std::size_t k = 0; k < patch_indices_.size(); ++k) put(patch_indices_[k], patch_corners_[k]);
+    for (std::size_t k = 0; k < patch_indices_.size(); ++k) put(patch_indices_[k], patch_->triangle(int(k)));
     for (const auto& [index, triangle] : replacements)
         if (index >= 0 && std::size_t(index) < n) put(index, triangle);
     if (indices.size() > n / 4) {
@@ -35,9 +33,8 @@ PatchedTriangleBvh PatchedTriangleBvh::replaced(const std::vector<std::pair<int,
     auto is_replaced = std::make_shared<std::vector<char>>(n, 0);
     for (const int index : indices) (*is_replaced)[std::size_t(index)] = 1;
     patched.is_replaced_ = std::move(is_replaced);
-    patched.patch_ = std::make_shared<const TriangleBvh>(corners);
+    patched.patch_ = std::make_shared<const TriangleBvh>(std::move(corners));
     patched.patch_indices_ = std::move(indices);
-    patched.patch_corners_ = std::move(corners);
     return patched;
 }
 

@@ -112,22 +112,22 @@ struct TriangleBvh::Builder {
             for (int a = 0; a < 4; ++a)
                 min[a] = low[a] = std::numeric_limits<float>::infinity(), max[a] = high[a] = -std::numeric_limits<float>::infinity();
         }
-        static void lower(float* to, const float* from) {
+        // Each of the four floats of `to` lowered (or raised) to that of `from` where it is less
+        // (greater).
+        template <bool kLower>
+        static void reach(float* to, const float* from) {
 #if defined(__SSE__)
-            _mm_store_ps(to, _mm_min_ps(_mm_load_ps(to), _mm_load_ps(from)));
+            const __m128 a = _mm_load_ps(to), b = _mm_load_ps(from);
+            _mm_store_ps(to, kLower ? _mm_min_ps(a, b) : _mm_max_ps(a, b));
 #else
-            for (int a = 0; a < 4; ++a) to[a] = std::min(to[a], from[a]);
+            for (int k = 0; k < 4; ++k) to[k] = kLower ? std::min(to[k], from[k]) : std::max(to[k], from[k]);
 #endif
         }
-        static void raise(float* to, const float* from) {
-#if defined(__SSE__)
-            _mm_store_ps(to, _mm_max_ps(_mm_load_ps(to), _mm_load_ps(from)));
-#else
-            for (int a = 0; a < 4; ++a) to[a] = std::max(to[a], from[a]);
-#endif
+        void add(const float* box_min, const float* box_max, const float* centre_low, const float* centre_high) {
+            reach<true>(min, box_min), reach<false>(max, box_max), reach<true>(low, centre_low), reach<false>(high, centre_high);
         }
-        void add(const Ref& ref) { lower(min, ref.min), raise(max, ref.max), lower(low, ref.centre), raise(high, ref.centre); }
-        void add(const Bounds& other) { lower(min, other.min), raise(max, other.max), lower(low, other.low), raise(high, other.high); }
+        void add(const Ref& ref) { add(ref.min, ref.max, ref.centre, ref.centre); }
+        void add(const Bounds& other) { add(other.min, other.max, other.low, other.high); }
         glm::vec3 boxMin() const { return {min[0], min[1], min[2]}; }
         glm::vec3 boxMax() const { return {max[0], max[1], max[2]}; }
     };

@@ -33,7 +33,7 @@ public:
 
     std::size_t size() const { return built_->size(); }
     // How many of the triangles are answered for by the hierarchy over the replaced ones.
-    std::size_t replacedCount() const { return patch_corners_.size(); }
+    std::size_t replacedCount() const { return patch_indices_.size(); }
 
 private:
     PatchedTriangleBvh() = default;
@@ -44,7 +44,6 @@ private:
     std::shared_ptr<const std::vector<char>> is_replaced_;
     std::shared_ptr<const TriangleBvh> patch_;
     std::vector<int> patch_indices_;
-    std::vector<Triangle> patch_corners_;
 };
 
 }  // namespace opal
