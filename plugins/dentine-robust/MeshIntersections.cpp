@@ -1,12 +1,16 @@
 #include "MeshIntersections.h"
 
 #include "opal/util/ParallelFor.h"
+#include "opal/util/UnfilledVector.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/box_intersection_d.h>
 #include <CGAL/boost/graph/graph_traits_TriMesh_ArrayKernelT.h>
 
 #include <algorithm>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 #include <array>
 #include <atomic>
 #include <cmath>
@@ -15,6 +19,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <thread>
 #include <unordered_map>
 
 namespace opal::dentine {
@@ -211,46 +216,79 @@ struct UniformCells {
 // and a pair is taken in the one cell that holds the lowest corner of where the two boxes
 // overlap (both lie in it), so once. (CGAL's box intersection, which sorts the boxes and scans
 // them along one axis after another, took three times as long on a crown's 48,000 faces.) The
-// grid is dense, its cells counted and filled in two passes; a box over many cells (a long
-// sliver's) is kept aside and tested against every box. Within a cell the boxes lie in the order
-// of their low x and each is swept against those that begin before it ends.
+// grid is dense, its cells counted and filled in two passes, each on all cores over its share of
+// the boxes (each share filed after the one before it in every cell: the order of one pass); a
+// box over many cells (a long sliver's) is kept aside and tested against every box. Within a
+// cell the boxes lie in the order of their low x and each is swept against those that begin
+// before it ends.
+//
+// Each box comes with its face's corners, a corner whose star is embedded (starIsEmbedded)
+// flagged: two faces that share such a corner meet only along what they share, and are dropped
+// in the sweep, before anything else is read of them (on a dentine, most of the overlaps).
 class SurfaceGrid {
 public:
-    explicit SurfaceGrid(const std::vector<FloatBox>& boxes) : boxes_(boxes), grid_(boxes) {
+    static constexpr std::uint32_t kEmbedded = 0x80000000u;  // a corner's flag
+    using Corners = std::array<std::uint32_t, 3>;
+
+    SurfaceGrid(const std::vector<FloatBox>& boxes, const std::vector<Corners>& corners) : boxes_(boxes), corners_(corners), grid_(boxes) {
         if (boxes.empty()) return;
-        std::vector<std::array<std::int32_t, 6>> spans(boxes.size());
-        const std::size_t cells = grid_.count();
-        std::vector<std::uint32_t> count(cells + 1, 0);
-        oversized_.assign(boxes.size(), 0);
-        for (std::size_t k = 0; k < boxes.size(); ++k) {
-            if (grid_.spanOf(boxes[k], spans[k].data()) > 64) {
-                oversized_[k] = 1, oversized_list_.push_back(std::uint32_t(k));
-                continue;
+        const std::size_t n = boxes.size(), cells = grid_.count();
+        UnfilledVector<std::array<std::int32_t, 6>> spans(n);
+        oversized_.assign(n, 0);
+        parallelFor(n, [&](std::size_t begin, std::size_t end) {
+            for (std::size_t k = begin; k < end; ++k) oversized_[k] = grid_.spanOf(boxes[k], spans[k].data()) > 64;
+        }, 4096);
+        for (std::size_t k = 0; k < n; ++k)
+            if (oversized_[k]) oversized_list_.push_back(std::uint32_t(k));
+        // The boxes in shares, one a core; each share's count of entries in each cell.
+        const std::size_t shares = n >= 8192 ? std::max(1u, std::thread::hardware_concurrency()) : 1;
+        std::vector<std::vector<std::uint32_t>> count(shares);
+        auto share = [&](std::size_t s) { return std::pair<std::size_t, std::size_t>{n * s / shares, n * (s + 1) / shares}; };
+        auto eachShare = [&](auto&& body) { parallelTasks(shares, body); };
+        eachShare([&](std::size_t s) {
+            count[s].assign(cells, 0);
+            const auto [first, last] = share(s);
+            for (std::size_t k = first; k < last; ++k)
+                if (!oversized_[k]) grid_.forCells(spans[k].data(), [&](std::size_t cell) { return ++count[s][cell], false; });
+        });
+        // Where each cell's entries begin, and within it where each share's do.
+        start_.assign(cells + 1, 0);
+        for (std::size_t c = 0; c < cells; ++c) {
+            std::uint32_t at = start_[c];
+            for (std::size_t s = 0; s < shares; ++s) {
+                const std::uint32_t entries = count[s][c];
+                count[s][c] = at, at += entries;
             }
-            grid_.forCells(spans[k].data(), [&](std::size_t cell) { return ++count[cell + 1], false; });
+            start_[c + 1] = at;
         }
-        for (std::size_t c = 1; c < count.size(); ++c) count[c] += count[c - 1];
-        start_ = count;
-        entries_.resize(count.back());
-        for (std::size_t k = 0; k < boxes.size(); ++k)
-            if (!oversized_[k])
-                grid_.forCells(spans[k].data(), [&](std::size_t cell) {
-                    entries_[count[cell]++] = {boxes[k], std::uint32_t(k), {spans[k][0], spans[k][1], spans[k][2]}};
-                    return false;
-                });
+        UnfilledVector<std::uint32_t> filed(start_.back());  // the boxes in each cell, cell after cell
+        eachShare([&](std::size_t s) {
+            const auto [first, last] = share(s);
+            for (std::size_t k = first; k < last; ++k)
+                if (!oversized_[k]) grid_.forCells(spans[k].data(), [&](std::size_t cell) { return filed[count[s][cell]++] = std::uint32_t(k), false; });
+        });
         // Each cell's boxes in the order of their low x, so that a box is compared only with the
-        // ones after it that begin before it ends (a sweep), not with all of the cell's.
+        // ones after it that begin before it ends (a sweep), not with all of the cell's; then laid
+        // out lane by lane (Lanes).
+        lanes_.resize(filed.size());
         parallelFor(cells, [&](std::size_t begin, std::size_t end) {
-            for (std::size_t c = begin; c < end; ++c)
-                if (start_[c + 1] - start_[c] > 1)
-                    std::sort(entries_.begin() + std::ptrdiff_t(start_[c]), entries_.begin() + std::ptrdiff_t(start_[c + 1]),
-                              [](const Entry& a, const Entry& b) { return a.box.low[0] < b.box.low[0]; });
+            const std::size_t nx = std::size_t(grid_.size[0]), ny = std::size_t(grid_.size[1]);
+            for (std::size_t c = begin; c < end; ++c) {
+                const auto first = filed.begin() + std::ptrdiff_t(start_[c]), last = filed.begin() + std::ptrdiff_t(start_[c + 1]);
+                if (last - first > 1)
+                    std::sort(first, last, [&](std::uint32_t a, std::uint32_t b) { return boxes[a].low[0] < boxes[b].low[0]; });
+                const std::int32_t at[3] = {std::int32_t(c % nx), std::int32_t(c / nx % ny), std::int32_t(c / (nx * ny))};
+                for (std::uint32_t e = start_[c]; e < start_[c + 1]; ++e) {
+                    const std::uint32_t k = filed[e];
+                    lanes_.set(e, k, boxes[k], corners[k], spans[k].data(), at);
+                }
+            }
         }, 8192);
     }
 
-    // Calls `visit(pairs)` with the pairs (i, j) of overlapping boxes that `keep(i, j)` keeps, each
-    // pair once, a batch at a time from several threads at once. (`keep` is asked as each pair is
-    // found, so that those it drops, most of them, are never gathered.)
+    // Calls `visit(pairs)` with the pairs (i, j) of overlapping boxes that share no flagged corner
+    // and that `keep(i, j)` keeps, each pair once, a batch at a time from several threads at once.
+    // (`keep` is asked as each pair is found, so that those it drops are never gathered.)
     template <class Keep, class Visit>
     void forEachOverlap(Keep&& keep, Visit&& visit) const {
         if (boxes_.empty()) return;
@@ -260,21 +298,11 @@ public:
             for (std::size_t c = begin; c < end; ++c) {
                 const std::uint32_t first = start_[c], last = start_[c + 1];
                 if (last - first < 2) continue;
-                const std::size_t nx = std::size_t(grid_.size[0]), ny = std::size_t(grid_.size[1]);
-                const std::int32_t at[3] = {std::int32_t(c % nx), std::int32_t(c / nx % ny), std::int32_t(c / (nx * ny))};
                 for (std::uint32_t i = first; i < last; ++i)
-                    for (std::uint32_t j = i + 1; j < last && entries_[j].box.low[0] <= entries_[i].box.high[0]; ++j) {
-                        const Entry &a = entries_[i], &b = entries_[j];
-                        // (In x they overlap: b begins after a does, and before a ends.)
-                        if (!(a.box.low[1] <= b.box.high[1] && b.box.low[1] <= a.box.high[1] && a.box.low[2] <= b.box.high[2] &&
-                              b.box.low[2] <= a.box.high[2]))
-                            continue;
-                        // Taken in the cell of the lowest corner of the overlap only (the cell of
-                        // the larger of two coordinates is the larger of their cells).
-                        if (std::max(a.lowest[0], b.lowest[0]) == at[0] && std::max(a.lowest[1], b.lowest[1]) == at[1] &&
-                            std::max(a.lowest[2], b.lowest[2]) == at[2] && keep(a.index, b.index))
-                            pairs.emplace_back(a.index, b.index);
-                    }
+                    lanes_.sweep(i, last, [&](std::uint32_t j) {
+                        const std::uint32_t f = lanes_.index[i], g = lanes_.index[j];
+                        if (keep(f, g)) pairs.emplace_back(f, g);
+                    });
             }
             if (!pairs.empty()) visit(pairs);
         }, 4096);
@@ -282,22 +310,100 @@ public:
         std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
         for (const std::uint32_t k : oversized_list_)
             for (std::uint32_t j = 0; j < boxes_.size(); ++j)
-                if (j != k && (!oversized_[j] || j > k) && overlap(boxes_[k], boxes_[j]) && keep(k, j)) pairs.emplace_back(k, j);
+                if (j != k && (!oversized_[j] || j > k) && overlap(boxes_[k], boxes_[j]) && !shareAFlaggedCorner(corners_[k], corners_[j]) &&
+                    keep(k, j))
+                    pairs.emplace_back(k, j);
         if (!pairs.empty()) visit(pairs);
     }
 
 private:
-    // A box as filed in a cell: itself, which box it is, and its lowest corner's cell.
-    struct Entry {
-        FloatBox box;
-        std::uint32_t index;
-        std::int32_t lowest[3];
+    // The boxes as filed in the cells, each of their fields in an array of its own, so that the
+    // sweep compares a box with four others at once: its box, which box it is, its face's corners,
+    // and a field for the cell's test (whether a box's lowest
+    // corner lies in the cell along each axis, a bit each: both lie in it, so a pair's overlap
+    // has its lowest corner there when along each axis one of them has).
+    struct Lanes {
+        static constexpr std::size_t kPadding = 4;  // beyond the end, for the last loads
+        UnfilledVector<float> low_x, high_x, low_y, high_y, low_z, high_z;
+        UnfilledVector<std::int32_t> home;
+        UnfilledVector<std::uint32_t> index, corner[3];
+
+        // For n entries, which are set on all cores (the padding is set here: read, and ignored).
+        void resize(std::size_t n) {
+            for (auto* lane : {&low_x, &high_x, &low_y, &high_y, &low_z, &high_z}) {
+                lane->resize(n + kPadding);
+                std::fill(lane->begin() + std::ptrdiff_t(n), lane->end(), 0.0f);
+            }
+            home.resize(n + kPadding);
+            std::fill(home.begin() + std::ptrdiff_t(n), home.end(), 0);
+            for (auto* lane : {&index, &corner[0], &corner[1], &corner[2]}) {
+                lane->resize(n + kPadding);
+                std::fill(lane->begin() + std::ptrdiff_t(n), lane->end(), 0u);
+            }
+        }
+        // Entry e: box k, whose cells begin at `lowest`, in the cell at `at`.
+        void set(std::size_t e, std::uint32_t k, const FloatBox& box, const Corners& corners, const std::int32_t lowest[3],
+                 const std::int32_t at[3]) {
+            low_x[e] = box.low[0], high_x[e] = box.high[0], low_y[e] = box.low[1], high_y[e] = box.high[1], low_z[e] = box.low[2],
+            high_z[e] = box.high[2], index[e] = k;
+            for (int c = 0; c < 3; ++c) corner[c][e] = corners[std::size_t(c)];
+            home[e] = (lowest[0] == at[0] ? 1 : 0) | (lowest[1] == at[1] ? 2 : 0) | (lowest[2] == at[2] ? 4 : 0);
+        }
+
+        // Calls `overlapping(j)` for each entry j after i of its cell (which ends at `last`) whose
+        // box overlaps i's, whose pair with i is the cell's to take, and which shares no flagged
+        // corner with i, in order.
+        template <class Overlapping>
+        void sweep(std::uint32_t i, std::uint32_t last, Overlapping&& overlapping) const {
+            std::uint32_t j = i + 1;
+#if defined(__SSE2__)
+            const __m128 a_high_x = _mm_set1_ps(high_x[i]), a_low_y = _mm_set1_ps(low_y[i]), a_high_y = _mm_set1_ps(high_y[i]),
+                         a_low_z = _mm_set1_ps(low_z[i]), a_high_z = _mm_set1_ps(high_z[i]);
+            const __m128i a_home = _mm_set1_epi32(home[i]), all_axes = _mm_set1_epi32(7);
+            // i's flagged corners (an unflagged one as a number no corner has: a flagged corner
+            // is below it).
+            __m128i a_flagged[3];
+            for (int c = 0; c < 3; ++c)
+                a_flagged[c] = _mm_set1_epi32(int(corner[c][i] & kEmbedded ? corner[c][i] : 0xffffffffu));
+            for (; j < last; j += 4) {
+                // (In x they overlap: b begins after a does, and before a ends; the boxes lie in
+                // the order of their low x, so the first that begins after a ends ends the sweep.)
+                const int begun = _mm_movemask_ps(_mm_cmple_ps(_mm_loadu_ps(&low_x[j]), a_high_x)) & ((1 << std::min(4u, last - j)) - 1);
+                if (begun == 0) return;
+                const __m128 in_y = _mm_and_ps(_mm_cmple_ps(a_low_y, _mm_loadu_ps(&high_y[j])), _mm_cmple_ps(_mm_loadu_ps(&low_y[j]), a_high_y));
+                const __m128 in_z = _mm_and_ps(_mm_cmple_ps(a_low_z, _mm_loadu_ps(&high_z[j])), _mm_cmple_ps(_mm_loadu_ps(&low_z[j]), a_high_z));
+                const __m128i ours = _mm_cmpeq_epi32(
+                    _mm_or_si128(a_home, _mm_loadu_si128(reinterpret_cast<const __m128i*>(&home[j]))), all_axes);
+                __m128i shared = _mm_setzero_si128();
+                for (int c = 0; c < 3; ++c) {
+                    const __m128i b_corner = _mm_loadu_si128(reinterpret_cast<const __m128i*>(&corner[c][j]));
+                    for (int d = 0; d < 3; ++d) shared = _mm_or_si128(shared, _mm_cmpeq_epi32(a_flagged[d], b_corner));
+                }
+                const __m128 taken = _mm_andnot_ps(_mm_castsi128_ps(shared), _mm_castsi128_ps(ours));
+                int found = begun & _mm_movemask_ps(_mm_and_ps(_mm_and_ps(in_y, in_z), taken));
+                for (; found; found &= found - 1) overlapping(j + std::uint32_t(__builtin_ctz(unsigned(found))));
+                if (begun != 15) return;
+            }
+#else
+            for (; j < last && low_x[j] <= high_x[i]; ++j)
+                if (low_y[i] <= high_y[j] && low_y[j] <= high_y[i] && low_z[i] <= high_z[j] && low_z[j] <= high_z[i] &&
+                    (home[i] | home[j]) == 7 && !shareAFlaggedCorner({corner[0][i], corner[1][i], corner[2][i]}, {corner[0][j], corner[1][j], corner[2][j]}))
+                    overlapping(j);
+#endif
+        }
     };
 
+    static bool shareAFlaggedCorner(const Corners& f, const Corners& g) {
+        for (const std::uint32_t u : f)
+            if ((u & kEmbedded) && (u == g[0] || u == g[1] || u == g[2])) return true;
+        return false;
+    }
+
     const std::vector<FloatBox>& boxes_;
+    const std::vector<Corners>& corners_;
     UniformCells grid_;
     std::vector<std::uint32_t> start_;  // per cell, where its entries begin (one more at the end)
-    std::vector<Entry> entries_;        // the boxes in each cell, cell after cell
+    Lanes lanes_;                       // the boxes in each cell, cell after cell
     std::vector<char> oversized_;               // per box: kept aside, not filed in the cells
     std::vector<std::uint32_t> oversized_list_;  // those boxes
 };
@@ -470,30 +576,11 @@ bool starIsEmbedded(const ToothMesh& mesh, ToothMesh::VertexHandle v) {
 // dentine, four pairs in five. On all cores.
 std::vector<FacePair> selfIntersectionsAmong(const ToothMesh& mesh, const std::vector<ToothMesh::FaceHandle>& faces,
                                              const std::vector<char>& embedded) {
-    std::vector<FacePair> pairs;
-    std::vector<FaceCorners> corners(faces.size());
-    std::vector<std::array<int, 3>> indices(faces.size());  // apart: the test of shared corners reads only these
-    std::vector<FloatBox> boxes;
-    std::vector<std::uint32_t> boxed;  // the faces (places in `faces`) with a box: all but the degenerate
-    boxes.reserve(faces.size()), boxed.reserve(faces.size());
-    for (std::size_t k = 0; k < faces.size(); ++k) {
-        const auto h = mesh.halfedge_handle(faces[k]);
-        const std::array<ToothMesh::VertexHandle, 3> v = {mesh.to_vertex_handle(h), mesh.to_vertex_handle(mesh.next_halfedge_handle(h)),
-                                                          mesh.from_vertex_handle(h)};
-        FloatBox box{};
-        for (std::size_t c = 0; c < 3; ++c) {
-            const auto& q = mesh.point(v[c]);
-            corners[k].index[c] = indices[k][c] = v[c].idx();
-            corners[k].point[c] = Kernel::Point_3(q[0], q[1], q[2]);
-            for (int a = 0; a < 3; ++a) box.low[a] = c ? std::min(box.low[a], q[a]) : q[a], box.high[a] = c ? std::max(box.high[a], q[a]) : q[a];
-        }
-        const auto& p = corners[k].point;
-        if (CGAL::collinear(p[0], p[1], p[2])) {
-            pairs.emplace_back(faces[k], faces[k]);
-            continue;
-        }
-        boxes.push_back(box), boxed.push_back(std::uint32_t(k));
-    }
+    // Each face's corners, box and plane, on all cores; then the degenerate ones set aside, in
+    // the faces' order.
+    UnfilledVector<FaceCorners> corners(faces.size());
+    UnfilledVector<FloatBox> face_boxes(faces.size());
+    std::vector<char> degenerate(faces.size(), 0);
     // Each face's plane, for a first look at two faces apart: where one lies clearly on one
     // side of the other's plane they do not meet, as CGAL's test would find with its first three
     // orientations. "Clearly": beyond a bound on the rounding of the height, which is below
@@ -502,15 +589,47 @@ std::vector<FacePair> selfIntersectionsAmong(const ToothMesh& mesh, const std::v
     struct Plane {
         double corner[3], normal[3], scale;
     };
-    std::vector<Plane> planes(faces.size());
+    UnfilledVector<Plane> planes(faces.size());
+    parallelFor(faces.size(), [&](std::size_t begin, std::size_t end) {
+        for (std::size_t k = begin; k < end; ++k) {
+            const auto h = mesh.halfedge_handle(faces[k]);
+            const std::array<ToothMesh::VertexHandle, 3> v = {mesh.to_vertex_handle(h), mesh.to_vertex_handle(mesh.next_halfedge_handle(h)),
+                                                              mesh.from_vertex_handle(h)};
+            FloatBox& box = face_boxes[k];
+            FaceCorners face;
+            for (std::size_t c = 0; c < 3; ++c) {
+                const auto& q = mesh.point(v[c]);
+                face.index[c] = v[c].idx();
+                face.point[c] = Kernel::Point_3(q[0], q[1], q[2]);
+                for (int a = 0; a < 3; ++a) box.low[a] = c ? std::min(box.low[a], q[a]) : q[a], box.high[a] = c ? std::max(box.high[a], q[a]) : q[a];
+            }
+            makeAt(corners, k, face);
+            const auto& p = corners[k].point;
+            degenerate[k] = CGAL::collinear(p[0], p[1], p[2]);
+            Plane& plane = planes[k];
+            double e1[3], e2[3];
+            for (int a = 0; a < 3; ++a) plane.corner[a] = p[0][a], e1[a] = p[1][a] - p[0][a], e2[a] = p[2][a] - p[0][a];
+            plane.normal[0] = e1[1] * e2[2] - e1[2] * e2[1], plane.normal[1] = e1[2] * e2[0] - e1[0] * e2[2],
+            plane.normal[2] = e1[0] * e2[1] - e1[1] * e2[0];
+            plane.scale = 1e-13 * (std::abs(e1[0]) + std::abs(e1[1]) + std::abs(e1[2])) * (std::abs(e2[0]) + std::abs(e2[1]) + std::abs(e2[2]));
+        }
+    }, 2048);
+    std::vector<FacePair> pairs;
+    std::vector<FloatBox> boxes;
+    std::vector<SurfaceGrid::Corners> box_corners;  // with the embedded ones flagged
+    std::vector<std::uint32_t> boxed;  // the faces (places in `faces`) with a box: all but the degenerate
+    boxes.reserve(faces.size()), box_corners.reserve(faces.size()), boxed.reserve(faces.size());
     for (std::size_t k = 0; k < faces.size(); ++k) {
-        const auto& p = corners[k].point;
-        Plane& plane = planes[k];
-        double e1[3], e2[3];
-        for (int a = 0; a < 3; ++a) plane.corner[a] = p[0][a], e1[a] = p[1][a] - p[0][a], e2[a] = p[2][a] - p[0][a];
-        plane.normal[0] = e1[1] * e2[2] - e1[2] * e2[1], plane.normal[1] = e1[2] * e2[0] - e1[0] * e2[2],
-        plane.normal[2] = e1[0] * e2[1] - e1[1] * e2[0];
-        plane.scale = 1e-13 * (std::abs(e1[0]) + std::abs(e1[1]) + std::abs(e1[2])) * (std::abs(e2[0]) + std::abs(e2[1]) + std::abs(e2[2]));
+        if (degenerate[k]) {
+            pairs.emplace_back(faces[k], faces[k]);
+            continue;
+        }
+        SurfaceGrid::Corners tagged;
+        for (std::size_t c = 0; c < 3; ++c) {
+            const int u = corners[k].index[c];
+            tagged[c] = std::uint32_t(u) | (embedded[std::size_t(u)] ? SurfaceGrid::kEmbedded : 0u);
+        }
+        boxes.push_back(face_boxes[k]), box_corners.push_back(tagged), boxed.push_back(std::uint32_t(k));
     }
     auto clearlyAside = [&](std::uint32_t f, std::uint32_t g) {
         const Plane& plane = planes[f];
@@ -523,21 +642,17 @@ std::vector<FacePair> selfIntersectionsAmong(const ToothMesh& mesh, const std::v
         }
         return above == 3 || below == 3;
     };
-    // A pair is tested unless it is ruled out: faces around an embedded star, or faces apart
-    // that lie clearly aside.
+    // A pair is tested unless it is ruled out: faces around an embedded star (the grid drops
+    // those), or faces apart that lie clearly aside.
     auto mayMeet = [&](std::uint32_t i, std::uint32_t j) {
         const std::uint32_t a = boxed[i], b = boxed[j];
-        const std::array<int, 3> &f = indices[a], &g = indices[b];
-        bool shared = false;
+        const std::array<int, 3> &f = corners[a].index, &g = corners[b].index;
         for (const int u : f)
-            if (u == g[0] || u == g[1] || u == g[2]) {
-                if (embedded[std::size_t(u)]) return false;
-                shared = true;
-            }
-        return shared || !(clearlyAside(a, b) || clearlyAside(b, a));
+            if (u == g[0] || u == g[1] || u == g[2]) return true;
+        return !(clearlyAside(a, b) || clearlyAside(b, a));
     };
     std::mutex found;
-    SurfaceGrid(boxes).forEachOverlap(mayMeet, [&](std::vector<std::pair<std::uint32_t, std::uint32_t>>& overlapping) {
+    SurfaceGrid(boxes, box_corners).forEachOverlap(mayMeet, [&](std::vector<std::pair<std::uint32_t, std::uint32_t>>& overlapping) {
         std::vector<FacePair> crossing;
         for (const auto& [i, j] : overlapping) {
             const std::uint32_t a = boxed[i], b = boxed[j];

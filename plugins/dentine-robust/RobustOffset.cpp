@@ -611,6 +611,26 @@ private:
         std::vector<int> folded_faces;
         for (std::size_t k = 0; k < changed_faces_.size(); ++k)
             if (verdict[k]) folded_faces.push_back(changed_faces_[k].idx()), is_folded[changed_faces_[k].idx()] = 1;
+        // The faces a round can change (the zone): those with a corner in a region so far, whose
+        // normals change, and the faces across their edges, whose verdicts may (a face's verdict
+        // depends on its normal and its neighbours'), as the regions reach them. The rounds sweep
+        // these rather than every face with a recomputed corner: the folds' regions cover under
+        // half of a crown. A folded face has a corner in the region made from it, so the zone
+        // holds every folded face.
+        std::vector<char> judged_here(enamel_.n_faces(), 0), in_zone(enamel_.n_faces(), 0), reached(n_, 0);
+        for (const auto f : changed_faces_) judged_here[f.idx()] = 1;
+        std::vector<int> zone;
+        auto reachZone = [&](const std::vector<VertexHandle>& region) {
+            for (const auto v : region) {
+                if (reached[v.idx()]) continue;
+                reached[v.idx()] = 1;
+                for (const int f : adjacency_.faces(v.idx())) {
+                    if (!in_zone[std::size_t(f)]) in_zone[std::size_t(f)] = 1, zone.push_back(f);
+                    for (const int g : adjacency_.across(f))
+                        if (g >= 0 && !in_zone[std::size_t(g)]) in_zone[std::size_t(g)] = 1, zone.push_back(g);
+                }
+            }
+        };
         std::vector<char> in_region(n_, 0);
         // Folds that smoothing does not undo in a few rounds are left to the repair.
         std::size_t fewest_folded = std::numeric_limits<std::size_t>::max();
@@ -629,6 +649,7 @@ private:
                 ++stalled;
             growRegion(adjacency_, 2, in_region, region);
             keepActive(region);
+            reachZone(region);
             smoothRegion(adjacency_, region, margin_, axis_, 4, position_);
             parallelFor(region.size(), [&](std::size_t begin, std::size_t end) {
                 for (std::size_t k = begin; k < end; ++k) {
@@ -643,29 +664,29 @@ private:
             });
             // The faces around the points that moved get new normals; they and their neighbours
             // are judged again, the others keep their verdicts (inactive ones, after an edit).
-            // (Each a sweep over the faces with a recomputed corner, and their neighbours, on both
-            // cores: cheaper than gathering the few thousand faces around the region one by one on
-            // one. The region's points are recomputed ones: their faces are among those.)
-            parallelFor(measured.size(), [&](std::size_t begin, std::size_t end) {
+            // (Each a sweep over the zone on both cores: cheaper than gathering the few thousand
+            // faces around the region one by one on one.)
+            parallelFor(zone.size(), [&](std::size_t begin, std::size_t end) {
                 for (std::size_t k = begin; k < end; ++k) {
-                    const std::size_t f = std::size_t(measured[k]);
+                    const std::size_t f = std::size_t(zone[k]);
                     const std::array<int, 3>& c = adjacency_.corners(int(f));
                     moved[f] = in_region[std::size_t(c[0])] | in_region[std::size_t(c[1])] | in_region[std::size_t(c[2])];
                     if (moved[f]) face_normal[f] = faceNormal(int(f));
                 }
             }, 8192);
             for (const auto v : region) in_region[v.idx()] = 0;
-            parallelFor(changed_faces_.size(), [&](std::size_t begin, std::size_t end) {
+            parallelFor(zone.size(), [&](std::size_t begin, std::size_t end) {
                 for (std::size_t k = begin; k < end; ++k) {
-                    const std::size_t f = std::size_t(changed_faces_[k].idx());
+                    const std::size_t f = std::size_t(zone[k]);
+                    if (!judged_here[f]) continue;
                     bool judged = moved[f];
                     for (const int g : adjacency_.across(int(f))) judged = judged || (g >= 0 && moved[std::size_t(g)]);
                     if (judged) is_folded[f] = folded(int(f));
                 }
             }, 8192);
             folded_faces.clear();
-            for (const auto f : changed_faces_)
-                if (is_folded[f.idx()]) folded_faces.push_back(f.idx());
+            for (const int f : zone)
+                if (is_folded[std::size_t(f)]) folded_faces.push_back(f);
         }
     }
 

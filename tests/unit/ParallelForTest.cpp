@@ -100,3 +100,31 @@ TEST(ParallelFor, ManyShortLoopsInARowEachVisitEveryIndexOnce) {
     }
     for (std::size_t i = 0; i < count; ++i) ASSERT_EQ(visits[i].load(), int(loops)) << "index " << i;
 }
+
+// Each task runs once, however many there are against the threads.
+TEST(ParallelTasks, RunsEachTaskOnce) {
+    for (const std::size_t count : {std::size_t(0), std::size_t(1), std::size_t(2), std::size_t(3), std::size_t(64)}) {
+        std::vector<std::atomic<int>> runs(count);
+        parallelTasks(count, [&](std::size_t task) {
+            ASSERT_LT(task, count);
+            runs[task].fetch_add(1);
+        });
+        for (std::size_t i = 0; i < count; ++i) ASSERT_EQ(runs[i].load(), 1) << "task " << i << " of " << count;
+    }
+}
+
+// Two tasks run on two threads where the machine has them (parallelFor's chunks would give both to
+// one): the first waits (up to five seconds) for the second to start elsewhere.
+TEST(ParallelTasks, TwoTasksRunSideBySide) {
+    if (std::thread::hardware_concurrency() < 2) GTEST_SKIP() << "one hardware thread";
+    std::mutex mutex;
+    std::condition_variable changed;
+    std::set<std::thread::id> threads;
+    parallelTasks(2, [&](std::size_t task) {
+        std::unique_lock lock(mutex);
+        threads.insert(std::this_thread::get_id());
+        changed.notify_all();
+        if (task == 0) changed.wait_for(lock, std::chrono::seconds(5), [&] { return threads.size() > 1; });
+    });
+    EXPECT_EQ(threads.size(), 2u);
+}

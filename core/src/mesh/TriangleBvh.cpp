@@ -102,7 +102,7 @@ struct TriangleBvh::Builder {
         std::memcpy(&ref.centre[3], &index, sizeof index);
         return ref;
     }
-    std::vector<Ref> refs;
+    UnfilledVector<Ref> refs;
 
     // The bounds of a range of triangles: of their boxes, and of their centroids (min, max; low,
     // high).
@@ -266,7 +266,7 @@ TriangleBvh::TriangleBvh(std::vector<Triangle> triangles) {
         for (std::size_t k = begin; k < end; ++k) {
             const std::uint32_t i = builder.refs[k].index();
             slot_[i] = std::uint32_t(k);
-            triangles_[k] = item(triangles[i], int(i));
+            makeAt(triangles_, k, item(triangles[i], int(i)));
         }
     }, 8192);
     // A query point rounded to floats moves by up to half a unit in the last place of its

@@ -13,6 +13,8 @@
 // lies beyond the best distance so far, and a triangle as soon as its plane does, before its
 // closest point is sought. Read-only once built: queries are safe from several threads.
 
+#include "opal/util/UnfilledVector.h"
+
 #include <glm/vec3.hpp>
 
 #include <array>
@@ -118,11 +120,11 @@ private:
     template <class Skip>
     int signedCrossings(const glm::dvec3& origin, const glm::dvec3& direction, const Skip& skip) const;
 
-    std::vector<Item> triangles_;
+    UnfilledVector<Item> triangles_;
     std::vector<Node> nodes_;
     std::vector<WideNode> wide_;
     float query_padding_ = 0.0f;  // of the wide boxes, for the rounding of a query point to floats
-    std::vector<std::uint32_t> slot_;  // where each triangle given lies in triangles_
+    UnfilledVector<std::uint32_t> slot_;  // where each triangle given lies in triangles_
 };
 
 // The point of triangle abc closest to p (Ericson, Real-Time Collision Detection, 5.1.5).

@@ -44,4 +44,17 @@ void parallelFor(std::size_t count, Body&& body, std::size_t min_per_thread = 51
     for (auto& worker : workers) worker.join();
 }
 
+// Runs `task(i)` for each i in [0, count) on every hardware thread, each taking the next task as
+// it finishes the last: for a few large tasks (a loop's shares, one a core), which parallelFor's
+// chunks would hand to one thread.
+template <class Task>
+void parallelTasks(std::size_t count, Task&& task) {
+    std::atomic<std::size_t> next{0};
+    auto work = [&] {
+        for (std::size_t i = next.fetch_add(1); i < count; i = next.fetch_add(1)) task(i);
+    };
+    const std::size_t hardware = std::max(1u, std::thread::hardware_concurrency());
+    if (count < 2 || hardware < 2 || !WorkerPool::shared().help(std::min(count, hardware) - 1, work)) work();
+}
+
 }  // namespace opal
