@@ -141,7 +141,8 @@ bool overlap(const FloatBox& a, const FloatBox& b) {  // closed: boxes that touc
 }
 
 // A uniform grid over boxes of a surface: cells twice the typical box (a surface's faces are
-// alike in size), and no more than about two million of them (an arch's grid). Which cell a
+// alike in size), larger where that would make more cells than asked for, and never more than
+// about two million (an arch's grid). Which cell a
 // coordinate falls in along an axis is the same wherever it is asked and never decreases along
 // the axis (clamped to the grid), so two boxes that overlap share the cell of the lowest corner of
 // where they do.
@@ -151,7 +152,9 @@ struct UniformCells {
     std::int32_t size[3] = {1, 1, 1};
 
     UniformCells() = default;
-    explicit UniformCells(const std::vector<FloatBox>& boxes) {
+    // At most `most_cells` cells (and two million).
+    UniformCells(const std::vector<FloatBox>& boxes, double most_cells) {
+        most_cells = std::min(most_cells, 2e6);
         if (boxes.empty()) return;
         std::vector<float> extents;
         extents.reserve(boxes.size());
@@ -165,8 +168,8 @@ struct UniformCells {
         for (int grown = 0; grown < 100; ++grown) {  // (a bound, for boxes that are not finite)
             double cells = 1.0;
             for (int a = 0; a < 3; ++a) cells *= std::floor((double(bounds.high[a]) - double(bounds.low[a])) / cell_size) + 1.0;
-            if (cells <= 2e6) break;
-            cell_size *= std::max(1.01, std::cbrt(cells / 2e6));
+            if (cells <= most_cells) break;
+            cell_size *= std::max(1.01, std::cbrt(cells / most_cells));
         }
         if (!std::isfinite(cell_size)) cell_size = std::numeric_limits<double>::max();
         per_cell = 1.0 / cell_size;
@@ -230,7 +233,10 @@ public:
     static constexpr std::uint32_t kEmbedded = 0x80000000u;  // a corner's flag
     using Corners = std::array<std::uint32_t, 3>;
 
-    SurfaceGrid(const std::vector<FloatBox>& boxes, const std::vector<Corners>& corners) : boxes_(boxes), corners_(corners), grid_(boxes) {
+    // (A few cells a box: a set of faces scattered over a tooth, those around a repair's crossings,
+    // has its grid's empty cells swept, not the tooth's.)
+    SurfaceGrid(const std::vector<FloatBox>& boxes, const std::vector<Corners>& corners)
+        : boxes_(boxes), corners_(corners), grid_(boxes, std::max(4096.0, 8.0 * double(boxes.size()))) {
         if (boxes.empty()) return;
         const std::size_t n = boxes.size(), cells = grid_.count();
         UnfilledVector<std::array<std::int32_t, 6>> spans(n);
@@ -420,13 +426,23 @@ FloatBox floatFaceBox(const ToothMesh& mesh, ToothMesh::FaceHandle f) {
     return box;
 }
 
+// The box in floats of the mesh's points at `corners`.
+FloatBox floatBoxOf(const ToothMesh& mesh, const std::array<int, 3>& corners) {
+    const auto &a = mesh.point(ToothMesh::VertexHandle(corners[0])), &b = mesh.point(ToothMesh::VertexHandle(corners[1])),
+               &c = mesh.point(ToothMesh::VertexHandle(corners[2]));
+    FloatBox box{};
+    for (int axis = 0; axis < 3; ++axis)
+        box.low[axis] = std::min({a[axis], b[axis], c[axis]}), box.high[axis] = std::max({a[axis], b[axis], c[axis]});
+    return box;
+}
+
 // The cells of a uniform grid that some boxes cover, as flags: a box that overlaps one of them
 // shares a cell with it (the cell of the lowest corner of where they overlap), so a box in no
 // covered cell overlaps none of them, which a few flags tell. (A box over very many cells is
 // kept aside and tried against each box; a box asked about over very many cells may overlap.)
 class CoveredCells {
 public:
-    explicit CoveredCells(const std::vector<FloatBox>& boxes) : grid_(boxes) {
+    explicit CoveredCells(const std::vector<FloatBox>& boxes) : grid_(boxes, 2e6) {
         if (boxes.empty()) return;
         covered_.assign(grid_.count(), 0);
         for (const FloatBox& box : boxes) {
@@ -688,7 +704,7 @@ std::vector<FacePair> selfIntersections(const ToothMesh& mesh) {
 }
 
 std::vector<FacePair> selfIntersectionsOf(const ToothMesh& mesh, const std::vector<ToothMesh::FaceHandle>& moved,
-                                          const std::vector<ToothMesh::FaceHandle>& scope) {
+                                          const std::vector<ToothMesh::FaceHandle>& scope, const MeshAdjacency* neighbourhoods) {
     if (moved.empty()) return {};
     // The moved faces and the faces of the scope that may overlap them, tested as one set (as
     // CGAL would, knowing how faces that share an edge or a corner may meet); of its pairs, those
@@ -706,7 +722,8 @@ std::vector<FacePair> selfIntersectionsOf(const ToothMesh& mesh, const std::vect
     std::vector<char> overlapping(scope.size(), 0);
     parallelFor(scope.size(), [&](std::size_t begin, std::size_t end) {
         for (std::size_t k = begin; k < end; ++k)
-            overlapping[k] = !in_set[scope[k].idx()] && covered.mayOverlap(floatFaceBox(mesh, scope[k]));
+            overlapping[k] = !in_set[scope[k].idx()] &&
+                             covered.mayOverlap(neighbourhoods ? floatBoxOf(mesh, neighbourhoods->corners(scope[k].idx())) : floatFaceBox(mesh, scope[k]));
     }, 4096);
     for (std::size_t k = 0; k < scope.size(); ++k)
         if (overlapping[k] && !in_set[scope[k].idx()]) in_set[scope[k].idx()] = 1, set.push_back(scope[k]);

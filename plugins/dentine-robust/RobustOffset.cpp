@@ -24,6 +24,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace opal::dentine {
@@ -81,11 +82,13 @@ void smoothRegion(const MeshAdjacency& mesh, const std::vector<VertexHandle>& re
     }
 }
 
-// Adds the neighbours of `region` to it, `rings` times.
+// Adds the neighbours of `region` to it, `rings` times. (Each ring after the first from the
+// vertices the last one added: the neighbours of the others are in already.)
 void growRegion(const MeshAdjacency& mesh, int rings, std::vector<char>& in_region, std::vector<VertexHandle>& region) {
+    std::size_t from = 0;
     for (int ring = 0; ring < rings; ++ring) {
         const std::size_t size = region.size();
-        for (std::size_t k = 0; k < size; ++k)
+        for (std::size_t k = std::exchange(from, size); k < size; ++k)
             for (const int w : mesh.neighbours(region[k].idx()))
                 if (!in_region[std::size_t(w)]) in_region[std::size_t(w)] = 1, region.emplace_back(w);
     }
@@ -619,17 +622,25 @@ private:
         // holds every folded face.
         std::vector<char> judged_here(enamel_.n_faces(), 0), in_zone(enamel_.n_faces(), 0), reached(n_, 0);
         for (const auto f : changed_faces_) judged_here[f.idx()] = 1;
+        // (The zone's faces in face order, as the sweeps read best: listed again from the flags
+        // when it grew.)
         std::vector<int> zone;
         auto reachZone = [&](const std::vector<VertexHandle>& region) {
+            bool grew = false;
             for (const auto v : region) {
                 if (reached[v.idx()]) continue;
                 reached[v.idx()] = 1;
                 for (const int f : adjacency_.faces(v.idx())) {
-                    if (!in_zone[std::size_t(f)]) in_zone[std::size_t(f)] = 1, zone.push_back(f);
+                    grew = grew || !in_zone[std::size_t(f)];
+                    in_zone[std::size_t(f)] = 1;
                     for (const int g : adjacency_.across(f))
-                        if (g >= 0 && !in_zone[std::size_t(g)]) in_zone[std::size_t(g)] = 1, zone.push_back(g);
+                        if (g >= 0) grew = grew || !in_zone[std::size_t(g)], in_zone[std::size_t(g)] = 1;
                 }
             }
+            if (!grew) return;
+            zone.clear();
+            for (std::size_t f = 0; f < in_zone.size(); ++f)
+                if (in_zone[f]) zone.push_back(int(f));
         };
         std::vector<char> in_region(n_, 0);
         // Folds that smoothing does not undo in a few rounds are left to the repair.
@@ -730,7 +741,7 @@ private:
         for (int round = 0; round < 4 && !moved.empty(); ++round) {
             const std::vector<FaceHandle> checked = facesTouching(dentine, moved, {});
             std::vector<FaceHandle> crossing = throughTheEnamel(dentine, checked);
-            for (const auto& [f, g] : selfIntersectionsOf(dentine, checked, all_faces)) crossing.push_back(f), crossing.push_back(g);
+            for (const auto& [f, g] : selfIntersectionsOf(dentine, checked, all_faces, &adjacency_)) crossing.push_back(f), crossing.push_back(g);
             if (crossing.empty()) return;
             std::vector<char> stays(n_, 0);
             for (const auto f : crossing)
@@ -839,7 +850,7 @@ private:
             }
             // Checked again: the faces that moved, and those that crossed.
             const std::vector<FaceHandle> checked = facesTouching(dentine, region, crossing_faces);
-            crossings = selfIntersectionsOf(dentine, checked, all);
+            crossings = selfIntersectionsOf(dentine, checked, all, &adjacency_);
             through = throughTheEnamel(dentine, checked);
             dropInherited(crossings, through, inherited);
         }
@@ -939,7 +950,7 @@ private:
             // loops took threads of its own.)
             std::vector<FaceHandle> through_enamel = throughTheEnamel(dentine, checked_against_enamel);
             std::vector<FacePair> crossings =
-                checking_all ? selfIntersections(dentine, checked) : selfIntersectionsOf(dentine, checked, all_faces);
+                checking_all ? selfIntersections(dentine, checked) : selfIntersectionsOf(dentine, checked, all_faces, &adjacency_);
             bool zone_found_now = false;
             if (round == options_.scan_crossings_round && scan_crossing_zone.empty() && !crossings.empty()) {
                 if (!kept_zone.empty()) {
