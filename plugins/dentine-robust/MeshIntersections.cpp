@@ -15,11 +15,13 @@
 #include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <thread>
+#include <type_traits>
 #include <unordered_map>
 
 namespace opal::dentine {
@@ -201,17 +203,51 @@ struct UniformCells {
     }
 
     // Calls `visit(cell)` for the span's cells, in memory order, until it returns true; whether it
-    // did.
+    // did. (Or `visit(cell, home)`, with bits 1, 2, 4 set where along x, y, z the cell is the
+    // span's first.)
     template <class Visit>
     bool forCells(const std::int32_t span[6], Visit&& visit) const {
         for (std::int32_t z = span[2]; z <= span[5]; ++z)
             for (std::int32_t y = span[1]; y <= span[4]; ++y)
-                for (std::int32_t x = span[0]; x <= span[3]; ++x)
-                    if (visit((std::size_t(z) * std::size_t(size[1]) + std::size_t(y)) * std::size_t(size[0]) + std::size_t(x)))
+                for (std::int32_t x = span[0]; x <= span[3]; ++x) {
+                    const std::size_t cell = (std::size_t(z) * std::size_t(size[1]) + std::size_t(y)) * std::size_t(size[0]) + std::size_t(x);
+                    if constexpr (std::is_invocable_v<Visit, std::size_t, int>) {
+                        if (visit(cell, (x == span[0] ? 1 : 0) | (y == span[1] ? 2 : 0) | (z == span[2] ? 4 : 0))) return true;
+                    } else if (visit(cell)) {
                         return true;
+                    }
+                }
         return false;
     }
 };
+
+// The boxes' places in the order of their low x (a radix sort of the floats' bits, made to sort
+// as the numbers do: three passes of eleven bits, a few times faster than a comparison sort of a
+// crown's boxes).
+UnfilledVector<std::uint32_t> orderOfLowX(const std::vector<FloatBox>& boxes) {
+    const std::size_t n = boxes.size();
+    UnfilledVector<std::uint32_t> key(n), order(n), next_key(n), next_order(n);
+    for (std::size_t k = 0; k < n; ++k) {
+        std::uint32_t bits;
+        std::memcpy(&bits, &boxes[k].low[0], sizeof bits);
+        // Negative numbers (sign bit set) in reverse, below the positive ones.
+        key[k] = bits & 0x80000000u ? ~bits : bits | 0x80000000u;
+        order[k] = std::uint32_t(k);
+    }
+    constexpr int kBits = 11;
+    constexpr std::uint32_t kMask = (1u << kBits) - 1;
+    for (int shift = 0; shift < 32; shift += kBits) {
+        std::array<std::uint32_t, (1u << kBits) + 1> start{};
+        for (std::size_t k = 0; k < n; ++k) ++start[((key[k] >> shift) & kMask) + 1];
+        for (std::size_t d = 1; d < start.size(); ++d) start[d] += start[d - 1];
+        for (std::size_t k = 0; k < n; ++k) {
+            const std::uint32_t at = start[(key[k] >> shift) & kMask]++;
+            next_key[at] = key[k], next_order[at] = order[k];
+        }
+        key.swap(next_key), order.swap(next_order);
+    }
+    return order;
+}
 
 // The boxes of a surface's faces on a uniform grid, to find each two that overlap. A surface's
 // faces are alike in size and spread over it, so that a grid whose cells are twice the typical
@@ -246,7 +282,11 @@ public:
         }, 4096);
         for (std::size_t k = 0; k < n; ++k)
             if (oversized_[k]) oversized_list_.push_back(std::uint32_t(k));
-        // The boxes in shares, one a core; each share's count of entries in each cell.
+        // The boxes in the order of their low x: filed in that order, each cell's lie in it, as
+        // the sweep takes them (a box is compared only with the ones after it that begin before it
+        // ends, not with all of the cell's).
+        const UnfilledVector<std::uint32_t> order = orderOfLowX(boxes);
+        // The boxes in shares of that order, one a core; each share's count of entries in each cell.
         const std::size_t shares = n >= 8192 ? std::max(1u, std::thread::hardware_concurrency()) : 1;
         std::vector<std::vector<std::uint32_t>> count(shares);
         auto share = [&](std::size_t s) { return std::pair<std::size_t, std::size_t>{n * s / shares, n * (s + 1) / shares}; };
@@ -254,8 +294,9 @@ public:
         eachShare([&](std::size_t s) {
             count[s].assign(cells, 0);
             const auto [first, last] = share(s);
-            for (std::size_t k = first; k < last; ++k)
-                if (!oversized_[k]) grid_.forCells(spans[k].data(), [&](std::size_t cell) { return ++count[s][cell], false; });
+            for (std::size_t o = first; o < last; ++o)
+                if (const std::uint32_t k = order[o]; !oversized_[k])
+                    grid_.forCells(spans[k].data(), [&](std::size_t cell) { return ++count[s][cell], false; });
         });
         // Where each cell's entries begin, and within it where each share's do.
         start_.assign(cells + 1, 0);
@@ -267,29 +308,15 @@ public:
             }
             start_[c + 1] = at;
         }
-        UnfilledVector<std::uint32_t> filed(start_.back());  // the boxes in each cell, cell after cell
+        lanes_.resize(start_.back());
         eachShare([&](std::size_t s) {
             const auto [first, last] = share(s);
-            for (std::size_t k = first; k < last; ++k)
-                if (!oversized_[k]) grid_.forCells(spans[k].data(), [&](std::size_t cell) { return filed[count[s][cell]++] = std::uint32_t(k), false; });
+            for (std::size_t o = first; o < last; ++o)
+                if (const std::uint32_t k = order[o]; !oversized_[k])
+                    grid_.forCells(spans[k].data(), [&](std::size_t cell, int home) {
+                        return lanes_.set(count[s][cell]++, k, boxes[k], corners[k], home), false;
+                    });
         });
-        // Each cell's boxes in the order of their low x, so that a box is compared only with the
-        // ones after it that begin before it ends (a sweep), not with all of the cell's; then laid
-        // out lane by lane (Lanes).
-        lanes_.resize(filed.size());
-        parallelFor(cells, [&](std::size_t begin, std::size_t end) {
-            const std::size_t nx = std::size_t(grid_.size[0]), ny = std::size_t(grid_.size[1]);
-            for (std::size_t c = begin; c < end; ++c) {
-                const auto first = filed.begin() + std::ptrdiff_t(start_[c]), last = filed.begin() + std::ptrdiff_t(start_[c + 1]);
-                if (last - first > 1)
-                    std::sort(first, last, [&](std::uint32_t a, std::uint32_t b) { return boxes[a].low[0] < boxes[b].low[0]; });
-                const std::int32_t at[3] = {std::int32_t(c % nx), std::int32_t(c / nx % ny), std::int32_t(c / (nx * ny))};
-                for (std::uint32_t e = start_[c]; e < start_[c + 1]; ++e) {
-                    const std::uint32_t k = filed[e];
-                    lanes_.set(e, k, boxes[k], corners[k], spans[k].data(), at);
-                }
-            }
-        }, 8192);
     }
 
     // Calls `visit(pairs)` with the pairs (i, j) of overlapping boxes that share no flagged corner
@@ -347,13 +374,12 @@ private:
                 std::fill(lane->begin() + std::ptrdiff_t(n), lane->end(), 0u);
             }
         }
-        // Entry e: box k, whose cells begin at `lowest`, in the cell at `at`.
-        void set(std::size_t e, std::uint32_t k, const FloatBox& box, const Corners& corners, const std::int32_t lowest[3],
-                 const std::int32_t at[3]) {
+        // Entry e: box k, in a cell whose `home` bits say along which axes it holds the box's
+        // lowest corner.
+        void set(std::size_t e, std::uint32_t k, const FloatBox& box, const Corners& corners, int home_bits) {
             low_x[e] = box.low[0], high_x[e] = box.high[0], low_y[e] = box.low[1], high_y[e] = box.high[1], low_z[e] = box.low[2],
-            high_z[e] = box.high[2], index[e] = k;
+            high_z[e] = box.high[2], index[e] = k, home[e] = home_bits;
             for (int c = 0; c < 3; ++c) corner[c][e] = corners[std::size_t(c)];
-            home[e] = (lowest[0] == at[0] ? 1 : 0) | (lowest[1] == at[1] ? 2 : 0) | (lowest[2] == at[2] ? 4 : 0);
         }
 
         // Calls `overlapping(j)` for each entry j after i of its cell (which ends at `last`) whose
@@ -593,8 +619,9 @@ bool starIsEmbedded(const ToothMesh& mesh, ToothMesh::VertexHandle v) {
 std::vector<FacePair> selfIntersectionsAmong(const ToothMesh& mesh, const std::vector<ToothMesh::FaceHandle>& faces,
                                              const std::vector<char>& embedded) {
     // Each face's corners, box and plane, on all cores; then the degenerate ones set aside, in
-    // the faces' order.
-    UnfilledVector<FaceCorners> corners(faces.size());
+    // the faces' order. (The corners by index only: their points are read again from the mesh
+    // for the few pairs tested.)
+    UnfilledVector<std::array<int, 3>> corners(faces.size());
     UnfilledVector<FloatBox> face_boxes(faces.size());
     std::vector<char> degenerate(faces.size(), 0);
     // Each face's plane, for a first look at two faces apart: where one lies clearly on one
@@ -619,8 +646,8 @@ std::vector<FacePair> selfIntersectionsAmong(const ToothMesh& mesh, const std::v
                 face.point[c] = Kernel::Point_3(q[0], q[1], q[2]);
                 for (int a = 0; a < 3; ++a) box.low[a] = c ? std::min(box.low[a], q[a]) : q[a], box.high[a] = c ? std::max(box.high[a], q[a]) : q[a];
             }
-            makeAt(corners, k, face);
-            const auto& p = corners[k].point;
+            corners[k] = face.index;
+            const auto& p = face.point;
             degenerate[k] = CGAL::collinear(p[0], p[1], p[2]);
             Plane& plane = planes[k];
             double e1[3], e2[3];
@@ -642,7 +669,7 @@ std::vector<FacePair> selfIntersectionsAmong(const ToothMesh& mesh, const std::v
         }
         SurfaceGrid::Corners tagged;
         for (std::size_t c = 0; c < 3; ++c) {
-            const int u = corners[k].index[c];
+            const int u = corners[k][c];
             tagged[c] = std::uint32_t(u) | (embedded[std::size_t(u)] ? SurfaceGrid::kEmbedded : 0u);
         }
         boxes.push_back(face_boxes[k]), box_corners.push_back(tagged), boxed.push_back(std::uint32_t(k));
@@ -650,7 +677,8 @@ std::vector<FacePair> selfIntersectionsAmong(const ToothMesh& mesh, const std::v
     auto clearlyAside = [&](std::uint32_t f, std::uint32_t g) {
         const Plane& plane = planes[f];
         int above = 0, below = 0;
-        for (const auto& q : corners[g].point) {
+        for (const int corner : corners[g]) {
+            const auto& q = mesh.point(ToothMesh::VertexHandle(corner));
             const double d[3] = {q[0] - plane.corner[0], q[1] - plane.corner[1], q[2] - plane.corner[2]};
             const double height = plane.normal[0] * d[0] + plane.normal[1] * d[1] + plane.normal[2] * d[2];
             const double bound = plane.scale * (std::abs(d[0]) + std::abs(d[1]) + std::abs(d[2]));
@@ -662,17 +690,26 @@ std::vector<FacePair> selfIntersectionsAmong(const ToothMesh& mesh, const std::v
     // those), or faces apart that lie clearly aside.
     auto mayMeet = [&](std::uint32_t i, std::uint32_t j) {
         const std::uint32_t a = boxed[i], b = boxed[j];
-        const std::array<int, 3> &f = corners[a].index, &g = corners[b].index;
+        const std::array<int, 3> &f = corners[a], &g = corners[b];
         for (const int u : f)
             if (u == g[0] || u == g[1] || u == g[2]) return true;
         return !(clearlyAside(a, b) || clearlyAside(b, a));
+    };
+    auto cornersOf = [&](std::uint32_t k) {
+        FaceCorners face;
+        face.index = corners[k];
+        for (std::size_t c = 0; c < 3; ++c) {
+            const auto& q = mesh.point(ToothMesh::VertexHandle(corners[k][c]));
+            face.point[c] = Kernel::Point_3(q[0], q[1], q[2]);
+        }
+        return face;
     };
     std::mutex found;
     SurfaceGrid(boxes, box_corners).forEachOverlap(mayMeet, [&](std::vector<std::pair<std::uint32_t, std::uint32_t>>& overlapping) {
         std::vector<FacePair> crossing;
         for (const auto& [i, j] : overlapping) {
             const std::uint32_t a = boxed[i], b = boxed[j];
-            if (facesIntersect(corners[a], corners[b])) crossing.emplace_back(faces[a], faces[b]);
+            if (facesIntersect(cornersOf(a), cornersOf(b))) crossing.emplace_back(faces[a], faces[b]);
         }
         const std::lock_guard<std::mutex> lock(found);
         pairs.insert(pairs.end(), crossing.begin(), crossing.end());
