@@ -96,8 +96,8 @@ int EnamelQueries::winding(const glm::dvec3& p) const {
     return found[1];
 }
 
-std::optional<glm::dvec3> EnamelQueries::closestWithin(const glm::dvec3& p, double radius) const {
-    const TriangleBvh::Closest found = trees_->surface->closest(p, radius * radius);
+std::optional<glm::dvec3> EnamelQueries::closestWithin(const glm::dvec3& p, double radius, double tolerance) const {
+    const TriangleBvh::Closest found = trees_->surface->closest(p, radius * radius, tolerance);
     if (found.triangle < 0) return std::nullopt;
     return found.point;
 }

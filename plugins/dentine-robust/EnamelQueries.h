@@ -45,8 +45,8 @@ public:
 
     // The closest point of the enamel surface (caps excluded) to `p` if it lies nearer than
     // `radius`; nullopt when none does. One search for both questions: is anything that near,
-    // and where.
-    std::optional<glm::dvec3> closestWithin(const glm::dvec3& p, double radius) const;
+    // and where (within `tolerance` of the closest distance: TriangleBvh::closest).
+    std::optional<glm::dvec3> closestWithin(const glm::dvec3& p, double radius, double tolerance = 0.0) const;
 
     // The winding number of the enamel closed by its caps about `p` (1 inside, 0 outside, 2
     // where a scan overlaps itself; 0 too where its surface is turned inside out around p): the

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <random>
 
@@ -150,6 +151,45 @@ TEST(TriangleBvh, FarFromTheOriginPointsAHairAboveTheTrianglesFindWhatSearchingE
         const double d = std::sqrt(truth);
         EXPECT_GE(bvh.closest(p, (1.001 * d) * (1.001 * d)).triangle, 0) << "query " << query;
         EXPECT_EQ(bvh.closest(p, (0.999 * d) * (0.999 * d)).triangle, -1) << "query " << query;
+    }
+}
+
+// With a tolerance, the point found lies on a triangle, no triangle lies nearer than that
+// fraction short of it, and whether any lies within the bound is answered as without one; over
+// a furrow's two walls, where many triangles lie at nearly the same distance from a point at its
+// bottom, and over scattered triangles.
+TEST(TriangleBvh, WithAToleranceNoTriangleLiesNearerThanItsShareOfTheDistanceFound) {
+    std::vector<TriangleBvh::Triangle> triangles;
+    constexpr int kGrid = 60;
+    auto wall = [&](int i, int j) {  // a V-shaped furrow along y, its walls at 45°
+        const double x = -3.0 + 6.0 * i / kGrid, y = -3.0 + 6.0 * j / kGrid;
+        return glm::dvec3(x, y, std::abs(x) + 0.05 * std::sin(3.0 * y));
+    };
+    for (int i = 0; i < kGrid; ++i)
+        for (int j = 0; j < kGrid; ++j) {
+            triangles.push_back({wall(i, j), wall(i + 1, j), wall(i + 1, j + 1)});
+            triangles.push_back({wall(i, j), wall(i + 1, j + 1), wall(i, j + 1)});
+        }
+    std::mt19937 random(31);
+    const auto scattered = scatteredTriangles(random, 1500);
+    triangles.insert(triangles.end(), scattered.begin(), scattered.end());
+    const PatchedTriangleBvh bvh(triangles);
+    std::uniform_real_distribution<double> across(-1.0, 1.0), up(0.2, 2.0);
+    for (int query = 0; query < 400; ++query) {
+        const glm::dvec3 p(0.3 * across(random), 2.0 * across(random), up(random));
+        const double truth = bruteForceSquaredDistance(triangles, p);
+        for (const double tolerance : {0.01, 0.1}) {
+            const TriangleBvh::Closest found = bvh.closest(p, std::numeric_limits<double>::infinity(), tolerance);
+            ASSERT_GE(found.triangle, 0) << "query " << query;
+            const auto& t = triangles[std::size_t(found.triangle)];
+            const glm::dvec3 on = closestPointOnTriangle(p, t[0], t[1], t[2]);
+            EXPECT_EQ(found.point, on) << "query " << query;
+            EXPECT_GE(found.squared_distance, truth) << "query " << query;
+            EXPECT_LE((1.0 - tolerance) * (1.0 - tolerance) * found.squared_distance, truth) << "query " << query;
+            const double d = std::sqrt(truth);
+            EXPECT_GE(bvh.closest(p, (1.001 * d) * (1.001 * d), tolerance).triangle, 0) << "query " << query;
+            EXPECT_EQ(bvh.closest(p, (0.999 * d) * (0.999 * d), tolerance).triangle, -1) << "query " << query;
+        }
     }
 }
 

@@ -38,10 +38,12 @@ PatchedTriangleBvh PatchedTriangleBvh::replaced(const std::vector<std::pair<int,
     return patched;
 }
 
-TriangleBvh::Closest PatchedTriangleBvh::closest(const glm::dvec3& p, double bound2) const {
-    if (!is_replaced_) return built_->closest(p, bound2);
-    const TriangleBvh::Closest kept = built_->closest(p, bound2, *is_replaced_);
-    TriangleBvh::Closest patched = patch_->closest(p, kept.squared_distance);
+TriangleBvh::Closest PatchedTriangleBvh::closest(const glm::dvec3& p, double bound2, double tolerance) const {
+    if (!is_replaced_) return built_->closest(p, bound2, tolerance);
+    // (With a tolerance: nothing kept lies nearer than its share of the kept point's distance, nor
+    // anything of the patch nearer than its share of the patched point's, which is nearer.)
+    const TriangleBvh::Closest kept = built_->closest(p, bound2, *is_replaced_, tolerance);
+    TriangleBvh::Closest patched = patch_->closest(p, kept.squared_distance, tolerance);
     if (patched.triangle < 0) return kept;
     patched.triangle = patch_indices_[std::size_t(patched.triangle)];
     return patched;

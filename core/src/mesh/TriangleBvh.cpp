@@ -406,10 +406,12 @@ struct SkipFlagged {
 };
 }  // namespace
 
-TriangleBvh::Closest TriangleBvh::closest(const glm::dvec3& p, double bound2) const { return closest(p, bound2, SkipNone{}); }
+TriangleBvh::Closest TriangleBvh::closest(const glm::dvec3& p, double bound2, double tolerance) const {
+    return closest(p, bound2, tolerance, SkipNone{});
+}
 
-TriangleBvh::Closest TriangleBvh::closest(const glm::dvec3& p, double bound2, const std::vector<char>& skipped) const {
-    return closest(p, bound2, SkipFlagged{skipped});
+TriangleBvh::Closest TriangleBvh::closest(const glm::dvec3& p, double bound2, const std::vector<char>& skipped, double tolerance) const {
+    return closest(p, bound2, tolerance, SkipFlagged{skipped});
 }
 
 std::optional<double> TriangleBvh::firstHit(const glm::dvec3& origin, const glm::dvec3& direction, double farthest) const {
@@ -430,10 +432,14 @@ int TriangleBvh::signedCrossings(const glm::dvec3& origin, const glm::dvec3& dir
 }
 
 template <class Skip>
-TriangleBvh::Closest TriangleBvh::closest(const glm::dvec3& p, double bound2, const Skip& skip) const {
+TriangleBvh::Closest TriangleBvh::closest(const glm::dvec3& p, double bound2, double tolerance, const Skip& skip) const {
     Closest best;
     best.squared_distance = bound2;
     if (wide_.empty()) return best;
+    // What is sought lies nearer than `beyond` (squared): the bound until a triangle is found,
+    // then (1 - tolerance) times the best distance so far.
+    const double shrink = (1.0 - tolerance) * (1.0 - tolerance);
+    double beyond = bound2;
     // The squared distances from the query point to a node's four slots, side by side: to each
     // box, or to its slab where that is farther. In floats, they may come out a little short,
     // never long: the boxes are padded for the point's rounding, the heights across a slab are
@@ -485,28 +491,28 @@ TriangleBvh::Closest TriangleBvh::closest(const glm::dvec3& p, double bound2, co
     stack[top++] = {0, 0.0};
     while (top > 0) {
         const Pending pending = stack[--top];
-        if (pending.squared_distance >= best.squared_distance) continue;
+        if (pending.squared_distance >= beyond) continue;
         const WideNode& node = wide_[pending.node];
         alignas(16) float box[4];
         boxDistances(node, box);
         // The slots within the bound, nearest first.
         SlotsNearestFirst near;
         for (int k = 0; k < 4; ++k)
-            if (const double d = double(box[k]) * kShortBy; d < best.squared_distance) near.add(k, d);
+            if (const double d = double(box[k]) * kShortBy; d < beyond) near.add(k, d);
         // Inner children onto the stack, the nearest on top; leaves searched at once, nearest first.
         for (int j = near.size - 1; j >= 0; --j)
             if (node.count[near.slot[j]] == 0) stack[top++] = {node.child[near.slot[j]], near.key[j]};
         for (int j = 0; j < near.size; ++j) {
             const int k = near.slot[j];
-            if (node.count[k] == 0 || near.key[j] >= best.squared_distance) continue;
+            if (node.count[k] == 0 || near.key[j] >= beyond) continue;
             for (std::uint32_t i = node.child[k]; i < node.child[k] + node.count[k]; ++i) {
                 if (skip(triangles_[i].original)) continue;
                 const Triangle& t = triangles_[i].corners;
                 const double to_plane = glm::dot(p - t[0], triangles_[i].normal);
-                if (to_plane * to_plane >= best.squared_distance) continue;
+                if (to_plane * to_plane >= beyond) continue;
                 const glm::dvec3 c = closestPointOnTriangle(p, t[0], t[1], t[2]);
                 const double d2 = glm::dot(c - p, c - p);
-                if (d2 < best.squared_distance) best = {c, d2, triangles_[i].original};
+                if (d2 < best.squared_distance) best = {c, d2, triangles_[i].original}, beyond = d2 * shrink;
             }
         }
     }

@@ -26,7 +26,7 @@ public:
     // with their new corners) replaced; this one is left as it was.
     PatchedTriangleBvh replaced(const std::vector<std::pair<int, Triangle>>& replacements) const;
 
-    TriangleBvh::Closest closest(const glm::dvec3& p, double bound2 = std::numeric_limits<double>::infinity()) const;
+    TriangleBvh::Closest closest(const glm::dvec3& p, double bound2 = std::numeric_limits<double>::infinity(), double tolerance = 0.0) const;
     std::optional<double> firstHit(const glm::dvec3& origin, const glm::dvec3& direction,
                                    double farthest = std::numeric_limits<double>::infinity()) const;
     int signedCrossings(const glm::dvec3& origin, const glm::dvec3& direction) const;

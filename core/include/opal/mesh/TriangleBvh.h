@@ -41,7 +41,13 @@ public:
     // The closest point of the triangles to `p` among those nearer than sqrt(bound2). The tighter
     // the bound, the faster: with none within it, the search ends where the sphere leaves the
     // boxes.
-    Closest closest(const glm::dvec3& p, double bound2 = std::numeric_limits<double>::infinity()) const;
+    //
+    // With a `tolerance`, a point of the triangles within that fraction of the closest distance:
+    // none lies nearer than (1 - tolerance) times the distance of the point found (whether any
+    // lies within the bound is answered exactly all the same). Where many triangles lie at nearly
+    // the same distance (a point at the bottom of a furrow, with walls all round), the exact search
+    // measures them all; one that may stop a percent short of the closest measures a few.
+    Closest closest(const glm::dvec3& p, double bound2 = std::numeric_limits<double>::infinity(), double tolerance = 0.0) const;
 
     // How far along the ray from `origin` in the unit `direction` it first meets a triangle, if
     // within `farthest` (Möller-Trumbore; a ray along a triangle's plane does not meet it).
@@ -57,7 +63,7 @@ public:
     // The same questions of all the triangles but those flagged in `skipped` (a flag for each
     // triangle given): of a hierarchy whose triangles an edit replaced, the ones it kept, without
     // building it again (the replaced ones are another's: opal/mesh/PatchedTriangleBvh.h).
-    Closest closest(const glm::dvec3& p, double bound2, const std::vector<char>& skipped) const;
+    Closest closest(const glm::dvec3& p, double bound2, const std::vector<char>& skipped, double tolerance = 0.0) const;
     std::optional<double> firstHit(const glm::dvec3& origin, const glm::dvec3& direction, double farthest,
                                    const std::vector<char>& skipped) const;
     int signedCrossings(const glm::dvec3& origin, const glm::dvec3& direction, const std::vector<char>& skipped) const;
@@ -114,7 +120,7 @@ private:
 
     struct Builder;
     template <class Skip>
-    Closest closest(const glm::dvec3& p, double bound2, const Skip& skip) const;
+    Closest closest(const glm::dvec3& p, double bound2, double tolerance, const Skip& skip) const;
     template <class Skip>
     std::optional<double> firstHit(const glm::dvec3& origin, const glm::dvec3& direction, double farthest, const Skip& skip) const;
     template <class Skip>
