@@ -8,6 +8,7 @@
 #include <glm/vec3.hpp>
 
 #include <array>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -20,14 +21,16 @@ namespace opal::dentine {
 
 class EnamelQueries {
 public:
-    // `caps`: triangles over the enamel's holes (positions), counted as walls by `room` only.
+    // For each of the enamel's holes, the triangles (positions) of the cap over it, with corners
+    // on its border: counted as walls by `room` only.
+    using Caps = std::vector<std::vector<std::array<glm::dvec3, 3>>>;
+
     // `faces`: the part of the enamel to ask about (around an edit); empty for all of it.
-    EnamelQueries(const ToothMesh& enamel, std::vector<std::array<glm::dvec3, 3>> caps,
-                  const std::vector<ToothMesh::FaceHandle>& faces = {});
+    EnamelQueries(const ToothMesh& enamel, const Caps& caps, const std::vector<ToothMesh::FaceHandle>& faces = {});
     // After an edit: the hierarchy over the whole enamel as it was before (`wholeEnamel` of the
     // last build), with the faces the edit `moved` replaced, instead of one built anew.
-    EnamelQueries(const ToothMesh& enamel, std::vector<std::array<glm::dvec3, 3>> caps,
-                  const PatchedTriangleBvh& whole_enamel_before, const std::vector<ToothMesh::FaceHandle>& moved);
+    EnamelQueries(const ToothMesh& enamel, const Caps& caps, const PatchedTriangleBvh& whole_enamel_before,
+                  const std::vector<ToothMesh::FaceHandle>& moved);
     ~EnamelQueries();
     EnamelQueries(const EnamelQueries&) = delete;
     EnamelQueries& operator=(const EnamelQueries&) = delete;
@@ -35,9 +38,11 @@ public:
     // The distance along the unit direction from `origin` to the first wall (enamel or cap);
     // nullopt when there is none within `farthest` (a short ray that hits nothing is much cheaper
     // to follow than one to the far wall).
-    // `at_cap`, if given, says whether that wall is a cap.
-    std::optional<double> room(const glm::dvec3& origin, const glm::dvec3& direction, double farthest,
-                               bool* at_cap = nullptr) const;
+    // `at_cap`, if given, says whether that wall is a cap. Where no enamel lies within `farthest`,
+    // a cap is looked for only within `farthest_cap` (for a caller to whom a cap farther off is
+    // as good as none).
+    std::optional<double> room(const glm::dvec3& origin, const glm::dvec3& direction, double farthest, bool* at_cap = nullptr,
+                               double farthest_cap = std::numeric_limits<double>::infinity()) const;
 
     // How far along the segment from `from` to `to` it first crosses a cap, as a fraction of its
     // length; nullopt when it crosses none.
@@ -59,6 +64,9 @@ public:
     std::shared_ptr<const PatchedTriangleBvh> wholeEnamel() const;
 
 private:
+    // Whether the segment from `origin` along the unit `direction` for `length` can meet a cap.
+    bool mayMeetACap(const glm::dvec3& origin, const glm::dvec3& direction, double length) const;
+
     struct Trees;
     std::unique_ptr<Trees> trees_;
 };

@@ -413,7 +413,7 @@ private:
     // The questions asked of the enamel (EnamelQueries.h): over its triangles and over the caps
     // that close its holes (a crown shell is closed at its margin).
     void buildEnamelQueries() {
-        std::vector<std::array<glm::dvec3, 3>> caps;
+        EnamelQueries::Caps caps;
         const std::vector<BoundaryLoop> loops = boundaryLoops(enamel_);
         // The enamel has an inside when its caps close it: no margin vertex is on two loops or
         // twice on one (an intraoral scan's ragged gum line is not closable, nor is a sheet's
@@ -422,19 +422,21 @@ private:
         for (const BoundaryLoop& loop : loops)
             for (const auto v : loop.vertices) closable_ = closable_ && ++on_loops[v.idx()] == 1;
         out_.enamel_closable = closable_;
-        for (const BoundaryLoop& loop : loops)
+        for (const BoundaryLoop& loop : loops) {
+            auto& cap = caps.emplace_back();
             for (const auto& t : capTriangles(enamel_, loop))
-                caps.push_back({enamel_point_[loop.vertices[t[0]].idx()], enamel_point_[loop.vertices[t[1]].idx()],
-                                enamel_point_[loop.vertices[t[2]].idx()]});
+                cap.push_back({enamel_point_[loop.vertices[t[0]].idx()], enamel_point_[loop.vertices[t[1]].idx()],
+                               enamel_point_[loop.vertices[t[2]].idx()]});
+        }
         if (edit_ && kept_ && kept_->enamel_tree) {
             // After an edit, the last build's hierarchy patched with the faces around the vertices
             // the edit moved.
             std::vector<VertexHandle> moved;
             for (const int i : edit_->moved) moved.emplace_back(i);
-            queries_ = std::make_unique<EnamelQueries>(enamel_, std::move(caps), *kept_->enamel_tree,
+            queries_ = std::make_unique<EnamelQueries>(enamel_, caps, *kept_->enamel_tree,
                                                        facesTouching(enamel_, moved, {}));
         } else {
-            queries_ = std::make_unique<EnamelQueries>(enamel_, std::move(caps), query_faces_);
+            queries_ = std::make_unique<EnamelQueries>(enamel_, caps, query_faces_);
         }
     }
 
@@ -453,9 +455,12 @@ private:
                 // A cap is no wall of enamel but the opening where the tooth went on (a crown's
                 // margin, the border of a crown split from its neighbours): the dentine may run
                 // on towards it as the enamel does, so it counts as the middle of the room, not as
-                // its far wall.
+                // its far wall; beyond 2 t it is as good as none, and where no enamel is met
+                // within 4 t it is not sought farther (on the U3 crown, the caps' searches took a
+                // third of the room's time).
                 bool at_cap = false;
-                if (const auto hit = queries_->room(enamel_point_[i] + start * inward_[i], inward_[i], 4.0 * target_[i], &at_cap))
+                const double t = target_[i];
+                if (const auto hit = queries_->room(enamel_point_[i] + start * inward_[i], inward_[i], 4.0 * t, &at_cap, 2.0 * t - start))
                     room_[i] = (at_cap ? 2.0 : 1.0) * (*hit + start);
             }
         });

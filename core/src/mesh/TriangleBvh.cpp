@@ -436,10 +436,10 @@ TriangleBvh::Closest TriangleBvh::closest(const glm::dvec3& p, double bound2, do
     Closest best;
     best.squared_distance = bound2;
     if (wide_.empty()) return best;
-    // What is sought lies nearer than `beyond` (squared): the bound until a triangle is found,
-    // then (1 - tolerance) times the best distance so far.
+    // What is sought lies nearer than sqrt(`within`): the bound until a triangle is found, then
+    // (1 - tolerance) times the best distance so far.
     const double shrink = (1.0 - tolerance) * (1.0 - tolerance);
-    double beyond = bound2;
+    double within = bound2;
     // The squared distances from the query point to a node's four slots, side by side: to each
     // box, or to its slab where that is farther. In floats, they may come out a little short,
     // never long: the boxes are padded for the point's rounding, the heights across a slab are
@@ -491,28 +491,28 @@ TriangleBvh::Closest TriangleBvh::closest(const glm::dvec3& p, double bound2, do
     stack[top++] = {0, 0.0};
     while (top > 0) {
         const Pending pending = stack[--top];
-        if (pending.squared_distance >= beyond) continue;
+        if (pending.squared_distance >= within) continue;
         const WideNode& node = wide_[pending.node];
         alignas(16) float box[4];
         boxDistances(node, box);
         // The slots within the bound, nearest first.
         SlotsNearestFirst near;
         for (int k = 0; k < 4; ++k)
-            if (const double d = double(box[k]) * kShortBy; d < beyond) near.add(k, d);
+            if (const double d = double(box[k]) * kShortBy; d < within) near.add(k, d);
         // Inner children onto the stack, the nearest on top; leaves searched at once, nearest first.
         for (int j = near.size - 1; j >= 0; --j)
             if (node.count[near.slot[j]] == 0) stack[top++] = {node.child[near.slot[j]], near.key[j]};
         for (int j = 0; j < near.size; ++j) {
             const int k = near.slot[j];
-            if (node.count[k] == 0 || near.key[j] >= beyond) continue;
+            if (node.count[k] == 0 || near.key[j] >= within) continue;
             for (std::uint32_t i = node.child[k]; i < node.child[k] + node.count[k]; ++i) {
                 if (skip(triangles_[i].original)) continue;
                 const Triangle& t = triangles_[i].corners;
                 const double to_plane = glm::dot(p - t[0], triangles_[i].normal);
-                if (to_plane * to_plane >= beyond) continue;
+                if (to_plane * to_plane >= within) continue;
                 const glm::dvec3 c = closestPointOnTriangle(p, t[0], t[1], t[2]);
                 const double d2 = glm::dot(c - p, c - p);
-                if (d2 < best.squared_distance) best = {c, d2, triangles_[i].original}, beyond = d2 * shrink;
+                if (d2 < best.squared_distance) best = {c, d2, triangles_[i].original}, within = d2 * shrink;
             }
         }
     }
