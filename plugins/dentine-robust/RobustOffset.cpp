@@ -508,11 +508,12 @@ private:
         // need no new query. The search that finds nothing within 0.85 o ends where that sphere
         // leaves the boxes of the enamel's triangles: it costs less the further the sphere stays
         // from the enamel around the vertex, and took 40% longer asked for 0.9 o.
-        // Where it finds the enamel nearer, its closest point is sought to within a percent of its
+        // Where it finds the enamel nearer, its closest point is sought to within 2% of its
         // distance (closest_tolerance): such a point mostly lies at the bottom of a fissure or a
         // furrow, with walls all round at nearly the same distance, and the exact search measured
-        // some 80 triangles there (the U3 crown's move onto the offset surface took 19.5 ms, 13.7
-        // with the tolerance). The step then lands within about a percent of o.
+        // some 80 triangles there (the U3 crown's move onto the offset surface took 19.5 ms exactly,
+        // 13.7 to within 1%, 10.4 to within 2%, with the same figures within 0.002 of t). The step
+        // then lands within about 2% of o.
         constexpr double near_enough = 0.8, found_clear = 0.85;
         if (glm::length(p - clear_at_[i]) <= clear_by_[i] - near_enough * offset_[i]) return p;
         const double s_max = reach(i);

@@ -77,7 +77,7 @@ struct RobustOffsetOptions {
     double direction_scale = 1.0;   // of the directions' smoothing, in mean enamel thicknesses
     int smoothing_rounds = 4;       // of the thinned offsets
     int distance_steps = 3;         // Newton steps onto the offset surface
-    double closest_tolerance = 0.01;  // of those steps' closest enamel points, a fraction of their distance
+    double closest_tolerance = 0.02;  // of those steps' closest enamel points, a fraction of their distance
     int untangle_rounds = 16;       // smoothing of folded triangles (the most)
     double fold_cosine = -0.5;      // neighbouring triangles folded back further than this are folded
     int smoothing_only_repairs = 4;  // repair rounds that smooth before any also shrinks
