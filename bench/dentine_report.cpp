@@ -49,7 +49,6 @@ int main(int argc, char** argv) {
 
     std::printf("| scan | triangles | method | (a) crossing pairs | (b) crosses enamel / vertices outside | (c) within ±25%% of t | (c) error p50 / p95 / p99 | (d) faces left out | build ms |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|\n");
-    int builds = 0;
     for (const auto& scan : scans) {
         std::vector<opal::Tooth> teeth;
         if (auto imported = opal::importScans(plugins, {scan}, teeth); !imported) {
@@ -74,8 +73,11 @@ int main(int argc, char** argv) {
             std::vector<opal::Tooth> built;
             bool failed = false;
             for (int run = 0; run < 3 && !failed; ++run) {
-                // Each run's enamel a nanometre thicker than any before: a full build each time.
-                built = opal::checks::thickened(teeth, ++builds);
+                // Each run's enamel a nanometre thicker than the run's before: a full build each
+                // time. (Counted per scan, so that a scan's figures do not hang on which scans
+                // came before it: the stone arch's repair, around its own crossings, leaves out 96
+                // or 104 faces as t changes by a few nanometres.)
+                built = opal::checks::thickened(teeth, run + 1);
                 const auto start = std::chrono::steady_clock::now();
                 auto status = opal::buildDentine(plugins, built, method);
                 times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
