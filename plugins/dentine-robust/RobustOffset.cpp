@@ -512,7 +512,7 @@ private:
         // distance (closest_tolerance): such a point mostly lies at the bottom of a fissure or a
         // furrow, with walls all round at nearly the same distance, and the exact search measured
         // some 80 triangles there (the U3 crown's move onto the offset surface took 19.5 ms exactly,
-        // 13.7 to within 1%, 10.4 to within 2%, with the same figures within 0.002 of t). The step
+        // 13.7 to within 1%, 10.4 to within 2%, with the figures within 0.005 of t). The step
         // then lands within about 2% of o.
         constexpr double near_enough = 0.8, found_clear = 0.85;
         if (glm::length(p - clear_at_[i]) <= clear_by_[i] - near_enough * offset_[i]) return p;
