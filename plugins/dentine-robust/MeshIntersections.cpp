@@ -8,9 +8,6 @@
 #include <CGAL/boost/graph/graph_traits_TriMesh_ArrayKernelT.h>
 
 #include <algorithm>
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 #include <array>
 #include <atomic>
 #include <cmath>
@@ -23,6 +20,10 @@
 #include <thread>
 #include <type_traits>
 #include <unordered_map>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace opal::dentine {
 
@@ -440,19 +441,7 @@ private:
     std::vector<std::uint32_t> oversized_list_;  // those boxes
 };
 
-// A face's box in floats, from its corners as they are stored (so exact).
-FloatBox floatFaceBox(const ToothMesh& mesh, ToothMesh::FaceHandle f) {
-    FloatBox box{};
-    int k = 0;
-    for (const auto v : mesh.fv_range(f)) {
-        const auto& q = mesh.point(v);
-        for (int a = 0; a < 3; ++a) box.low[a] = k ? std::min(box.low[a], q[a]) : q[a], box.high[a] = k ? std::max(box.high[a], q[a]) : q[a];
-        ++k;
-    }
-    return box;
-}
-
-// The box in floats of the mesh's points at `corners`.
+// The box in floats of the mesh's points at `corners` (so exact: the points are floats).
 FloatBox floatBoxOf(const ToothMesh& mesh, const std::array<int, 3>& corners) {
     const auto &a = mesh.point(ToothMesh::VertexHandle(corners[0])), &b = mesh.point(ToothMesh::VertexHandle(corners[1])),
                &c = mesh.point(ToothMesh::VertexHandle(corners[2]));
@@ -460,6 +449,14 @@ FloatBox floatBoxOf(const ToothMesh& mesh, const std::array<int, 3>& corners) {
     for (int axis = 0; axis < 3; ++axis)
         box.low[axis] = std::min({a[axis], b[axis], c[axis]}), box.high[axis] = std::max({a[axis], b[axis], c[axis]});
     return box;
+}
+
+// A face's box in floats, from its corners as they are stored.
+FloatBox floatFaceBox(const ToothMesh& mesh, ToothMesh::FaceHandle f) {
+    std::array<int, 3> corners{};
+    int k = 0;
+    for (const auto v : mesh.fv_range(f)) corners[std::size_t(k++)] = v.idx();
+    return floatBoxOf(mesh, corners);
 }
 
 // The cells of a uniform grid that some boxes cover, as flags: a box that overlaps one of them
@@ -638,15 +635,14 @@ std::vector<FacePair> selfIntersectionsAmong(const ToothMesh& mesh, const std::v
             const auto h = mesh.halfedge_handle(faces[k]);
             const std::array<ToothMesh::VertexHandle, 3> v = {mesh.to_vertex_handle(h), mesh.to_vertex_handle(mesh.next_halfedge_handle(h)),
                                                               mesh.from_vertex_handle(h)};
-            FloatBox& box = face_boxes[k];
             FaceCorners face;
             for (std::size_t c = 0; c < 3; ++c) {
                 const auto& q = mesh.point(v[c]);
                 face.index[c] = v[c].idx();
                 face.point[c] = Kernel::Point_3(q[0], q[1], q[2]);
-                for (int a = 0; a < 3; ++a) box.low[a] = c ? std::min(box.low[a], q[a]) : q[a], box.high[a] = c ? std::max(box.high[a], q[a]) : q[a];
             }
             corners[k] = face.index;
+            face_boxes[k] = floatBoxOf(mesh, face.index);
             const auto& p = face.point;
             degenerate[k] = CGAL::collinear(p[0], p[1], p[2]);
             Plane& plane = planes[k];
