@@ -48,3 +48,19 @@ add_executable(opal-bench-sculpt sculpt_latency.cpp)
 target_link_libraries(opal-bench-sculpt PRIVATE opal-gui Qt6::Test)
 add_dependencies(opal-bench-sculpt opal-importer-openmesh opal-dentine-robust opal-dentine-scaling opal-pass-layers opal-pass-tooth-shading)
 opal_set_warnings(opal-bench-sculpt)
+
+# Opal against the path tracer on the light-transport validation scenes (docs/rendering.md).
+add_executable(opal-transport-report transport_report.cpp)
+target_link_libraries(opal-transport-report PRIVATE opal::core Qt6::Core)
+target_compile_definitions(opal-transport-report PRIVATE OPAL_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(opal-transport-report opal-render)
+opal_set_warnings(opal-transport-report)
+if(OPAL_BUILD_TESTS)
+  # Opal against the path tracer on every validation scene whose reference is checked in (and
+  # whose scan is on this machine: the shared scans are test data), each held to the bound that
+  # scenes.json records for it, what the default model reaches there now (docs/rendering.md has
+  # the table): a change that makes any scene worse fails. The issue's goal (mean dE00 2, 95th
+  # percentile 5, colour within 5%) is not met yet on most scenes; the bounds tighten with it.
+  add_test(NAME opal-transport-report.within-bounds COMMAND opal-transport-report --scene-bounds)
+  set_tests_properties(opal-transport-report.within-bounds PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb" LABELS gl)
+endif()

@@ -36,6 +36,9 @@ add_library(opal-core SHARED
   src/optics/ScatteringKernel.cpp
   src/optics/KubelkaMunk.cpp
   src/optics/EnamelTransport.cpp
+  src/optics/LayeredSlab.cpp
+  src/optics/LayeredTransportTable.cpp
+  src/colour/Cielab.cpp
   src/scene/Tooth.cpp
   src/scene/Camera.cpp
   src/scene/Environment.cpp

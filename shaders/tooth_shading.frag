@@ -10,6 +10,14 @@
 //   (c) back-lit transmission through the whole tooth (eq. 1);
 //   (d) reflection in the saliva coat and in the enamel under it (Fresnel, roughness exponent).
 // Tone mapping (e) is the display pass's first step, so that "radiance" stays scene-linear.
+//
+// The default model (layeredTransport) replaces (a)-(c) by one physics: the layered slab's
+// response walked by Monte Carlo once per material (core/optics/LayeredTransportTable.h), read
+// by the enamel's thickness over the dentine and the dentine's thickness along the view, lit by
+// the environment's irradiance spread over the slab's exit profile (the 12 taps). Its terms:
+// enamel_multiple = light that scattered in the enamel alone, dentine_multiple = light that
+// entered the dentine, backlit = light through the tooth from the back face; enamel_single and
+// dentine_single are in those and stay dark.
 #include "include/environment.glsl"
 #include "include/optics.glsl"
 #include "include/plain_surface.glsl"
@@ -44,6 +52,15 @@ uniform float salivaEta;
 uniform float pT;
 uniform float roughnessExponent;
 uniform bool enamelMultipleScattering;
+uniform bool layeredTransport;
+layout(binding = 10) uniform sampler2DArray layeredTable;  // layers: reflected (enamel), reflected (dentine), transmitted
+uniform vec2 layeredMinThickness;  // enamel, dentine (mm): the first samples
+uniform vec2 layeredMaxThickness;  // the last
+uniform vec2 layeredSamples;
+uniform float layeredDiffuseTransmittance;
+layout(binding = 11) uniform sampler2DArray ballTable;  // share, <P1>, <P2> of near enamel, near dentine, far
+uniform vec3 environmentMeanRadiance;  // E0 / pi
+uniform vec3 ballRadii;  // the first and last radius (mm), the number of samples
 uniform uint terms;
 uniform vec2 tapOffset[12];  // mm, in the tangent plane
 uniform vec3 tapWeight[12];
@@ -92,6 +109,51 @@ vec3 lookUpTable(sampler1D table, float x, float range) {
 vec3 enamelTransport(float t, float mu) { return lookUpTable(enamelTransportTable, t / max(mu, 0.05), transportMaxPath); }
 
 vec3 profile(float r) { return lookUpTable(dentineProfile, r, profileRadius); }
+
+// The layered table at enamel thickness e and dentine thickness d, on its square-root scale
+// (LayeredTransportTable::lookUp).
+vec3 layered(float layer, float e, float d) {
+    vec2 x = sqrt(clamp((vec2(e, d) - layeredMinThickness) / (layeredMaxThickness - layeredMinThickness), 0.0, 1.0));
+    return texture(layeredTable, vec3((x * (layeredSamples - 1.0) + 0.5) / layeredSamples, layer)).rgb;
+}
+
+// The ball's table at enamel thickness e and radius of curvature r (log2 scale in r).
+vec3 ball(float layer, float e, float r) {
+    float x = sqrt(clamp((e - layeredMinThickness.x) / (layeredMaxThickness.x - layeredMinThickness.x), 0.0, 1.0));
+    float y = clamp(log2(r / ballRadii.x) / log2(ballRadii.y / ballRadii.x), 0.0, 1.0);
+    vec2 coordinate = (vec2(x, y) * (vec2(layeredSamples.x, ballRadii.z) - 1.0) + 0.5) / vec2(layeredSamples.x, ballRadii.z);
+    return texture(ballTable, vec3(coordinate, layer)).rgb;
+}
+
+// The share of the flux that crosses the front face at cosine cosI outside: the coat's two
+// interfaces with their bounces summed, as the walk crosses it (LayeredSlab.h).
+float frontFaceTransmittance(float cosI) {
+    if (!saliva) return 1.0 - opalFresnel(cosI, 1.0, enamelEta);
+    float coat = opalFresnel(cosI, 1.0, salivaEta);
+    float under = opalFresnel(opalRefractedCosine(cosI, 1.0, salivaEta), salivaEta, enamelEta);
+    return (1.0 - coat) * (1.0 - under) / (1.0 - coat * under);
+}
+
+// Each term to its own output, and the chosen ones summed into the radiance.
+void writeTerms(vec3 salivaReflection, vec3 enamelReflection, vec3 enamelSingle, vec3 enamelMultiple, vec3 dentineMultiple,
+                vec3 backlit, vec3 dentineSingle) {
+    aovSalivaReflection = vec4(salivaReflection, 1.0);
+    aovEnamelReflection = vec4(enamelReflection, 1.0);
+    aovEnamelSingle = vec4(enamelSingle, 1.0);
+    aovEnamelMultiple = vec4(enamelMultiple, 1.0);
+    aovDentineMultiple = vec4(dentineMultiple, 1.0);
+    aovBacklit = vec4(backlit, 1.0);
+    aovDentineSingle = vec4(dentineSingle, 1.0);
+    vec3 total = vec3(0.0);
+    if ((terms & SALIVA_REFLECTION) != 0u) total += salivaReflection;
+    if ((terms & ENAMEL_REFLECTION) != 0u) total += enamelReflection;
+    if ((terms & ENAMEL_SINGLE) != 0u) total += enamelSingle;
+    if ((terms & ENAMEL_MULTIPLE) != 0u) total += enamelMultiple;
+    if ((terms & DENTINE_MULTIPLE) != 0u) total += dentineMultiple;
+    if ((terms & BACKLIT) != 0u) total += backlit;
+    if ((terms & DENTINE_SINGLE) != 0u) total += dentineSingle;
+    radiance = vec4(total, 1.0);
+}
 
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
@@ -149,9 +211,71 @@ void main() {
         enamelMultiple = alongNormal.transmittance * view.transmittance * layerReflectance * irradiance;
     }
 
-    // (a) Dentine multiple scattering with the 12-tap kernel.
     vec3 tangent = normalize(cross(n, abs(n.y) < 0.9 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0)));
     vec3 bitangent = cross(n, tangent);
+    if (layeredTransport) {
+        // The irradiance spread over the slab's exit profile: light that leaves here entered
+        // around here, out to millimetres in the enamel's light guide.
+        // The same taps measure how the tooth curves there: the angle between the normals over
+        // the distance between the points, where the surface bends away (a hollow bends light
+        // no way a ball does: it counts as flat).
+        vec3 spread = vec3(0.0);
+        float bend = 0.0, reach = 0.0;
+        for (int i = 0; i < 12; ++i) {
+            vec3 p = x + tapOffset[i].x * tangent + tapOffset[i].y * bitangent;
+            vec4 clip = viewProjection * vec4(p, 1.0);
+            ivec2 tapPixel = ivec2(floor((clip.xy / clip.w * 0.5 + 0.5) * frameSize));
+            vec3 tapNormal = n;
+            if (clip.w > 0.0 && all(greaterThanEqual(tapPixel, ivec2(0))) && all(lessThan(tapPixel, ivec2(frameSize)))) {
+                vec4 tapFront = texelFetch(enamelFrontPosition, tapPixel, 0);
+                vec4 tapNormalAndTooth = texelFetch(enamelFrontNormal, tapPixel, 0);
+                if (tapFront.w > 0.0 && tapNormalAndTooth.w == normalAndTooth.w && distance(tapFront.xyz, p) < kernelRadius) {
+                    tapNormal = normalize(tapNormalAndTooth.xyz);
+                    vec3 offset = tapFront.xyz - x;
+                    float apart = length(offset);
+                    reach += apart;
+                    if (dot(tapNormal - n, offset) > 0.0) bend += acos(clamp(dot(n, tapNormal), -1.0, 1.0));
+                }
+            }
+            spread += tapWeight[i] * opalIrradiance(tapNormal);
+        }
+        float radius = bend > 1e-4 ? reach / bend : ballRadii.y;
+        // The slab under this pixel: the enamel over the dentine, and the dentine as the view
+        // crosses it; where the view meets no dentine, all enamel, as thick as the tooth is along
+        // the view. (Along the view, not across the layer: at a silhouette the view grazes a
+        // shell whose light has to come round the curve, not through a thin pane.)
+        float e = t, d = viewThickness.y;
+        if (viewThickness.y <= 0.0 && viewThickness.x > 0.0) e = 0.5 * viewThickness.x;
+        // Light leaving a smooth dielectric spreads as its transmittance, normalised over the
+        // hemisphere so that the exitance is table x irradiance.
+        float exitShape = frontFaceTransmittance(cosV) / layeredDiffuseTransmittance;  // opalIrradiance is E / pi
+        vec3 backNormal = normalize(texelFetch(enamelBackNormal, pixel, 0).xyz);
+        // The tooth is the ball round its dentine, lit through the irradiance's bands: band 1
+        // the odd part of E, band 2 the even part less the mean (LayeredSlab.h, simulateBall),
+        // except where it is a thin plate: the view meets little or no dentine, crosses under
+        // 1-2.5 mm of tooth and looks at the surface (an incisal edge), where it is the slab, lit
+        // in front and behind. (Near a silhouette, or beside the dentine's edge in a thick
+        // crown, the view misses the dentine only by grazing a curved shell whose light comes
+        // round the curve, from enamel over dentine: the ball.)
+        vec3 front = opalIrradiance(n), back = opalIrradiance(-n);
+        vec3 band1 = 0.5 * (front - back), band2 = 0.5 * (front + back) - environmentMeanRadiance;
+        vec3 ballLight[3];
+        for (int k = 0; k < 3; ++k)
+            ballLight[k] = ball(float(3 * k), t, radius) *
+                           max(vec3(0.0), environmentMeanRadiance + ball(float(3 * k + 1), t, radius) * band1 +
+                                              ball(float(3 * k + 2), t, radius) * band2);
+        float plate = (1.0 - smoothstep(0.5, 2.0, viewThickness.y)) * (1.0 - smoothstep(1.0, 2.5, viewThickness.x)) *
+                      smoothstep(0.35, 0.7, cosV);
+        float rounded = 1.0 - plate;
+        vec3 enamelScattered = mix(layered(0.0, e, d) * spread, ballLight[0], rounded) * exitShape;
+        vec3 dentineScattered = mix(layered(1.0, e, d) * spread, ballLight[1], rounded) * exitShape;
+        vec3 slabThrough = viewThickness.x > 0.0 ? layered(2.0, e, d) * opalIrradiance(backNormal) : vec3(0.0);
+        vec3 transmitted = mix(slabThrough, ballLight[2], rounded) * exitShape;
+        writeTerms(salivaReflection, enamelReflection, vec3(0.0), enamelScattered, dentineScattered, transmitted, vec3(0.0));
+        return;
+    }
+
+    // (a) Dentine multiple scattering with the 12-tap kernel.
     vec3 scattered = vec3(0.0);
     for (int i = 0; i < 12; ++i) {
         // i. the tap's position on the enamel; a tap that misses the tooth uses the centre.
@@ -222,20 +346,5 @@ void main() {
         }
     }
 
-    aovSalivaReflection = vec4(salivaReflection, 1.0);
-    aovEnamelReflection = vec4(enamelReflection, 1.0);
-    aovEnamelSingle = vec4(enamelSingle, 1.0);
-    aovEnamelMultiple = vec4(enamelMultiple, 1.0);
-    aovDentineMultiple = vec4(dentineMultiple, 1.0);
-    aovBacklit = vec4(backlit, 1.0);
-    aovDentineSingle = vec4(dentineSingle, 1.0);
-    vec3 total = vec3(0.0);
-    if ((terms & SALIVA_REFLECTION) != 0u) total += salivaReflection;
-    if ((terms & ENAMEL_REFLECTION) != 0u) total += enamelReflection;
-    if ((terms & ENAMEL_SINGLE) != 0u) total += enamelSingle;
-    if ((terms & ENAMEL_MULTIPLE) != 0u) total += enamelMultiple;
-    if ((terms & DENTINE_MULTIPLE) != 0u) total += dentineMultiple;
-    if ((terms & BACKLIT) != 0u) total += backlit;
-    if ((terms & DENTINE_SINGLE) != 0u) total += dentineSingle;
-    radiance = vec4(total, 1.0);
+    writeTerms(salivaReflection, enamelReflection, enamelSingle, enamelMultiple, dentineMultiple, backlit, dentineSingle);
 }

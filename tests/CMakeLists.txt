@@ -30,11 +30,11 @@ opal_add_test(opal-unit-tests
 # tested directly.
 target_include_directories(opal-unit-tests PRIVATE ${CMAKE_SOURCE_DIR}/plugins/dentine-robust)
 opal_add_test(opal-reliability-tests SOURCES reliability/AtomicSaveTest.cpp reliability/SessionMeshReaderTest.cpp LIBRARIES GTest::gtest_main)
-opal_add_test(opal-optics-tests SOURCES optics/OpticsTest.cpp LIBRARIES GTest::gtest_main)
+opal_add_test(opal-optics-tests SOURCES optics/OpticsTest.cpp optics/LayeredSlabTest.cpp optics/CielabTest.cpp LIBRARIES GTest::gtest_main)
 opal_add_test(opal-importer-tests SOURCES importer/ImporterTest.cpp LIBRARIES GTest::gtest_main)
 opal_add_test(opal-plugin-host-tests SOURCES plugin_host/PluginHostTest.cpp LIBRARIES GTest::gtest_main)
 add_dependencies(opal-plugin-host-tests ${OPAL_FIXTURE_PLUGINS})
-opal_add_test(opal-gl-tests GL SOURCES gl/GlTestMain.cpp gl/RenderTest.cpp gl/ShaderOpticsTest.cpp gl/AppearanceTest.cpp gl/DisplayTransformTest.cpp gl/EnvironmentPrefilterTest.cpp gl/GlDebugTest.cpp gl/LayerViewTest.cpp app/SessionTest.cpp LIBRARIES PkgConfig::OIIO Qt6::Gui)
+opal_add_test(opal-gl-tests GL SOURCES gl/GlTestMain.cpp gl/RenderTest.cpp gl/ShaderOpticsTest.cpp gl/AppearanceTest.cpp gl/LayeredTransportTest.cpp gl/DisplayTransformTest.cpp gl/EnvironmentPrefilterTest.cpp gl/GlDebugTest.cpp gl/LayerViewTest.cpp app/SessionTest.cpp LIBRARIES PkgConfig::OIIO Qt6::Gui)
 opal_add_test(opal-gui-tests GL SOURCES gui/GuiTest.cpp gui/EditingTest.cpp gui/OutputTest.cpp LIBRARIES opal-gui Qt6::Test)
 add_dependencies(opal-gui-tests opal)  # the crash-recovery tests start the real opal
 

@@ -62,16 +62,19 @@ void addOptions(QCommandLineParser& parser) {
     parser.addOption({"height-axis", "Each tooth's height axis, from the cervical end towards the occlusal or incisal "
                              "end, in the scan's coordinates (default: estimated from each tooth's shape). Eq. 5's "
                              "enamel thickness and the dentine follow it.", "X,Y,Z"});
-    parser.addOption({"export-dentine", "Write each tooth's dentine as DIR/NAME_dentine.ply (the folder is created).", "DIR"});
+    parser.addOption({"export-dentine", "Write each tooth's dentine and enamel as DIR/NAME_dentine.ply and DIR/NAME_enamel.ply, holes closed by the caps the renderer draws (the folder is created).", "DIR"});
     parser.addOption({"set", "Set a material parameter (repeatable), coefficients in mm^-1, colours as one value or R,G,B: "
                              "enamel.{eta,sigma_a,sigma_s,g,scattering,t_min,t_max}, dentine.{eta,sigma_a,sigma_s,g}, "
-                             "saliva=on|off, saliva.eta, p_t, roughness_exponent. enamel.scattering is paper (single "
-                             "scattering only, eqs. 1-4) or kubelka-munk (the default: adds the enamel's multiple scattering). "
+                             "saliva=on|off, saliva.eta, p_t, roughness_exponent. enamel.scattering is transport (the "
+                             "default: every order of scattering through enamel and dentine, tabulated from a Monte Carlo walk), "
+                             "kubelka-munk (a two-flux enamel over the paper's dipole) or paper (single scattering only, eqs. 1-4; "
+                             "the paper's renderings also set roughness_exponent=1.3). "
                              "Example: --set enamel.sigma_s=0.60,1.05,1.86", "NAME=VALUE"});
     parser.addOption({"params", "Read material parameters from a JSON file with the names of --set, grouped: "
                                 "{\"enamel\": {\"g\": 0.95}, \"p_t\": 0.4}. --set is applied after it.", "FILE.json"});
     parser.addOption({"dentine-mesh", "Use this surface as the dentine (for instance segmented from a CT scan), in the scan's coordinates; the scan must hold one tooth.", "FILE"});
     parser.addOption({"list-plugins", "List the plugins found, loaded and failed (with the reason), and exit."});
+    parser.addOption({"print-camera", "Print the camera as --eye, --target, --up and --fov options (the standard views' placement, to hand to another renderer)."});
     parser.addOption({"print-graph", "Print the render graph: the passes in order, with what each reads and writes."});
     parser.addHelpOption();
     parser.addVersionOption();
@@ -190,6 +193,7 @@ Result<ParseOutcome> parseRenderOptions(const QStringList& arguments) {
     if (parser.isSet("dentine")) o.dentine_method = parser.value("dentine").toStdString();
     o.list_plugins = parser.isSet("list-plugins");
     o.print_graph = parser.isSet("print-graph");
+    o.print_camera = parser.isSet("print-camera");
     return outcome;
 }
 

@@ -45,6 +45,7 @@ struct RenderOptions {
     std::vector<std::string> assignments;  // --set NAME=VALUE, in order
     bool list_plugins = false;
     bool print_graph = false;
+    bool print_camera = false;
 };
 
 // Parses the arguments (without the program name). "--help" and "--version" are handled by the

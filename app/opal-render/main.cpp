@@ -150,6 +150,12 @@ int main(int argc, char** argv) {
     scene.environment.exposure_stops = options.exposure_stops;
     const double environment_ms = msSince(environment_start);
     placeCamera(options, scene);
+    if (options.print_camera) {
+        // In the form --eye/--target/--up/--fov read, so that another renderer can take the view.
+        auto triple = [](const glm::dvec3& v) { return std::to_string(v.x) + "," + std::to_string(v.y) + "," + std::to_string(v.z); };
+        std::cout << "--eye " << triple(scene.camera.eye()) << " --target " << triple(scene.camera.target()) << " --up "
+                  << triple(scene.camera.up()) << " --fov " << scene.camera.fovYDegrees() << "\n";
+    }
 
     // Qt's platform plugin needs a display; say how to get one rather than letting Qt abort.
     if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY") && !std::getenv("QT_QPA_PLATFORM"))

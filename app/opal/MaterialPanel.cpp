@@ -58,10 +58,12 @@ MaterialPanel::MaterialPanel(QWidget* parent) : QWidget(parent) {
 
     auto* model_row = new QFormLayout;
     enamel_model_ = new QComboBox(this);
+    enamel_model_->addItem("Layered transport (all orders of scattering)", int(EnamelScattering::LayeredTransport));
     enamel_model_->addItem("Two-flux (multiple scattering)", int(EnamelScattering::KubelkaMunk));
     enamel_model_->addItem("Paper (single scattering only)", int(EnamelScattering::Paper));
-    enamel_model_->setToolTip("How light crosses the enamel: the paper's reduced intensity and single scattering "
-                              "(eqs. 1–4), or with the enamel's multiple scattering added as a two-flux layer");
+    enamel_model_->setToolTip("How light crosses the enamel and the dentine: every order of scattering, tabulated "
+                              "from a Monte Carlo walk through the layers; a two-flux enamel layer over the "
+                              "paper's dipole; or the paper's reduced intensity and single scattering (eqs. 1–4)");
     model_row->addRow("Enamel model", enamel_model_);
     saliva_ = new QCheckBox("Wet (saliva coat)", this);
     saliva_->setToolTip("A thin coat of saliva (η 1.33) over the enamel: its reflection, after the paper's [24]");

@@ -2,6 +2,7 @@
 
 #include "SoftwareOpenGl.h"
 
+#include "opal/optics/LayeredTransportTable.h"
 #include "opal/render/GlDebugOutput.h"
 #include "opal/render/PipelineFactory.h"
 
@@ -191,7 +192,14 @@ void Viewport::paintGL() {
     QElapsedTimer timer;
     timer.start();
     scene_.camera.setClipRangeFor(scene_.bounds());
-    auto timing = renderer_->render(scene_, w, h, frame_settings_);
+    FrameSettings interactive = frame_settings_;
+    interactive.wait_for_material_tables = false;
+    auto timing = renderer_->render(scene_, w, h, interactive);
+    // A material whose transport tables are still being walked was drawn with the last ones:
+    // look again shortly.
+    if (scene_.material.enamel_scattering == EnamelScattering::LayeredTransport &&
+        !optics::layeredTransportTableReady(scene_.material))
+        QTimer::singleShot(100, this, [this] { update(); });
     if (!timing) {
         if (!reported_error_) emit renderError(QString::fromStdString(timing.error()));
         reported_error_ = true;

@@ -1,12 +1,14 @@
 #include "ToothShadingPass.h"
 
 #include "opal/optics/EnamelTransport.h"
+#include "opal/optics/LayeredTransportTable.h"
 #include "opal/optics/PlainSurface.h"
 #include "opal/optics/ScatteringKernel.h"
 
 #include <QOpenGLFunctions_4_5_Core>
 
 #include <array>
+#include <cmath>
 
 namespace opal::passes {
 
@@ -75,6 +77,8 @@ void ToothShadingPass::doExecute(FrameContext& frame) {
     gl.glUniform1f(uniform("pT"), static_cast<float>(m.p_t));
     gl.glUniform1f(uniform("roughnessExponent"), static_cast<float>(m.fresnel_roughness_exponent));
     gl.glUniform1i(uniform("enamelMultipleScattering"), m.enamel_scattering == EnamelScattering::KubelkaMunk);
+    const bool layered = m.enamel_scattering == EnamelScattering::LayeredTransport;
+    gl.glUniform1i(uniform("layeredTransport"), layered);
     gl.glUniform1ui(uniform("terms"), frame.settings().shading_terms);
 
     vec3("dentineSigmaA", m.dentine.sigma_a);
@@ -90,13 +94,35 @@ void ToothShadingPass::doExecute(FrameContext& frame) {
     gl.glUniform1f(uniform("profileRadius"), static_cast<float>(profile_radius_mm_));
     std::array<glm::vec2, 12> offsets;
     std::array<glm::vec3, 12> weights;
-    for (int i = 0; i < 12; ++i) {
-        offsets[i] = glm::vec2(kernel.taps[i].offset_mm);
-        weights[i] = glm::vec3(kernel.taps[i].weight);
+    float kernel_radius = static_cast<float>(kernel.radius_mm);
+    if (layered) {
+        // The layered slab's own exit profile spreads the irradiance; the table gives the rest.
+        const optics::LayeredTransportTable& table = updateLayeredTable(gl, m, frame.settings().wait_for_material_tables);
+        offsets = table.tap_offset_mm;
+        weights = table.tap_weight;
+        kernel_radius = static_cast<float>(table.kernel_radius_mm);
+        gl.glBindTextureUnit(10, layered_texture_);
+        gl.glBindTextureUnit(11, ball_texture_);
+        const glm::vec3 mean = meanRadiance(frame.scene().environment);
+        gl.glUniform3fv(uniform("environmentMeanRadiance"), 1, &mean.x);
+        gl.glUniform3f(uniform("ballRadii"), static_cast<float>(optics::LayeredTransportTable::min_radius_mm),
+                       static_cast<float>(optics::LayeredTransportTable::max_radius_mm),
+                       static_cast<float>(optics::LayeredTransportTable::radius_samples));
+        gl.glUniform2f(uniform("layeredMinThickness"), static_cast<float>(optics::LayeredTransportTable::min_enamel_mm), 0.f);
+        gl.glUniform2f(uniform("layeredMaxThickness"), static_cast<float>(optics::LayeredTransportTable::max_enamel_mm),
+                       static_cast<float>(optics::LayeredTransportTable::max_dentine_mm));
+        gl.glUniform2f(uniform("layeredSamples"), static_cast<float>(optics::LayeredTransportTable::enamel_samples),
+                       static_cast<float>(optics::LayeredTransportTable::dentine_samples));
+        gl.glUniform1f(uniform("layeredDiffuseTransmittance"), static_cast<float>(table.diffuse_front_transmittance));
+    } else {
+        for (int i = 0; i < 12; ++i) {
+            offsets[i] = glm::vec2(kernel.taps[i].offset_mm);
+            weights[i] = glm::vec3(kernel.taps[i].weight);
+        }
     }
     gl.glUniform2fv(uniform("tapOffset"), 12, &offsets[0].x);
     gl.glUniform3fv(uniform("tapWeight"), 12, &weights[0].x);
-    gl.glUniform1f(uniform("kernelRadius"), static_cast<float>(kernel.radius_mm));
+    gl.glUniform1f(uniform("kernelRadius"), kernel_radius);
 
     updateRoles(gl, frame.scene());
     gl.glBindTextureUnit(7, roles_texture_);
@@ -112,6 +138,26 @@ void ToothShadingPass::doExecute(FrameContext& frame) {
     gl.glUniform1fv(uniform("plainEta"), 2, eta.data());
     gl.glUniform1fv(uniform("plainGloss"), 2, gloss.data());
     frame.drawFullscreenTriangle();
+}
+
+glm::vec3 ToothShadingPass::meanRadiance(const Environment& environment) {
+    if (environment.image.get() == mean_radiance_of_) return mean_radiance_;
+    // Over the sphere: each row weighted by its solid angle, sin(theta).
+    glm::dvec3 sum(0.0);
+    double weight = 0.0;
+    if (const EnvironmentImage* image = environment.image.get()) {
+        for (int y = 0; y < image->height; ++y) {
+            const double w = std::sin((y + 0.5) / image->height * 3.14159265358979323846);
+            for (int x = 0; x < image->width; ++x) {
+                const float* rgb = &image->rgb[(static_cast<std::size_t>(y) * image->width + x) * 3];
+                sum += w * glm::dvec3(rgb[0], rgb[1], rgb[2]);
+                weight += w;
+            }
+        }
+    }
+    mean_radiance_ = weight > 0.0 ? glm::vec3(sum / weight) : glm::vec3(0.f);
+    mean_radiance_of_ = environment.image.get();
+    return mean_radiance_;
 }
 
 void ToothShadingPass::updateRoles(QOpenGLFunctions_4_5_Core& gl, const Scene& scene) {
@@ -159,7 +205,52 @@ void ToothShadingPass::updateTransportTable(QOpenGLFunctions_4_5_Core& gl, const
     transport_model_ = material.enamel_scattering;
 }
 
+const optics::LayeredTransportTable& ToothShadingPass::updateLayeredTable(QOpenGLFunctions_4_5_Core& gl, const Material& material,
+                                                                         bool wait) {
+    const bool same = layered_texture_ && layered_table_ && material.enamel == layered_enamel_ &&
+                      material.dentine == layered_dentine_ && material.saliva == layered_saliva_ &&
+                      material.saliva_eta == layered_saliva_eta_;
+    if (same) return *layered_table_;
+    if (!wait && layered_table_) {
+        // Keep drawing with the last tables until the walk of the new ones is done.
+        auto ready = optics::layeredTransportTableIfReady(material);
+        if (!ready) return *layered_table_;
+        layered_table_ = std::make_unique<optics::LayeredTransportTable>(std::move(*ready));
+    } else {
+        layered_table_ = std::make_unique<optics::LayeredTransportTable>(optics::layeredTransportTableFor(material));
+    }
+    using Table = optics::LayeredTransportTable;
+    auto upload = [&](unsigned& texture, int height, const std::vector<const std::vector<glm::vec3>*>& layers) {
+        const auto count = static_cast<int>(layers.size());
+        if (!texture) {
+            gl.glCreateTextures(GL_TEXTURE_2D_ARRAY, 1, &texture);
+            gl.glTextureStorage3D(texture, 1, GL_RGB32F, Table::enamel_samples, height, count);
+            gl.glTextureParameteri(texture, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+            gl.glTextureParameteri(texture, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+            gl.glTextureParameteri(texture, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+            gl.glTextureParameteri(texture, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        }
+        for (int layer = 0; layer < count; ++layer)
+            gl.glTextureSubImage3D(texture, 0, 0, 0, layer, Table::enamel_samples, height, 1, GL_RGB, GL_FLOAT, layers[layer]->data());
+    };
+    upload(layered_texture_, Table::dentine_samples,
+           {&layered_table_->reflected_enamel, &layered_table_->reflected_dentine, &layered_table_->transmitted});
+    std::vector<const std::vector<glm::vec3>*> ball_layers;
+    for (const auto& part : layered_table_->ball) ball_layers.push_back(&part);
+    upload(ball_texture_, Table::radius_samples, ball_layers);
+    layered_enamel_ = material.enamel;
+    layered_dentine_ = material.dentine;
+    layered_saliva_ = material.saliva;
+    layered_saliva_eta_ = material.saliva_eta;
+    return *layered_table_;
+}
+
 void ToothShadingPass::releaseResources(QOpenGLFunctions_4_5_Core& gl) {
+    if (layered_texture_) gl.glDeleteTextures(1, &layered_texture_);
+    layered_texture_ = 0;
+    if (ball_texture_) gl.glDeleteTextures(1, &ball_texture_);
+    ball_texture_ = 0;
+    layered_table_.reset();
     if (roles_texture_) gl.glDeleteTextures(1, &roles_texture_);
     roles_texture_ = 0;
     roles_.clear();

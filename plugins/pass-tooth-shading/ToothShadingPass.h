@@ -1,11 +1,14 @@
 #pragma once
 
 #include "opal/plugin/RenderPassPlugin.h"
+#include "opal/optics/LayeredTransportTable.h"
 #include "opal/render/ShaderPass.h"
 
 #include <QObject>
 
 #include <cstdint>
+#include <array>
+#include <memory>
 #include <vector>
 
 namespace opal::passes {
@@ -31,6 +34,20 @@ private:
     // enamelTransport() of optics/EnamelTransport.h by path length, remade with the material.
     void updateTransportTable(QOpenGLFunctions_4_5_Core& gl, const Material& material);
 
+    // The layered slab's table (optics/LayeredTransportTable.h), remade when the optics change.
+    // Without `wait`, the last tables stay while new ones are walked in the background.
+    const optics::LayeredTransportTable& updateLayeredTable(QOpenGLFunctions_4_5_Core& gl, const Material& material, bool wait);
+
+    unsigned layered_texture_ = 0;  // 2D array: reflected in enamel, reflected via dentine, transmitted
+    unsigned ball_texture_ = 0;     // the ball's nine (LayeredTransportTable::ball), by enamel thickness and radius
+    // The environment's mean radiance (E0 / pi, the ball's band 0), remade with the image.
+    glm::vec3 meanRadiance(const Environment& environment);
+    const EnvironmentImage* mean_radiance_of_ = nullptr;
+    glm::vec3 mean_radiance_{0.f};
+    std::unique_ptr<optics::LayeredTransportTable> layered_table_;
+    LayerOptics layered_enamel_, layered_dentine_;
+    bool layered_saliva_ = false;
+    double layered_saliva_eta_ = 0.0;
     unsigned transport_texture_ = 0;
     LayerOptics transport_enamel_;
     EnamelScattering transport_model_ = EnamelScattering::KubelkaMunk;

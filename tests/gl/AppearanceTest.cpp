@@ -1,5 +1,9 @@
 // What the paper shows its model doing (sections 2.4, 4, figures 6 and 7), checked on renders of
-// the bundled molar: each test changes one thing and measures the image.
+// the bundled molar: each test changes one thing and measures the image. These are the claims of
+// the paper's adjustments (the edge attenuation a = p_t t^2 among them), tested on the two-flux
+// model that keeps them; the default layered transport model is held to a path tracer instead
+// (opal-transport-report, docs/rendering.md), where a thick tooth's silhouette is not the
+// semi-transparent edge these adjustments make of it.
 
 #include "RenderFixture.h"
 
@@ -38,6 +42,7 @@ protected:
     void SetUp() override {
         RenderFixture::SetUp();
         loadSample(sampleMolar());
+        scene_.material.enamel_scattering = EnamelScattering::KubelkaMunk;
         thickness_ = render("thickness", width, height);
     }
     FloatImage term(const std::string& aov) { return render("aov." + aov, width, height); }

@@ -103,8 +103,8 @@ TEST_F(LayerViewTest, TheThicknessMapIsTheEnamelDepthAlongTheViewOnTheColourScal
 }
 
 TEST_F(LayerViewTest, ATermAloneIsItsRadianceToneMappedAndEncoded) {
-    const std::vector<float> shown = present({LayerView::Term, "enamel_single", 3.0, false});
-    const FloatImage term = read("aov.enamel_single"), front = read("enamel.front.position");
+    const std::vector<float> shown = present({LayerView::Term, "enamel_multiple", 3.0, false});
+    const FloatImage term = read("aov.enamel_multiple"), front = read("enamel.front.position");
     const float exposure = float(std::exp2(scene_.environment.exposure_stops));
     double worst = 0.0, brightest = 0.0;
     for (int y = 0; y < height; ++y)
@@ -117,7 +117,7 @@ TEST_F(LayerViewTest, ATermAloneIsItsRadianceToneMappedAndEncoded) {
                 worst = std::max(worst, double(std::abs(shown[(std::size_t(y) * width + x) * 4 + c] - expected)));
             }
         }
-    EXPECT_GT(brightest, 0.05) << "the enamel's single scattering should be visible alone";
+    EXPECT_GT(brightest, 0.05) << "the enamel's own scattering should be visible alone";
     EXPECT_LT(worst, 2e-3);
 }
 

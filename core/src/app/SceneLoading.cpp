@@ -1,6 +1,7 @@
 #include "opal/app/SceneLoading.h"
 
 #include "opal/layers/EnamelThickness.h"
+#include "opal/mesh/BoundaryLoops.h"
 #include "opal/mesh/LabelRegions.h"
 
 #include "opal/io/MeshFile.h"
@@ -48,6 +49,17 @@ Result<std::vector<ImportSummary>> importScans(const PluginRegistry& plugins,
     return summaries;
 }
 
+namespace {
+// The surface with every hole closed by the caps the renderer draws (capTriangles).
+ToothMesh closedCopy(const ToothMesh& mesh) {
+    ToothMesh closed = mesh;
+    for (const BoundaryLoop& loop : boundaryLoops(mesh))
+        for (const auto& triangle : capTriangles(mesh, loop))
+            closed.add_face(loop.vertices[triangle[0]], loop.vertices[triangle[1]], loop.vertices[triangle[2]]);
+    return closed;
+}
+}  // namespace
+
 Result<std::vector<std::filesystem::path>> exportDentine(const std::vector<Tooth>& teeth, const std::filesystem::path& folder) {
     std::error_code error;
     std::filesystem::create_directories(folder, error);
@@ -59,9 +71,14 @@ Result<std::vector<std::filesystem::path>> exportDentine(const std::vector<Tooth
         std::string name = tooth.name();
         for (char& c : name)
             if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '.') c = '_';
-        const std::filesystem::path file = folder / (name + "_dentine.ply");
-        if (const Status status = writeMesh(file, *tooth.dentineShared()); !status) return makeError(status.error());
-        written.push_back(file);
+        // Both layers closed as the renderer closes them (the cervical cap of a crown shell), so
+        // that another renderer, a path tracer, sees the same solids.
+        const std::filesystem::path dentine = folder / (name + "_dentine.ply");
+        if (const Status status = writeMesh(dentine, closedCopy(*tooth.dentineShared())); !status) return makeError(status.error());
+        written.push_back(dentine);
+        const std::filesystem::path enamel = folder / (name + "_enamel.ply");
+        if (const Status status = writeMesh(enamel, closedCopy(tooth.enamel())); !status) return makeError(status.error());
+        written.push_back(enamel);
     }
     return written;
 }

@@ -66,7 +66,7 @@ QJsonObject layerJson(const LayerOptics& layer) {
 
 QJsonObject materialJson(const Material& m) {
     QJsonObject enamel = layerJson(m.enamel);
-    enamel["scattering"] = m.enamel_scattering == EnamelScattering::Paper ? "paper" : "kubelka-munk";
+    enamel["scattering"] = enamelScatteringName(m.enamel_scattering);
     return {{"enamel", enamel},
             {"dentine", layerJson(m.dentine)},
             {"saliva", QJsonObject{{"on", m.saliva}, {"eta", m.saliva_eta}}},

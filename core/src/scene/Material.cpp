@@ -16,6 +16,15 @@ LayerOptics fromTable(const optics::LayerMeasurements& table) {
 }
 }  // namespace
 
+const char* enamelScatteringName(EnamelScattering model) {
+    switch (model) {
+    case EnamelScattering::Paper: return "paper";
+    case EnamelScattering::KubelkaMunk: return "kubelka-munk";
+    case EnamelScattering::LayeredTransport: return "transport";
+    }
+    return "transport";
+}
+
 Material Material::paperDefaults() {
     Material m;
     m.enamel = fromTable(optics::enamelTable1());

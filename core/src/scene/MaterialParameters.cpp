@@ -70,7 +70,8 @@ Status MaterialSettings::set(std::string_view name, std::string_view value) {
     if (head == "enamel" && field == "scattering") {
         if (value == "paper") m.enamel_scattering = EnamelScattering::Paper;
         else if (value == "kubelka-munk") m.enamel_scattering = EnamelScattering::KubelkaMunk;
-        else return makeError("enamel.scattering: \"" + std::string(value) + "\" is not paper or kubelka-munk");
+        else if (value == "transport") m.enamel_scattering = EnamelScattering::LayeredTransport;
+        else return makeError("enamel.scattering: \"" + std::string(value) + "\" is not transport, kubelka-munk or paper");
         return Status::success();
     }
     if (head == "enamel" && (field == "t_min" || field == "t_max")) {

@@ -44,6 +44,11 @@ struct FrameSettings {
     // Surfaces of more triangles have their hidden layers (the farthest enamel, the dentine)
     // drawn from a clustered copy of about this many (GpuScene.h); 0: from the meshes themselves.
     int hidden_layer_triangle_budget = kHiddenLayerTriangleBudget;
+    // Whether a frame waits for the layered transport tables of a material it has not seen
+    // (seconds, the first time on a machine). The interactive viewport does not: it draws with
+    // the last tables while the new ones are walked (optics/LayeredTransportTable.h) and asks for
+    // another frame; images written to files always wait.
+    bool wait_for_material_tables = true;
 };
 
 class FrameResources;

@@ -15,9 +15,13 @@ struct LayerOptics {
 };
 
 // How light crosses the enamel. Paper: reduced intensity and single scattering only (eqs. 1-4).
-// KubelkaMunk (the default): the enamel's multiple scattering as a two-flux layer, which gives
-// the backscatter and forward transport that single scattering misses (optics/KubelkaMunk.h).
-enum class EnamelScattering { Paper = 1, KubelkaMunk };
+// KubelkaMunk: the enamel's multiple scattering as a two-flux layer (optics/KubelkaMunk.h).
+// LayeredTransport (the default): every order of scattering through enamel and dentine, walked
+// by Monte Carlo in a layered slab once per material and tabulated (optics/LayeredTransportTable.h).
+enum class EnamelScattering { Paper = 1, KubelkaMunk, LayeredTransport };
+
+// The names of the models in parameter files, sessions and on the command line.
+const char* enamelScatteringName(EnamelScattering model);
 
 struct Material {
     LayerOptics enamel;
@@ -25,8 +29,11 @@ struct Material {
     double saliva_eta = 1.33;
     bool saliva = true;
     double p_t = 0.5;                         // edge attenuation a = p_t t^2 (section 2.4)
-    double fresnel_roughness_exponent = 1.3;  // section 2.5
-    EnamelScattering enamel_scattering = EnamelScattering::KubelkaMunk;
+    // Section 2.5's exponent on the Fresnel reflectance. The paper's renderings use 1.3, a
+    // preference that lets more light in to make up for what single scattering loses; with the
+    // transport complete, the smooth surface (1) is the physical one.
+    double fresnel_roughness_exponent = 1.0;
+    EnamelScattering enamel_scattering = EnamelScattering::LayeredTransport;
 
     // Table 1 of the paper in mm^-1, its wavelengths mapped onto R, G, B as optics/ToothOptics.h
     // describes.

@@ -3,7 +3,7 @@
 // JSON file, for checking against other renderers and for measured data. Coefficients are in
 // mm^-1. The names:
 //   enamel.eta, enamel.sigma_a, enamel.sigma_s, enamel.g     (and the same for dentine)
-//   enamel.scattering = paper | kubelka-munk
+//   enamel.scattering = transport | kubelka-munk | paper
 //   enamel.t_min, enamel.t_max      the thickness range of eq. 5 (mm), for every tooth
 //   saliva = on | off, saliva.eta, p_t, roughness_exponent
 // A colour takes one value (all channels) or three (R, G, B). JSON mirrors the names:
