@@ -117,13 +117,15 @@ vec3 layered(float layer, float e, float d) {
     return texture(layeredTable, vec3((x * (layeredSamples - 1.0) + 0.5) / layeredSamples, layer)).rgb;
 }
 
-// The ball's table at enamel thickness e and radius of curvature r (log2 scale in r).
-vec3 ball(float layer, float e, float r) {
+// Where the ball's table is read for enamel thickness e and radius of curvature r (log2 scale
+// in r): the same for its nine layers.
+vec2 ballCoordinate(float e, float r) {
     float x = sqrt(clamp((e - layeredMinThickness.x) / (layeredMaxThickness.x - layeredMinThickness.x), 0.0, 1.0));
     float y = clamp(log2(r / ballRadii.x) / log2(ballRadii.y / ballRadii.x), 0.0, 1.0);
-    vec2 coordinate = (vec2(x, y) * (vec2(layeredSamples.x, ballRadii.z) - 1.0) + 0.5) / vec2(layeredSamples.x, ballRadii.z);
-    return texture(ballTable, vec3(coordinate, layer)).rgb;
+    return (vec2(x, y) * (vec2(layeredSamples.x, ballRadii.z) - 1.0) + 0.5) / vec2(layeredSamples.x, ballRadii.z);
 }
+
+vec3 ball(float layer, vec2 coordinate) { return texture(ballTable, vec3(coordinate, layer)).rgb; }
 
 // The share of the flux that crosses the front face at cosine cosI outside: the coat's two
 // interfaces with their bounces summed, as the walk crosses it (LayeredSlab.h).
@@ -194,23 +196,6 @@ void main() {
     float coat = 1.0 - view.salivaReflectance;
     vec3 enamelReflection = coat * coat * view.enamelReflectance * mirrored;
 
-    // (b) Outward single scattering (eq. 3), lit from the mirror direction. Directions inside
-    // the enamel: the light travels along `inward`, leaves towards the eye along `outward`.
-    vec3 inward = refract(-r, n, 1.0 / enamelEta);
-    vec3 outward = -refract(-v, n, 1.0 / enamelEta);
-    vec3 enamelSingle = opalOutwardSingleScattering(view.transmittance, view.transmittance, enamelSigmaA, enamelSigmaS,
-                                                    enamelG, t, muView, muView, dot(inward, outward)) * mirrored;
-
-    // Beyond the paper: the enamel's multiple backscatter, under diffuse light from the
-    // environment's irradiance.
-    vec3 irradiance = opalIrradiance(n);
-    vec3 enamelMultiple = vec3(0.0);
-    if (enamelMultipleScattering) {
-        vec3 layerReflectance, layerTransmittance;
-        opalKubelkaMunk(enamelSigmaA, enamelSigmaS, enamelG, t, layerReflectance, layerTransmittance);
-        enamelMultiple = alongNormal.transmittance * view.transmittance * layerReflectance * irradiance;
-    }
-
     vec3 tangent = normalize(cross(n, abs(n.y) < 0.9 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0)));
     vec3 bitangent = cross(n, tangent);
     if (layeredTransport) {
@@ -259,11 +244,11 @@ void main() {
         // round the curve, from enamel over dentine: the ball.)
         vec3 front = opalIrradiance(n), back = opalIrradiance(-n);
         vec3 band1 = 0.5 * (front - back), band2 = 0.5 * (front + back) - environmentMeanRadiance;
+        vec2 at = ballCoordinate(t, radius);
         vec3 ballLight[3];
         for (int k = 0; k < 3; ++k)
-            ballLight[k] = ball(float(3 * k), t, radius) *
-                           max(vec3(0.0), environmentMeanRadiance + ball(float(3 * k + 1), t, radius) * band1 +
-                                              ball(float(3 * k + 2), t, radius) * band2);
+            ballLight[k] = ball(float(3 * k), at) *
+                           max(vec3(0.0), environmentMeanRadiance + ball(float(3 * k + 1), at) * band1 + ball(float(3 * k + 2), at) * band2);
         float plate = (1.0 - smoothstep(0.5, 2.0, viewThickness.y)) * (1.0 - smoothstep(1.0, 2.5, viewThickness.x)) *
                       smoothstep(0.35, 0.7, cosV);
         float rounded = 1.0 - plate;
@@ -274,6 +259,24 @@ void main() {
         writeTerms(salivaReflection, enamelReflection, vec3(0.0), enamelScattered, dentineScattered, transmitted, vec3(0.0));
         return;
     }
+
+    // (b) Outward single scattering (eq. 3), lit from the mirror direction. Directions inside
+    // the enamel: the light travels along `inward`, leaves towards the eye along `outward`.
+    vec3 inward = refract(-r, n, 1.0 / enamelEta);
+    vec3 outward = -refract(-v, n, 1.0 / enamelEta);
+    vec3 enamelSingle = opalOutwardSingleScattering(view.transmittance, view.transmittance, enamelSigmaA, enamelSigmaS,
+                                                    enamelG, t, muView, muView, dot(inward, outward)) * mirrored;
+
+    // Beyond the paper: the enamel's multiple backscatter, under diffuse light from the
+    // environment's irradiance.
+    vec3 irradiance = opalIrradiance(n);
+    vec3 enamelMultiple = vec3(0.0);
+    if (enamelMultipleScattering) {
+        vec3 layerReflectance, layerTransmittance;
+        opalKubelkaMunk(enamelSigmaA, enamelSigmaS, enamelG, t, layerReflectance, layerTransmittance);
+        enamelMultiple = alongNormal.transmittance * view.transmittance * layerReflectance * irradiance;
+    }
+
 
     // (a) Dentine multiple scattering with the 12-tap kernel.
     vec3 scattered = vec3(0.0);

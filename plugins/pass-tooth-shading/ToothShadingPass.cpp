@@ -224,7 +224,7 @@ const optics::LayeredTransportTable& ToothShadingPass::updateLayeredTable(QOpenG
         const auto count = static_cast<int>(layers.size());
         if (!texture) {
             gl.glCreateTextures(GL_TEXTURE_2D_ARRAY, 1, &texture);
-            gl.glTextureStorage3D(texture, 1, GL_RGB32F, Table::enamel_samples, height, count);
+            gl.glTextureStorage3D(texture, 1, GL_RGBA32F, Table::enamel_samples, height, count);  // four channels: llvmpipe filters RGB32F slowly
             gl.glTextureParameteri(texture, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
             gl.glTextureParameteri(texture, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
             gl.glTextureParameteri(texture, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
