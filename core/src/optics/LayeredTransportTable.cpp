@@ -59,8 +59,11 @@ double LayeredTransportTable::radiusAt(int j) {
 }
 
 LayeredTransportTable::Entry LayeredTransportTable::lookUp(double enamel_mm, double dentine_mm) const {
-    const auto [i, fe] = locate(enamel_mm - min_enamel_mm, enamel_samples, max_enamel_mm - min_enamel_mm);
-    const auto [j, fd] = locate(dentine_mm, dentine_samples, max_dentine_mm);
+    // (Plain names, not structured bindings: clang 14 does not let lambdas capture those.)
+    const std::pair<int, double> enamel = locate(enamel_mm - min_enamel_mm, enamel_samples, max_enamel_mm - min_enamel_mm);
+    const std::pair<int, double> dentine = locate(dentine_mm, dentine_samples, max_dentine_mm);
+    const int i = enamel.first, j = dentine.first;
+    const double fe = enamel.second, fd = dentine.second;
     auto mix = [&](const std::vector<glm::vec3>& table) {
         auto at = [&](int di, int dj) { return glm::dvec3(table[(j + dj) * enamel_samples + i + di]); };
         return (1.0 - fd) * ((1.0 - fe) * at(0, 0) + fe * at(1, 0)) + fd * ((1.0 - fe) * at(0, 1) + fe * at(1, 1));
@@ -69,7 +72,9 @@ LayeredTransportTable::Entry LayeredTransportTable::lookUp(double enamel_mm, dou
 }
 
 std::array<glm::dvec3, 9> LayeredTransportTable::lookUpBall(double enamel_mm, double radius_mm) const {
-    const auto [i, fe] = locate(enamel_mm - min_enamel_mm, enamel_samples, max_enamel_mm - min_enamel_mm);
+    const std::pair<int, double> enamel = locate(enamel_mm - min_enamel_mm, enamel_samples, max_enamel_mm - min_enamel_mm);
+    const int i = enamel.first;
+    const double fe = enamel.second;
     const double x = std::clamp(std::log2(std::max(radius_mm, 1e-9) / min_radius_mm) / std::log2(max_radius_mm / min_radius_mm), 0.0, 1.0) *
                      (radius_samples - 1);
     const int j = std::min(static_cast<int>(x), radius_samples - 2);
