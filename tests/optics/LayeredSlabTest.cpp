@@ -143,6 +143,12 @@ TEST(LayeredTransportTable, ReadsItsOwnSamplesAndTheirMeans) {
             EXPECT_NEAR(entry.reflected_dentine.g, table.reflected_dentine[k].g, 1e-6);
             EXPECT_NEAR(entry.transmitted.b, table.transmitted[k].b, 1e-6);
         }
+    for (int j : {0, 2, LayeredTransportTable::radius_samples - 1})
+        for (int i : {1, 6}) {
+            const auto ball = table.lookUpBall(LayeredTransportTable::enamelAt(i), LayeredTransportTable::radiusAt(j));
+            const int k = j * LayeredTransportTable::enamel_samples + i;
+            for (int part = 0; part < 9; ++part) EXPECT_NEAR(ball[part].r, table.ball[part][k].r, 1e-6) << part;
+        }
     // Blue scatters most in enamel: an all-enamel edge sends back more blue and passes more red
     // (the opalescence of section 4: blue back, amber through).
     const auto edge = table.lookUp(0.4, 0.0);
