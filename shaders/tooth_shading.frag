@@ -136,6 +136,23 @@ float frontFaceTransmittance(float cosI) {
     return (1.0 - coat) * (1.0 - under) / (1.0 - coat * under);
 }
 
+// The tooth's front surface where a tap aimed at p lands: its pixel, position and normal, if the
+// pixel shows the same tooth near where the tap was aimed (not another tooth, nor a surface
+// across a step in depth). A tap that misses stands for the centre.
+bool tapOnTooth(vec3 p, float tooth, out ivec2 tapPixel, out vec3 tapPosition, out vec3 tapNormal) {
+    vec4 clip = viewProjection * vec4(p, 1.0);
+    tapPixel = ivec2(floor((clip.xy / clip.w * 0.5 + 0.5) * frameSize));
+    tapPosition = p;
+    tapNormal = vec3(0.0);
+    if (clip.w <= 0.0 || any(lessThan(tapPixel, ivec2(0))) || any(greaterThanEqual(tapPixel, ivec2(frameSize)))) return false;
+    vec4 front = texelFetch(enamelFrontPosition, tapPixel, 0);
+    vec4 normalAndTooth = texelFetch(enamelFrontNormal, tapPixel, 0);
+    if (front.w <= 0.0 || normalAndTooth.w != tooth || distance(front.xyz, p) >= kernelRadius) return false;
+    tapPosition = front.xyz;
+    tapNormal = normalize(normalAndTooth.xyz);
+    return true;
+}
+
 // Each term to its own output, and the chosen ones summed into the radiance.
 void writeTerms(vec3 salivaReflection, vec3 enamelReflection, vec3 enamelSingle, vec3 enamelMultiple, vec3 dentineMultiple,
                 vec3 backlit, vec3 dentineSingle) {
@@ -207,20 +224,15 @@ void main() {
         vec3 spread = vec3(0.0);
         float bend = 0.0, reach = 0.0;
         for (int i = 0; i < 12; ++i) {
-            vec3 p = x + tapOffset[i].x * tangent + tapOffset[i].y * bitangent;
-            vec4 clip = viewProjection * vec4(p, 1.0);
-            ivec2 tapPixel = ivec2(floor((clip.xy / clip.w * 0.5 + 0.5) * frameSize));
-            vec3 tapNormal = n;
-            if (clip.w > 0.0 && all(greaterThanEqual(tapPixel, ivec2(0))) && all(lessThan(tapPixel, ivec2(frameSize)))) {
-                vec4 tapFront = texelFetch(enamelFrontPosition, tapPixel, 0);
-                vec4 tapNormalAndTooth = texelFetch(enamelFrontNormal, tapPixel, 0);
-                if (tapFront.w > 0.0 && tapNormalAndTooth.w == normalAndTooth.w && distance(tapFront.xyz, p) < kernelRadius) {
-                    tapNormal = normalize(tapNormalAndTooth.xyz);
-                    vec3 offset = tapFront.xyz - x;
-                    float apart = length(offset);
-                    reach += apart;
-                    if (dot(tapNormal - n, offset) > 0.0) bend += acos(clamp(dot(n, tapNormal), -1.0, 1.0));
-                }
+            ivec2 tapPixel;
+            vec3 tapPosition, tapNormal;
+            if (tapOnTooth(x + tapOffset[i].x * tangent + tapOffset[i].y * bitangent, normalAndTooth.w, tapPixel, tapPosition,
+                           tapNormal)) {
+                vec3 offset = tapPosition - x;
+                reach += length(offset);
+                if (dot(tapNormal - n, offset) > 0.0) bend += acos(clamp(dot(n, tapNormal), -1.0, 1.0));
+            } else {
+                tapNormal = n;
             }
             spread += tapWeight[i] * opalIrradiance(tapNormal);
         }
@@ -282,21 +294,17 @@ void main() {
     vec3 scattered = vec3(0.0);
     for (int i = 0; i < 12; ++i) {
         // i. the tap's position on the enamel; a tap that misses the tooth uses the centre.
-        vec3 p = x + tapOffset[i].x * tangent + tapOffset[i].y * bitangent;
-        vec4 clip = viewProjection * vec4(p, 1.0);
-        ivec2 tapPixel = ivec2(floor((clip.xy / clip.w * 0.5 + 0.5) * frameSize));
-        vec3 tapNormal = n;
+        ivec2 tapPixel;
+        vec3 tapPosition, tapNormal;
         float tapThickness = t;
         vec3 tapDentine = mapped.xyz;
-        if (clip.w > 0.0 && all(greaterThanEqual(tapPixel, ivec2(0))) && all(lessThan(tapPixel, ivec2(frameSize)))) {
-            vec4 tapFront = texelFetch(enamelFrontPosition, tapPixel, 0);
-            vec4 tapNormalAndTooth = texelFetch(enamelFrontNormal, tapPixel, 0);
-            if (tapFront.w > 0.0 && tapNormalAndTooth.w == normalAndTooth.w && distance(tapFront.xyz, p) < kernelRadius) {
-                tapNormal = normalize(tapNormalAndTooth.xyz);
-                vec4 tapMapped = texelFetch(enamelMap, tapPixel, 0);
-                tapThickness = tapMapped.w;  // ii. the enamel thickness at the tap
-                tapDentine = tapMapped.xyz;
-            }
+        if (tapOnTooth(x + tapOffset[i].x * tangent + tapOffset[i].y * bitangent, normalAndTooth.w, tapPixel, tapPosition,
+                       tapNormal)) {
+            vec4 tapMapped = texelFetch(enamelMap, tapPixel, 0);
+            tapThickness = tapMapped.w;  // ii. the enamel thickness at the tap
+            tapDentine = tapMapped.xyz;
+        } else {
+            tapNormal = n;
         }
         // iii. incident radiance along the normal from the prefiltered environment; iv. through
         // the enamel to the dentine.

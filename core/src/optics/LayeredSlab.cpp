@@ -60,6 +60,20 @@ std::vector<Layer> slabLayers(const SlabChannel& o, double enamel_mm, double den
                   o.enamel_eta, false)};
 }
 
+// The distance to the next scattering event in a layer (infinite in a clear one).
+double freePath(const Layer& layer, PathRandom& random) {
+    return layer.sigma_t > 0.0 ? -std::log(1.0 - random.uniform()) / layer.sigma_t : std::numeric_limits<double>::infinity();
+}
+
+// Russian roulette once little of a path's weight is left: unbiased, and it ends the long walks
+// in dentine. False where the path ends.
+bool survivesRoulette(double& weight, PathRandom& random) {
+    if (weight >= 1e-3) return true;
+    if (random.uniform() >= 0.1) return false;
+    weight *= 10.0;
+    return true;
+}
+
 // A new direction at angle acos(cos_theta) from `d`, turned by phi about it.
 glm::dvec3 turn(const glm::dvec3& d, double cos_theta, double phi) {
     const double sin_theta = std::sqrt(std::max(0.0, 1.0 - cos_theta * cos_theta));
@@ -88,8 +102,7 @@ void walk(const std::vector<Layer>& layers, const SlabChannel& o, glm::dvec3 pos
     bool visited_dentine = false;
     for (int events = 0; events < 100000 && weight > 0.0; ++events) {
         const Layer& layer = layers[index];
-        const double free_path =
-            layer.sigma_t > 0.0 ? -std::log(1.0 - random.uniform()) / layer.sigma_t : std::numeric_limits<double>::infinity();
+        const double free_path = freePath(layer, random);
         double to_boundary = std::numeric_limits<double>::infinity();
         if (direction.z > 0.0) to_boundary = (layer.bottom - position.z) / direction.z;
         else if (direction.z < 0.0) to_boundary = (layer.top - position.z) / direction.z;
@@ -98,11 +111,7 @@ void walk(const std::vector<Layer>& layers, const SlabChannel& o, glm::dvec3 pos
             weight *= layer.albedo;
             const double cos_theta = sampleHenyeyGreensteinCosine(layer.g, random.uniform());
             direction = turn(direction, cos_theta, 2.0 * std::numbers::pi * random.uniform());
-            // Russian roulette once little is left: unbiased, and it ends the long walks in dentine.
-            if (weight < 1e-3) {
-                if (random.uniform() < 0.1) weight *= 10.0;
-                else return;
-            }
+            if (!survivesRoulette(weight, random)) return;
             continue;
         }
         position += to_boundary * direction;
@@ -232,8 +241,7 @@ BallResponse simulateBall(const SlabChannel& o, double enamel_mm, double radius_
         bool in_dentine = false, visited_dentine = false;
         for (int events = 0; events < 100000 && weight > 0.0; ++events) {
             const Layer& layer = in_dentine ? dentine : enamel;
-            const double free_path =
-                layer.sigma_t > 0.0 ? -std::log(1.0 - random.uniform()) / layer.sigma_t : std::numeric_limits<double>::infinity();
+            const double free_path = freePath(layer, random);
             // The surfaces ahead: from the dentine only its own; from the enamel the outer sphere
             // and the dentine's.
             double to_surface = std::numeric_limits<double>::infinity();
@@ -255,10 +263,7 @@ BallResponse simulateBall(const SlabChannel& o, double enamel_mm, double radius_
                 p += free_path * d;
                 weight *= layer.albedo;
                 d = turn(d, sampleHenyeyGreensteinCosine(layer.g, random.uniform()), 2.0 * std::numbers::pi * random.uniform());
-                if (weight < 1e-3) {
-                    if (random.uniform() < 0.1) weight *= 10.0;
-                    else break;
-                }
+                if (!survivesRoulette(weight, random)) break;
                 continue;
             }
             p += to_surface * d;
@@ -276,14 +281,14 @@ BallResponse simulateBall(const SlabChannel& o, double enamel_mm, double radius_
                     part.p2 += escaping * (1.5 * cos_psi * cos_psi - 0.5);
                 }
                 weight -= escaping;
-                d = glm::normalize(d - 2.0 * glm::dot(d, n) * n);
+                d = glm::normalize(glm::reflect(d, n));
                 continue;
             }
             // The junction: reflect or refract at random.
             p = n * inner;
             const Layer& next = in_dentine ? enamel : dentine;
             if (random.uniform() < fresnelReflectance(cos_i, layer.eta, next.eta)) {
-                d = glm::normalize(d - 2.0 * glm::dot(d, n) * n);
+                d = glm::normalize(glm::reflect(d, n));
                 continue;
             }
             const glm::dvec3 facing = glm::dot(d, n) < 0.0 ? n : -n;  // against the travel
