@@ -5,7 +5,7 @@
 // (above the reference's noise), and every block the tooth covers whole in the reference is
 // compared. White is radiance 1 (a white diffuser under a uniform environment of radiance 1).
 //
-//   opal-transport-report [--opal-render PATH] [--images DIR] [--only NAME]... [--max-mean DE]
+//   opal-transport-report [--opal-render PATH] [--images DIR (also NAME_opal.exr)] [--only NAME]... [--max-mean DE]
 //                         [--max-p95 DE] [--max-channel-error FRACTION] [--scene-bounds]
 //                         [-- OPAL-RENDER ARGS...]
 //
@@ -263,6 +263,9 @@ int main(int argc, char** argv) {
                     c.p95_delta_e, c.blocks, 100.0 * c.median_noise, c.opal_mean.r, c.opal_mean.g, c.opal_mean.b, c.reference_mean.r, c.reference_mean.g,
                     c.reference_mean.b, 100.0 * c.channelError(), over ? "   OVER THE BOUND" : "");
         if (images) {
+            // Opal's own scene-linear image beside the picture, for closer study of the residual.
+            std::filesystem::copy_file(output.toStdString(), *images / (name + "_opal.exr"),
+                                       std::filesystem::copy_options::overwrite_existing);
             const Status written = writeImage(*images / (name + ".png"), sideBySide(*opal, *reference, heat));
             if (!written) std::cerr << "opal-transport-report: " << written.error() << "\n";
         }

@@ -16,6 +16,7 @@
 #include <QCheckBox>
 #include <QCloseEvent>
 #include <QComboBox>
+#include <QDateTime>
 #include <QDir>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
@@ -24,6 +25,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QListWidget>
 #include <QLocale>
@@ -39,6 +41,7 @@
 #include <QStatusBar>
 #include <QTimer>
 #include <QToolBar>
+#include <QToolButton>
 #include <QUndoStack>
 
 namespace opal::gui {
@@ -76,6 +79,26 @@ MainWindow::MainWindow(const PluginRegistry& plugins, QWidget* parent) : QMainWi
     frame_label_ = new QLabel(this);
     statusBar()->addPermanentWidget(triangles_label_);
     statusBar()->addPermanentWidget(frame_label_);
+    // A robust dentine can take minutes on a large or damaged scan: the scaled one is shown
+    // meanwhile, and the status bar says how long the build has run, with a way to stop waiting.
+    dentine_progress_ = new QWidget(this);
+    auto* progress_layout = new QHBoxLayout(dentine_progress_);
+    progress_layout->setContentsMargins(0, 0, 0, 0);
+    dentine_progress_label_ = new QLabel(dentine_progress_);
+    auto* stop = new QToolButton(dentine_progress_);
+    stop->setText("Stop");
+    stop->setToolTip("Keep the scaled dentine and drop the robust one being built");
+    progress_layout->addWidget(dentine_progress_label_);
+    progress_layout->addWidget(stop);
+    connect(stop, &QToolButton::clicked, this, &MainWindow::stopDentine);
+    statusBar()->addPermanentWidget(dentine_progress_);
+    dentine_progress_->hide();
+    dentine_clock_ = new QTimer(this);
+    dentine_clock_->setInterval(1000);
+    connect(dentine_clock_, &QTimer::timeout, this, [this] {
+        const qint64 seconds = (QDateTime::currentMSecsSinceEpoch() - dentine_started_ms_) / 1000;
+        dentine_progress_label_->setText(QString("Building the dentine… %1 s (the scaled one is shown)").arg(seconds));
+    });
     connect(viewport_, &Viewport::frameRendered, this, [this](double gpu_ms, double wall_ms) {
         sculpt_tool_->frameShown();
         frame_label_->setText(QString("frame %1 ms (GPU %2 ms)").arg(wall_ms, 0, 'f', 1).arg(gpu_ms, 0, 'f', 1));
@@ -375,7 +398,7 @@ bool MainWindow::openSessionFile(const QString& file) {
 void MainWindow::adoptSession(Scene scene) {
     // The dentines come with the session: nothing to build, and a worker's result for the
     // scene before is for other enamel, so it is dropped when it comes.
-    dentine_pending_ = false;
+    setDentinePending(false);
     pending_.clear();
     scene_ = std::move(scene);
     for (const Tooth& tooth : scene_.teeth) markFinal(tooth);
@@ -461,6 +484,26 @@ void MainWindow::markFinal(const Tooth& tooth) {
     if (tooth.hasDentine()) final_dentines_.push_back(tooth.dentineShared());
 }
 
+void MainWindow::setDentinePending(bool pending) {
+    if (pending && !dentine_pending_) {
+        dentine_started_ms_ = QDateTime::currentMSecsSinceEpoch();
+        dentine_progress_label_->setText("Building the dentine… (the scaled one is shown)");
+        dentine_clock_->start();
+    }
+    dentine_pending_ = pending;
+    dentine_progress_->setVisible(pending);
+    if (!pending) dentine_clock_->stop();
+}
+
+void MainWindow::stopDentine() {
+    if (!dentine_pending_) return;
+    // The worker cannot interrupt CGAL mid-build; what it delivers for this request finds
+    // nothing pending and is dropped.
+    pending_.clear();
+    setDentinePending(false);
+    statusBar()->showMessage("Dentine build stopped; the scaled dentine is shown", 10000);
+}
+
 void MainWindow::requestDentines() {
     pending_.clear();
     std::vector<Tooth> teeth;
@@ -470,7 +513,7 @@ void MainWindow::requestDentines() {
         pending_.push_back({i, tooth.enamelShared(), tooth.dentineShared()});
         teeth.push_back(tooth);
     }
-    dentine_pending_ = !teeth.empty();
+    setDentinePending(!teeth.empty());
     if (dentine_pending_) dentine_worker_->request(std::move(teeth));
 }
 
@@ -551,7 +594,8 @@ void MainWindow::adoptDentine(int, const DentineWorker::Outcome& outcome) {
     // dentine read from a file since is the user's.
     const std::vector<PendingDentine> pending = std::move(pending_);
     pending_.clear();
-    dentine_pending_ = false;
+    if (pending.empty()) return;  // stopped, or overtaken by a session: nothing asked for it
+    setDentinePending(false);
     if (!outcome.error.empty()) {
         statusBar()->showMessage(QString("A dentine failed (%1); showing the scaled one").arg(QString::fromStdString(outcome.error)),
                                  15000);

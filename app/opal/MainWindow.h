@@ -106,6 +106,11 @@ public:
     QString lastError() const { return last_error_; }
     // Whether the robust dentine of the scan shown is still being built (the scaled one is shown).
     bool dentinePending() const { return dentine_pending_; }
+    // Stops waiting for the dentine being built (the status bar's Stop): the scaled one stays,
+    // and the build's result is dropped when it comes. A later edit asks for a new one.
+    void stopDentine();
+    // The status bar's note while a dentine is built (elapsed seconds, Stop), for tests.
+    QWidget* dentineProgress() const { return dentine_progress_; }
     // Tests turn the modal error dialog off and read lastError() instead.
     void setErrorDialogsEnabled(bool enabled) { error_dialogs_ = enabled; }
 
@@ -175,6 +180,11 @@ private:
     QAction* colours_view_action_ = nullptr;
     QLabel* triangles_label_ = nullptr;
     QLabel* frame_label_ = nullptr;
+    QWidget* dentine_progress_ = nullptr;  // "Building the dentine… 12 s [Stop]", while one is
+    QLabel* dentine_progress_label_ = nullptr;
+    QTimer* dentine_clock_ = nullptr;
+    qint64 dentine_started_ms_ = 0;
+    void setDentinePending(bool pending);
     QString last_error_;
     bool error_dialogs_ = true;
     DentineWorker* dentine_worker_ = nullptr;

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -25,10 +27,52 @@ std::string readPrefix(const std::filesystem::path& file, std::size_t bytes) {
 
 std::string count(std::uintmax_t n) { return std::to_string(n); }
 
+// A word that is wholly one finite number ("-12.5", "+3", "1e-3"), read without the locale.
+// The readers behind the check take what a number's first characters give and drop the rest,
+// so "2nan910194" became 2 and "nan388070" a coordinate left unset: a damaged file whose
+// vertices landed anywhere.
+bool isFiniteNumber(const std::string& word) {
+    const char* first = word.data();
+    const char* last = word.data() + word.size();
+    if (first != last && *first == '+') ++first;
+    if (first == last || *first == '+') return false;
+    double value = 0.0;
+    const auto [end, error] = std::from_chars(first, last, value);
+    return error == std::errc() && end == last && std::isfinite(value);
+}
+
+// The message for a word that should have been a finite number.
+std::string notAFiniteNumber(const std::string& word) { return "holds \"" + word.substr(0, 24) + "\", not a finite number"; }
+
 bool looksLikeText(const std::string& bytes) {
     for (const unsigned char c : bytes)
         if (c == 0 || (c < 32 && c != '\n' && c != '\r' && c != '\t' && c != '\f' && c != '\v')) return false;
     return true;
+}
+
+// The numbers of an ASCII STL: "facet normal nx ny nz" and "vertex x y z", each three finite
+// numbers (the reader keeps what a damaged number's first characters give).
+Status checkStlAsciiNumbers(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    std::string line, word;
+    std::uintmax_t line_number = 0;
+    while (std::getline(in, line)) {
+        ++line_number;
+        std::istringstream words(line);
+        if (!(words >> word)) continue;
+        std::string what;
+        if (word == "vertex") what = "vertex";
+        else if (word == "facet" && (words >> word) && word == "normal") what = "facet normal";
+        else continue;
+        std::size_t n = 0;
+        while (words >> word) {
+            if (!isFiniteNumber(word)) return makeError("line " + count(line_number) + ": the " + what + " " + notAFiniteNumber(word));
+            ++n;
+        }
+        if (n != 3)
+            return makeError("line " + count(line_number) + ": \"" + what + "\" needs 3 numbers, this one has " + std::to_string(n));
+    }
+    return Status::success();
 }
 
 Result<FileFormat> checkStl(const std::filesystem::path& file, std::uintmax_t size) {
@@ -43,7 +87,10 @@ Result<FileFormat> checkStl(const std::filesystem::path& file, std::uintmax_t si
     }
     const auto first = head.find_first_not_of(" \t\r\n");
     const bool ascii = first != std::string::npos && head.compare(first, 5, "solid") == 0 && looksLikeText(head);
-    if (ascii) return FileFormat{"STL (ascii)", "stl"};
+    if (ascii) {
+        if (const Status numbers = checkStlAsciiNumbers(file); !numbers) return makeError(numbers.error());
+        return FileFormat{"STL (ascii)", "stl"};
+    }
     if (size < 84) return makeError("too short for an STL file (" + count(size) + " bytes; a binary STL has at least 84)");
     if (binary_size > size)
         return makeError("not a complete STL file: as binary STL its header announces " + count(triangles) +
@@ -103,11 +150,9 @@ Status checkPlyRecords(const std::filesystem::path& file, std::uintmax_t header_
                     if (!(words >> word))
                         return makeError(element.name + " " + count(r) + " (line " + count(line_number) + " after the header) has too few values");
                     if (!property.count_size) {
-                        char* end = nullptr;
-                        std::strtod(word.c_str(), &end);
-                        if (end == word.c_str() || *end != '\0')
-                            return makeError(element.name + " " + count(r) + " (line " + count(line_number) +
-                                             " after the header) holds \"" + word.substr(0, 24) + "\", not a number");
+                        if (!isFiniteNumber(word))
+                            return makeError(element.name + " " + count(r) + " (line " + count(line_number) + " after the header) " +
+                                             notAFiniteNumber(word));
                         continue;
                     }
                     if (word.empty() || word.size() > 18 || word.find_first_not_of("0123456789") != std::string::npos)
@@ -327,10 +372,8 @@ Status checkOffFaces(const std::filesystem::path& file, std::uintmax_t vertices,
                 std::string number;
                 std::size_t n = 0;
                 while (numbers >> number) {
-                    char* end = nullptr;
-                    std::strtod(number.c_str(), &end);
-                    if (end == number.c_str() || *end != '\0')
-                        return makeError("line " + count(line_number) + " should be a vertex, but holds \"" + number.substr(0, 24) + "\"");
+                    if (!isFiniteNumber(number))
+                        return makeError("line " + count(line_number) + " should be a vertex, but " + notAFiniteNumber(number));
                     ++n;
                 }
                 if (n < vertex_words.first || n > vertex_words.second)
@@ -441,11 +484,28 @@ Result<FileFormat> checkObj(const std::filesystem::path& file) {
         ++line_number;
         if (line.find('\0') != std::string::npos)
             return makeError("not an OBJ file: line " + count(line_number) + " contains binary data");
-        if (line.size() < 2 || (line[1] != ' ' && line[1] != '\t')) continue;
-        if (line[0] == 'v') {
-            ++vertices;
-            continue;
+        // Vertex data: "v x y z [w | r g b]", "vn x y z", "vt u v [w]", every word a finite number.
+        if (const std::size_t key_end = line.find_first_of(" \t"); key_end != std::string::npos && line[0] == 'v') {
+            const std::string key = line.substr(0, key_end);
+            if (key == "v" || key == "vn" || key == "vt") {
+                std::istringstream numbers(line.substr(key_end));
+                std::string number;
+                std::size_t n = 0;
+                while (numbers >> number) {
+                    if (!isFiniteNumber(number))
+                        return makeError("line " + count(line_number) + ": the " + (key == "v" ? "vertex" : key == "vn" ? "normal" : "texture coordinate") +
+                                         " " + notAFiniteNumber(number));
+                    ++n;
+                }
+                const std::size_t least = key == "vt" ? 2 : 3, most = key == "v" ? 7 : 3;  // OpenMesh reads no 1D texture coordinate
+                if (n < least || n > most)
+                    return makeError("line " + count(line_number) + ": \"" + key + "\" needs " + std::to_string(least) +
+                                     (most != least ? " to " + std::to_string(most) : "") + " numbers, this one has " + std::to_string(n));
+                if (key == "v") ++vertices;
+                continue;
+            }
         }
+        if (line.size() < 2 || (line[1] != ' ' && line[1] != '\t')) continue;
         if (line[0] != 'f') continue;
         std::istringstream words(line.substr(2));
         std::string corner;

@@ -11,9 +11,11 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QLabel>
 #include <QListWidget>
 #include <QProcess>
 #include <QSignalSpy>
+#include <QToolButton>
 #include <QTest>
 
 #include <gtest/gtest.h>
@@ -127,6 +129,31 @@ TEST_F(GuiTest, ShowsAScanAtOnceAndSwapsInTheRobustDentineWhenItIsBuilt) {
     ASSERT_EQ(got.n_vertices(), expected.n_vertices());
     for (const auto v : got.vertices()) ASSERT_EQ(got.point(v), expected.point(v)) << "vertex " << v.idx();
     waitForFrame();
+}
+
+TEST_F(GuiTest, ADentineBuildShowsHowLongItHasRunAndStopKeepsTheScaledDentine) {
+    QSignalSpy adopted(window_.get(), &gui::MainWindow::dentineAdopted);
+    auto* worker = window_->findChild<DentineWorker*>();
+    ASSERT_NE(worker, nullptr);
+    QSignalSpy built(worker, &DentineWorker::built);
+    ASSERT_TRUE(window_->openFiles({QString::fromStdString(sampleMolar().string())}));
+    const auto scaled = window_->scene().teeth.front().dentineShared();
+    // The build's result comes through the event loop, so it cannot have come yet.
+    ASSERT_TRUE(window_->dentinePending());
+    ASSERT_FALSE(window_->dentineProgress()->isHidden());
+    auto* label = window_->dentineProgress()->findChild<QLabel*>();
+    ASSERT_NE(label, nullptr);
+    EXPECT_TRUE(label->text().startsWith("Building the dentine")) << label->text().toStdString();
+    auto* stop = window_->dentineProgress()->findChild<QToolButton*>();
+    ASSERT_NE(stop, nullptr);
+    QTest::mouseClick(stop, Qt::LeftButton);
+    EXPECT_FALSE(window_->dentinePending());
+    EXPECT_TRUE(window_->dentineProgress()->isHidden());
+    // The build finishes in the background; what it delivers is dropped.
+    ASSERT_TRUE(built.count() > 0 || built.wait(60000));
+    QCoreApplication::processEvents();
+    EXPECT_EQ(adopted.count(), 0);
+    EXPECT_EQ(window_->scene().teeth.front().dentineShared(), scaled);
 }
 
 TEST_F(GuiTest, TheNewestScanWinsWhenScansAreOpenedFasterThanTheirDentinesAreBuilt) {

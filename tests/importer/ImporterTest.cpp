@@ -278,6 +278,34 @@ TEST_F(ImporterTest, RefusesNaNAndInfiniteCoordinates) {
     EXPECT_NE(error.find(" vertices have NaN or infinite coordinates"), std::string::npos) << error;
 }
 
+// A damaged number ("nan388070", "2nan910194", "1.5inf") is not read as what its first
+// characters give: every text format stops at the first one, naming its line, before any reader
+// places a vertex far away (a stone arch with 19 such lines crossed itself 17 million times).
+TEST_F(ImporterTest, ANumberThatIsNotWhollyAFiniteNumberIsAnErrorNamingItsLine) {
+    const auto dir = sourceDir() / "tests" / "importer" / "regressions";
+    const std::pair<const char*, const char*> cases[] = {
+        {"obj_vertex_number_damaged_to_nan.obj", "line 5: the vertex holds \"nan388070\", not a finite number"},
+        {"obj_vertex_number_with_nan_inside.obj", "line 4: the vertex holds \"2nan910194\", not a finite number"},
+        {"ply_ascii_vertex_number_damaged_to_nan.ply", "vertex 2 (line 3 after the header) holds \"-nan058815\", not a finite number"},
+        {"off_vertex_number_with_inf_inside.off", "line 7 should be a vertex, but holds \"1.5inf\", not a finite number"},
+        {"stl_ascii_vertex_number_damaged_to_nan.stl", "line 26: the vertex holds \"nan\", not a finite number"},
+    };
+    for (const auto& [name, message] : cases) {
+        const auto scan = import(dir / name);
+        ASSERT_FALSE(scan) << name;
+        EXPECT_EQ(scan.error(), (dir / name).string() + ": " + message);
+    }
+    // Well-formed numbers in every spelling the formats use still read.
+    const auto file = dir_ / "spellings.obj";
+    writeBytes(file,
+               "v 0 0 +5\nv 5.0e0 0 0\nv 0 5 0 1\nv -5. 0 0\nv 0 -50E-1 0 0.9 0.8 0.7\nv .0 0 -5\nvn 0 0 1\nvt 0.5 0.5\n"
+               "f 1 2 3\nf 1 3 4\nf 1 4 5\nf 1 5 2\nf 6 3 2\nf 6 4 3\nf 6 5 4\nf 6 2 5\n");
+    const auto scan = import(file);
+    ASSERT_TRUE(scan) << (scan ? "" : scan.error());
+    ASSERT_EQ(scan->scan.components.size(), 1u);
+    EXPECT_EQ(scan->scan.components[0].n_faces(), 8u);
+}
+
 // Inputs the fuzzers found (scripts/fuzz.sh), kept so that they stay fixed: each must give an
 // error that names the file, or clean teeth, and never crash, hang or run out of memory.
 TEST_F(ImporterTest, EveryInputTheFuzzersFoundGivesAnErrorOrTeeth) {
@@ -289,7 +317,7 @@ TEST_F(ImporterTest, EveryInputTheFuzzersFoundGivesAnErrorOrTeeth) {
         if (scan) EXPECT_FALSE(scan->scan.components.empty()) << entry.path();
         else EXPECT_EQ(scan.error().rfind(entry.path().string() + ": ", 0), 0u) << scan.error();
     }
-    EXPECT_GE(inputs, 12u);
+    EXPECT_GE(inputs, 17u);
     // Numbers after a face's corners shifted OpenMesh's OFF reader into a 6 GB allocation.
     EXPECT_NE(import(dir / "off_face_with_numbers_after_its_corners.off").error().find("line 222: the face has more numbers than its 2 corners"),
               std::string::npos)
@@ -314,15 +342,16 @@ TEST_F(ImporterTest, EveryInputTheFuzzersFoundGivesAnErrorOrTeeth) {
               std::string::npos);
     // And its PLY reader read on for ever looking for an end_header line that was part of a word.
     EXPECT_NE(import(dir / "ply_end_header_inside_a_word.ply").error().find("no end_header line"), std::string::npos);
-    // OpenMesh's OBJ reader stopped on an assertion at a face line that named no vertex.
-    EXPECT_NE(import(dir / "obj_face_line_with_junk_corners.obj").error().find("line 288: the face's corner"),
+    // OpenMesh's OBJ reader stopped on an assertion at a face line that named no vertex (line
+    // 288); the same fuzzed file has a damaged vertex before it, which now stops it first.
+    EXPECT_NE(import(dir / "obj_face_line_with_junk_corners.obj").error().find("line 14: the vertex holds \"35.4792/dev/shm/opal-fuz\""),
               std::string::npos);
     // OpenMesh's PLY reader crashed (SEGV) on a header whose "element" line was mangled.
     EXPECT_NE(import(dir / "ply_property_of_no_element.ply").error().find("line 3 of the PLY header is not a PLY keyword"),
               std::string::npos);
     // A face of an ASCII PLY whose corner list ran into a vertex's coordinates.
     EXPECT_NE(import(dir / "ply_ascii_face_whose_count_reads_a_coordinate.ply").error().find(
-                  "vertex 90 (line 91 after the header) holds \"3-.8019\", not a number"),
+                  "vertex 90 (line 91 after the header) holds \"3-.8019\", not a finite number"),
               std::string::npos)
         << import(dir / "ply_ascii_face_whose_count_reads_a_coordinate.ply").error();
     // An element of no properties takes no bytes, so no file size bounds its count: the walk
