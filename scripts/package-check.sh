@@ -4,7 +4,8 @@
 #  - a plugin developer installs opal-dev_*.deb, builds the example effect plugin
 #    (examples/stains) out of tree against the installed SDK, runs its tests, and has the
 #    installed opal and opal-render load it;
-#  - the relocatable .tar.gz runs from wherever it is unpacked.
+#  - the relocatable .tar.gz runs from wherever it is unpacked, and its SDK builds the example
+#    there, as does an SDK installed with cmake --install --prefix anywhere.
 # Then it removes the packages again. Needs root (or sudo) to install; asks nothing.
 #   bash scripts/package-check.sh [BUILD_DIR]     (default: build/ci)
 set -euo pipefail
@@ -71,4 +72,17 @@ root=$(ls -d "$work"/unpacked/opal-*)
 "$root/bin/opal-render" --list-plugins | grep -q "loaded  scan-importer  org.opal.importer.openmesh .*$root/lib/opal/plugins/"
 xvfb "$root/bin/opal-render" -o "$work/tarball.png" --size 160x120 >/dev/null
 test -s "$work/tarball.png"
+
+# The SDK is relocatable too: OpalConfig.cmake derives its paths from where it lies, not from
+# /usr (Qt's package files, found from it, set the prefix variable to Qt's own).
+step "the SDK outside /usr: from the unpacked tarball, and from cmake --install --prefix"
+cmake --install "$build" --prefix "$work/prefix" >/dev/null
+for prefix in "$root" "$work/prefix"; do
+  example="$work/stains-$(basename "$prefix")"
+  cmake -S examples/stains -B "$example" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$prefix" >/dev/null
+  grep -q "^Opal_DIR:PATH=$prefix/lib/cmake/Opal$" "$example/CMakeCache.txt"
+  cmake --build "$example" >/dev/null
+  cmake --install "$example" --prefix "$prefix" >/dev/null
+  "$prefix/bin/opal-render" --list-plugins | grep -q "loaded  render-pass  org.opal.example.stains .*$prefix/lib/opal/plugins/opal-stains.so"
+done
 step "passed"
