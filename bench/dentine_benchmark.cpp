@@ -5,6 +5,7 @@
 // (The robust builder uses every hardware thread for its queries.)
 
 #include "MeshIntersections.h"
+#include "SplitInFour.h"
 #include "ToothEdits.h"
 
 #include "opal/app/SceneLoading.h"
@@ -180,10 +181,38 @@ void BM_DentineSelfCrossings(benchmark::State& state) {
     state.counters["triangles"] = double(dentine.n_faces());
 }
 
+// A scan as an intraoral scanner's full resolution gives it (200k to over 1M triangles): the
+// scan's triangles split into four, range(1) times. Its time should grow as n log n, not faster.
+void BM_RobustDentineOfAFinerScan(benchmark::State& state) {
+    auto scan = scanTeeth(state);
+    if (!scan) return;
+    if (scan->size() != 1) {
+        state.SkipWithError("the scan must import as one tooth");
+        return;
+    }
+    opal::ToothMesh fine = scan->front().enamel();
+    for (int i = 0; i < state.range(1); ++i) fine = opal::bench::splitInFour(fine);
+    fine.request_face_normals(), fine.request_vertex_normals(), fine.update_normals();
+    const opal::Tooth tooth = scan->front().withEnamel(std::make_shared<const opal::ToothMesh>(std::move(fine)));
+    static int run = 0;
+    for (auto _ : state) {
+        std::vector<opal::Tooth> copy = opal::checks::thickened({tooth}, ++run);
+        if (auto built = opal::buildDentine(plugins(), copy, "robust"); !built) {
+            state.SkipWithError(built.error().c_str());
+            return;
+        }
+        benchmark::DoNotOptimize(copy.front().dentineShared().get());
+    }
+    state.counters["triangles"] = static_cast<double>(tooth.enamel().n_faces());
+}
+
 void BM_RobustDentine(benchmark::State& state) { buildDentine(state, "robust"); }
 void BM_ScalingDentine(benchmark::State& state) { buildDentine(state, "scaling"); }
 
 BENCHMARK(BM_RobustDentine)->DenseRange(0, 5)->Unit(benchmark::kMillisecond)->Iterations(3);
+// The bundled molar at 57k, 229k and 915k triangles; the U3 crown shell (scan 2) at 191k and 766k.
+BENCHMARK(BM_RobustDentineOfAFinerScan)->Args({0, 1})->Args({0, 2})->Args({0, 3})->Args({2, 1})->Args({2, 2})
+    ->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_RobustDentineAfterLocalEdit)->DenseRange(0, 5)->Unit(benchmark::kMillisecond)->Iterations(6);
 BENCHMARK(BM_TriangleBvhBuild)->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TriangleBvhClearance)->DenseRange(0, 5)->Unit(benchmark::kMillisecond);

@@ -19,6 +19,7 @@ add_library(opal-core SHARED
   src/mesh/PatchedTriangleBvh.cpp
   src/mesh/MeshAdjacency.cpp
   src/scene/ToothKind.cpp
+  src/scene/ScanSize.cpp
   src/scene/Material.cpp
   src/scene/MaterialParameters.cpp
   src/scene/MaterialControls.cpp

@@ -22,7 +22,7 @@ function(opal_add_test name)
 endfunction()
 
 opal_add_test(opal-unit-tests
-  SOURCES unit/RenderGraphTest.cpp unit/CameraTest.cpp unit/LayerGeometryTest.cpp unit/MaterialParametersTest.cpp unit/MeshCleanupTest.cpp unit/SceneTest.cpp unit/PluginKindTest.cpp unit/BoundaryLoopsTest.cpp unit/BrushTest.cpp unit/SurfacePickTest.cpp unit/MaterialControlsTest.cpp unit/LabelRegionsTest.cpp unit/EffectSettingsTest.cpp unit/VertexClusteringTest.cpp unit/NumberListTest.cpp unit/LabelPaintTest.cpp unit/TriangleBvhTest.cpp unit/ParallelForTest.cpp unit/MeshAdjacencyTest.cpp unit/UnfilledVectorTest.cpp
+  SOURCES unit/RenderGraphTest.cpp unit/CameraTest.cpp unit/LayerGeometryTest.cpp unit/MaterialParametersTest.cpp unit/MeshCleanupTest.cpp unit/SceneTest.cpp unit/PluginKindTest.cpp unit/BoundaryLoopsTest.cpp unit/BrushTest.cpp unit/SurfacePickTest.cpp unit/MaterialControlsTest.cpp unit/LabelRegionsTest.cpp unit/EffectSettingsTest.cpp unit/VertexClusteringTest.cpp unit/NumberListTest.cpp unit/LabelPaintTest.cpp unit/TriangleBvhTest.cpp unit/ParallelForTest.cpp unit/MeshAdjacencyTest.cpp unit/UnfilledVectorTest.cpp unit/ScanSizeTest.cpp
           unit/NoInsideTest.cpp ${CMAKE_SOURCE_DIR}/plugins/dentine-robust/NoInside.cpp
           unit/RecentDentinesTest.cpp ${CMAKE_SOURCE_DIR}/plugins/dentine-robust/RecentDentines.cpp
   LIBRARIES GTest::gtest_main)
@@ -57,6 +57,16 @@ add_test(NAME opal-render.sample COMMAND opal-render -o ${CMAKE_BINARY_DIR}/test
   --stats ${CMAKE_BINARY_DIR}/tests/sample-stats.json --frames 3)
 set_tests_properties(opal-render.sample PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb" LABELS gl
   PASS_REGULAR_EXPRESSION "sample.png")
+# A scan in another unit (the incisor sample made ten times too large): opal-render says so and
+# names the --scale that fits; the bundled samples themselves are in millimetres (no warning).
+add_test(NAME opal-render.wrong-unit COMMAND opal-render ${CMAKE_SOURCE_DIR}/resources/samples/incisor_upper_central_lowpoly.obj
+  --scale 10 --dentine scaling --size 64x48 -o ${CMAKE_BINARY_DIR}/tests/wrong-unit.png)
+set_tests_properties(opal-render.wrong-unit PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb" LABELS gl
+  PASS_REGULAR_EXPRESSION "warning: .*incisor_upper_central_lowpoly.obj: 73.1 x 86.7 mm, larger than any tooth .*\\(--scale 1\\)")
+add_test(NAME opal-render.samples-in-millimetres COMMAND opal-render ${CMAKE_SOURCE_DIR}/resources/samples/incisor_upper_central_lowpoly.obj
+  ${CMAKE_SOURCE_DIR}/resources/samples/molar_lower_with_roots.ply --dentine scaling --size 64x48 -o ${CMAKE_BINARY_DIR}/tests/samples-mm.png)
+set_tests_properties(opal-render.samples-in-millimetres PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb" LABELS gl
+  FAIL_REGULAR_EXPRESSION "warning")
 add_test(NAME opal.version COMMAND opal --version)
 set_tests_properties(opal.version PROPERTIES PASS_REGULAR_EXPRESSION "^opal ${PROJECT_VERSION}")
 add_test(NAME opal.screenshot COMMAND opal ${CMAKE_SOURCE_DIR}/resources/samples/incisor_upper_central_lowpoly.obj

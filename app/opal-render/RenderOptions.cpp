@@ -48,6 +48,9 @@ void addOptions(QCommandLineParser& parser) {
     parser.addOption({"display", "Display for PNG, JPEG and TIFF output: sRGB, Display P3, Rec.709 (OpenColorIO; $OCIO's displays when it is set). Default: sRGB.", "NAME"});
     parser.addOption({"display-view", "The display's view: Standard (Opal's tone mapping, then the display encoding) or Filmic (the ACES SDR video output transform instead). Default: Standard.", "NAME"});
     parser.addOption({"alpha", "Write an alpha channel: the coverage of the teeth (transparent background)."});
+    parser.addOption({"scale", "Multiply the scans' coordinates by S, for a file in another unit than millimetres: 0.1 for "
+                                "one ten times too large, 1000 for metres, 25.4 for inches. A scan of a size no tooth or arch "
+                                "has is reported with the scale that would fit.", "S"});
     parser.addOption({"split-labels", "Split merged scans whose faces carry label colours (segmented intraoral scans) into "
                                       "one surface per label: the largest is the gingiva (a plain material, no dentine), "
                                       "the others teeth."});
@@ -153,6 +156,12 @@ Result<ParseOutcome> parseRenderOptions(const QStringList& arguments) {
     }
     o.alpha = parser.isSet("alpha");
     o.split_labels = parser.isSet("split-labels");
+    if (parser.isSet("scale")) {
+        auto v = parseNumber("scale", parser.value("scale"));
+        if (!v) return makeError(v.error());
+        if (!(*v > 0.0)) return makeError("--scale needs a positive number, not " + parser.value("scale").toStdString());
+        o.scale = *v;
+    }
     if (parser.isSet("frames")) {
         bool ok = false;
         o.frames = parser.value("frames").toInt(&ok);

@@ -31,6 +31,7 @@ struct RenderOptions {
     std::optional<double> fov_degrees;
     bool alpha = false;
     bool split_labels = false;
+    double scale = 1.0;  // the scans' coordinates are multiplied by it (a file in another unit)
     int frames = 1;
     int hidden_layer_budget = kHiddenLayerTriangleBudget;
     std::optional<std::filesystem::path> stats;

@@ -107,8 +107,14 @@ int main(int argc, char** argv) {
     scene.effects = effects;
     const std::vector<std::filesystem::path> scans =
         options.scans.empty() ? std::vector<std::filesystem::path>{bundledSampleScan()} : options.scans;
-    auto imported = importScans(plugins, scans, scene.teeth);
+    auto imported = importScans(plugins, scans, scene.teeth, {}, options.scale);
     if (!imported) return fail(imported.error());
+    for (const ImportSummary& summary : *imported)
+        if (!summary.size.plausible) {
+            std::cerr << "opal-render: warning: " << summary.file.string() << ": " << summary.size.problem;
+            if (summary.size.suggested_scale != 1.0) std::cerr << " (--scale " << summary.size.suggested_scale * summary.scale << ")";
+            std::cerr << "\n";
+        }
     if (options.split_labels) {
         std::vector<Tooth> split;
         for (const Tooth& surface : scene.teeth) {

@@ -9,6 +9,7 @@
 #include "opal/plugin/ScanImporter.h"
 #include "opal/render/ShaderLibrary.h"
 #include "opal/scene/MaterialControls.h"
+#include "opal/scene/ScanSize.h"
 
 #include <QAction>
 #include <QActionGroup>
@@ -43,6 +44,8 @@
 #include <QToolBar>
 #include <QToolButton>
 #include <QUndoStack>
+
+#include <cmath>
 
 namespace opal::gui {
 
@@ -303,6 +306,14 @@ void MainWindow::adoptImported(std::vector<Tooth> teeth, const std::vector<Impor
         const auto& first = summaries.front();
         statusBar()->showMessage(QString::fromStdString(first.format + ": " + first.cleanup.summary()), 15000);
     }
+    // A size no tooth or arch has: the teeth panel offers the factor; the status bar says why.
+    for (const auto& summary : summaries)
+        if (!summary.size.plausible) {
+            statusBar()->showMessage(QString::fromStdString(summary.file.filename().string() + ": " + summary.size.problem +
+                                                            " (Teeth panel: Scale)"),
+                                     30000);
+            break;
+        }
     refreshTeeth();
     viewport_->update();
 }
@@ -550,6 +561,18 @@ void MainWindow::sceneChanged(SceneChange change) {
     viewport_->update();
 }
 
+bool MainWindow::scaleTeeth(double factor) {
+    if (scene_.teeth.empty() || !(factor > 0.0) || !std::isfinite(factor)) return false;
+    std::vector<Tooth> scaled;
+    for (const Tooth& tooth : scene_.teeth)
+        scaled.push_back(tooth.withEnamel(std::make_shared<const ToothMesh>(scaledMesh(tooth.enamel(), factor))));
+    if (!buildStandInDentines(scaled)) return false;
+    editor_->setTeeth(std::move(scaled), QString("Scale by %1").arg(factor));
+    viewport_->fitView();
+    statusBar()->showMessage(QString("Scaled by %1; the dentine is built again").arg(factor), 10000);
+    return true;
+}
+
 bool MainWindow::flipHeightAxis(int index) {
     if (index < 0 || std::size_t(index) >= scene_.teeth.size()) {
         showError(QString("There is no tooth %1 to turn over.").arg(index + 1));
@@ -676,6 +699,7 @@ void MainWindow::buildPanels() {
     tooth_panel_ = new ToothPanel(methods, this);
     connect(tooth_panel_, &ToothPanel::toothEdited, this, &MainWindow::editTooth);
     connect(tooth_panel_, &ToothPanel::flipRequested, this, &MainWindow::flipHeightAxis);
+    connect(tooth_panel_, &ToothPanel::scaleRequested, this, &MainWindow::scaleTeeth);
     connect(tooth_panel_, &ToothPanel::selectionChanged, viewport_, [this] { viewport_->update(); });
     addPanel("Teeth", "teeth", tooth_panel_, Qt::LeftDockWidgetArea);
     auto* sculpt_panel = new QWidget(this);

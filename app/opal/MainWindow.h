@@ -109,6 +109,9 @@ public:
     // Stops waiting for the dentine being built (the status bar's Stop): the scaled one stays,
     // and the build's result is dropped when it comes. A later edit asks for a new one.
     void stopDentine();
+    // Every surface multiplied by `factor` about the origin, as one undoable edit (a scan in
+    // another unit than millimetres); false when there is nothing to scale.
+    bool scaleTeeth(double factor);
     // The status bar's note while a dentine is built (elapsed seconds, Stop), for tests.
     QWidget* dentineProgress() const { return dentine_progress_; }
     // Tests turn the modal error dialog off and read lastError() instead.

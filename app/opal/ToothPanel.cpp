@@ -1,6 +1,8 @@
 #include "ToothPanel.h"
 
 #include "opal/layers/EnamelThickness.h"
+#include "opal/mesh/MeshGeometry.h"
+#include "opal/scene/ScanSize.h"
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -24,6 +26,25 @@ ToothPanel::ToothPanel(std::vector<std::string> dentine_methods, QWidget* parent
     list_ = new QListWidget(this);
     list_->setMaximumHeight(180);
     layout->addWidget(list_);
+    size_ = new QLabel(this);
+    size_->setWordWrap(true);
+    scale_ = new QDoubleSpinBox(this);
+    scale_->setRange(0.0001, 10000.0);
+    scale_->setDecimals(4);
+    scale_->setValue(1.0);
+    scale_->setPrefix("× ");
+    scale_->setToolTip("Multiply every coordinate by this factor: 0.1 for a file ten times too large, 1000 for metres, "
+                       "25.4 for inches");
+    apply_scale_ = new QPushButton("Scale", this);
+    apply_scale_->setToolTip("Scale every surface about the origin (undoable)");
+    auto* scale_row = new QHBoxLayout;
+    scale_row->addWidget(scale_, 1);
+    scale_row->addWidget(apply_scale_);
+    layout->addWidget(size_);
+    layout->addLayout(scale_row);
+    connect(apply_scale_, &QPushButton::clicked, this, [this] {
+        if (!teeth_.empty() && scale_->value() != 1.0) emit scaleRequested(scale_->value());
+    });
     details_ = new QWidget(this);
     auto* form = new QFormLayout(details_);
     layout->addWidget(details_);
@@ -131,6 +152,33 @@ void ToothPanel::showTeeth(const std::vector<Tooth>& teeth) {
                            .arg(locale.toString(static_cast<qulonglong>(tooth.triangleCount()))));
     if (!teeth_.empty()) list_->setCurrentRow(std::min<int>(row, int(teeth_.size()) - 1));
     showDetails();
+    showSize();
+}
+
+void ToothPanel::showSize() {
+    std::vector<const ToothMesh*> surfaces;
+    for (const Tooth& tooth : teeth_) surfaces.push_back(&tooth.enamel());
+    const ScanSize size = checkScanSize(surfaces);
+    const bool any = !teeth_.empty();
+    scale_->setEnabled(any);
+    apply_scale_->setEnabled(any);
+    if (!any) {
+        size_->clear();
+        return;
+    }
+    Aabb all;
+    for (const Tooth& tooth : teeth_) all.extend(tooth.bounds());
+    const glm::dvec3 extent = all.extent();
+    const QString dimensions =
+        QString("Size %1 × %2 × %3 mm").arg(extent.x, 0, 'f', 1).arg(extent.y, 0, 'f', 1).arg(extent.z, 0, 'f', 1);
+    if (size.plausible) {
+        size_->setTextFormat(Qt::PlainText);
+        size_->setText(dimensions);
+    } else {
+        size_->setTextFormat(Qt::RichText);
+        size_->setText(dimensions + "<br><b>" + QString::fromStdString(size.problem).toHtmlEscaped() + "</b>");
+    }
+    scale_->setValue(size.plausible ? 1.0 : size.suggested_scale);
 }
 
 void ToothPanel::showDetails() {

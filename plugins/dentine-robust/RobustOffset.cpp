@@ -84,6 +84,22 @@ void smoothRegion(const MeshAdjacency& mesh, const std::vector<VertexHandle>& re
 
 // Adds the neighbours of `region` to it, `rings` times. (Each ring after the first from the
 // vertices the last one added: the neighbours of the others are in already.)
+// How much finer a scan is than those the untangling and the repair were tuned on (the U3 crown
+// shell, 48k triangles: enamel up to 15.7 median edges thick): 1 for them and any coarser one.
+// The steps grow regions by rings and smooth by passes, which on the scan subdivided twice (16
+// times the triangles) reach a quarter as far: it needed 30 rounds of repair, 20 s, where the
+// scan itself needs 3.
+double finenessOf(const ToothMesh& mesh, double t_high) {
+    std::vector<double> lengths;
+    lengths.reserve(mesh.n_edges());
+    for (const auto e : mesh.edges()) lengths.push_back(mesh.calc_edge_length(e));
+    if (lengths.empty()) return 1.0;
+    std::nth_element(lengths.begin(), lengths.begin() + std::ptrdiff_t(lengths.size() / 2), lengths.end());
+    const double median = lengths[lengths.size() / 2];
+    constexpr double tuned_thickness_in_edges = 16.0;
+    return median > 0.0 ? std::max(1.0, t_high / median / tuned_thickness_in_edges) : 1.0;
+}
+
 void growRegion(const MeshAdjacency& mesh, int rings, std::vector<char>& in_region, std::vector<VertexHandle>& region) {
     std::size_t from = 0;
     for (int ring = 0; ring < rings; ++ring) {
@@ -159,6 +175,7 @@ public:
         for (const auto v : enamel.vertices()) margin_[v.idx()] = enamel.is_boundary(v) && marginPlaneLeadsInward(v);
         t_low_ = *std::min_element(target_.begin(), target_.end());
         t_high_ = *std::max_element(target_.begin(), target_.end());
+        fineness_ = finenessOf(enamel, t_high_);
     }
 
     // What this build found at each vertex, for the next edit.
@@ -669,10 +686,10 @@ private:
                 fewest_folded = region.size(), stalled = 0;
             else
                 ++stalled;
-            growRegion(adjacency_, 2, in_region, region);
+            growRegion(adjacency_, rings(2), in_region, region);
             keepActive(region);
             reachZone(region);
-            smoothRegion(adjacency_, region, margin_, axis_, 4, position_);
+            smoothRegion(adjacency_, region, margin_, axis_, passes(4), position_);
             parallelFor(region.size(), [&](std::size_t begin, std::size_t end) {
                 for (std::size_t k = begin; k < end; ++k) {
                     const std::size_t i = region[k].idx();
@@ -1046,11 +1063,11 @@ private:
                     add(v);
                     position_[v.idx()] = enamel_point_[v.idx()] + 0.7 * (position_[v.idx()] - enamel_point_[v.idx()]);
                 }
-            growRegion(adjacency_, 1 + round / 4, in_region, region);
+            growRegion(adjacency_, rings(1 + round / 4), in_region, region);
             keepActive(region);
             if (round > options_.smoothing_only_repairs)
                 for (const auto v : region) position_[v.idx()] = enamel_point_[v.idx()] + 0.8 * (position_[v.idx()] - enamel_point_[v.idx()]);
-            smoothRegion(adjacency_, region, margin_, axis_, 3, position_);
+            smoothRegion(adjacency_, region, margin_, axis_, passes(3), position_);
             for (const auto v : region) dentine.set_point(v, toVec3f(position_[v.idx()]));
             for (const auto v : region) repaired[v.idx()] = 1;
             // Check again the faces that moved, and those that crossed (a crossing the region
@@ -1177,6 +1194,12 @@ private:
     const std::vector<double> target_;  // t(v), eq. 5
     const glm::dvec3 axis_;
     double t_low_ = 0.0, t_high_ = 0.0;
+    double fineness_ = 1.0;  // how much finer than the finest scan the steps were tuned on (>= 1)
+    // Rings and smoothing passes of the untangling and the repair, as many on a finer mesh as
+    // reach as far in millimetres: rings in proportion to the fineness, passes (which spread
+    // like diffusion) to its square.
+    int rings(int n) const { return n * int(std::ceil(fineness_ - 1e-9)); }
+    int passes(int n) const { return int(std::lround(n * fineness_ * fineness_)); }
     std::vector<glm::dvec3> enamel_point_;
     Aabb bounds_;  // of the enamel
     std::vector<char> margin_;

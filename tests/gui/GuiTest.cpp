@@ -11,10 +11,13 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QDoubleSpinBox>
 #include <QLabel>
 #include <QListWidget>
 #include <QProcess>
+#include <QPushButton>
 #include <QSignalSpy>
+#include <QStatusBar>
 #include <QToolButton>
 #include <QTest>
 
@@ -22,6 +25,7 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <sstream>
 
 using namespace opal;
 using namespace opal::test;
@@ -337,4 +341,40 @@ TEST_F(GuiTest, AClosedOpalLeavesNoAutosaveBehind) {
     for (const auto& entry : std::filesystem::directory_iterator(dir))
         if (entry.path() != shot) left.push_back(entry.path().filename().string());
     EXPECT_TRUE(left.empty()) << left.front();
+}
+
+// A scan in another unit: the incisor sample written ten times too large. The teeth panel says
+// so, offers 0.1, and scales every surface as one undoable edit.
+TEST_F(GuiTest, AScanOfASizeNoToothHasIsReportedAndScaledFromTheTeethPanel) {
+    const auto dir = scratchDir("wrong-unit");
+    const auto large = dir / "incisor_in_tenths.obj";
+    {
+        std::ifstream in(sampleIncisor());
+        std::ofstream out(large);
+        std::string line;
+        while (std::getline(in, line)) {
+            if (line.rfind("v ", 0) == 0) {
+                std::istringstream words(line.substr(2));
+                double x, y, z;
+                words >> x >> y >> z;
+                out << "v " << 10 * x << " " << 10 * y << " " << 10 * z << "\n";
+            } else {
+                out << line << "\n";
+            }
+        }
+    }
+    ASSERT_TRUE(window_->openFiles({QString::fromStdString(large.string())})) << window_->lastError().toStdString();
+    const double before = window_->scene().teeth.front().bounds().diagonal();
+    gui::ToothPanel& panel = window_->toothPanel();
+    EXPECT_TRUE(panel.sizeNote().text().contains("larger than any tooth")) << panel.sizeNote().text().toStdString();
+    EXPECT_DOUBLE_EQ(panel.scaleFactor().value(), 0.1);
+    EXPECT_TRUE(window_->statusBar()->currentMessage().contains("is it in another unit")) << window_->statusBar()->currentMessage().toStdString();
+    QTest::mouseClick(&panel.applyScale(), Qt::LeftButton);
+    EXPECT_NEAR(window_->scene().teeth.front().bounds().diagonal(), before / 10, before * 1e-6);
+    EXPECT_TRUE(window_->dentinePending()) << "a scaled tooth needs its dentine built again";
+    EXPECT_FALSE(panel.sizeNote().text().contains("larger than any tooth")) << panel.sizeNote().text().toStdString();
+    EXPECT_DOUBLE_EQ(panel.scaleFactor().value(), 1.0);
+    window_->editor().undoStack().undo();
+    EXPECT_NEAR(window_->scene().teeth.front().bounds().diagonal(), before, before * 1e-6);
+    waitForRobustDentine();
 }

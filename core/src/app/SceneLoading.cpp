@@ -22,7 +22,8 @@ namespace opal {
 
 Result<std::vector<ImportSummary>> importScans(const PluginRegistry& plugins,
                                                const std::vector<std::filesystem::path>& files,
-                                               std::vector<Tooth>& teeth, const ImportOptions& options) {
+                                               std::vector<Tooth>& teeth, const ImportOptions& options, double scale) {
+    if (!(scale > 0.0) || !std::isfinite(scale)) return makeError("the scale must be a positive number, not " + std::to_string(scale));
     std::vector<Tooth> imported;
     std::vector<ImportSummary> summaries;
     for (const auto& file : files) {
@@ -35,6 +36,13 @@ Result<std::vector<ImportSummary>> importScans(const PluginRegistry& plugins,
         const ToothType type = guessToothType(file.filename().string());
         const Jaw jaw = guessJaw(file.filename().string());
         auto& components = scan->scan.components;
+        summary.scale = scale;
+        std::vector<const ToothMesh*> surfaces;
+        for (ToothMesh& component : components) {
+            if (scale != 1.0) component = scaledMesh(component, scale);
+            surfaces.push_back(&component);
+        }
+        summary.size = checkScanSize(surfaces);
         for (std::size_t i = 0; i < components.size(); ++i) {
             const std::string name = components.size() == 1 ? stem : stem + " #" + std::to_string(i + 1);
             auto mesh = std::make_shared<const ToothMesh>(std::move(components[i]));

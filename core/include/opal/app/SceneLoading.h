@@ -5,6 +5,7 @@
 #include "opal/plugin/PluginRegistry.h"
 #include "opal/plugin/ScanImporter.h"
 #include "opal/scene/Scene.h"
+#include "opal/scene/ScanSize.h"
 
 #include <filesystem>
 #include <string>
@@ -20,13 +21,18 @@ struct ImportSummary {
     double read_ms = 0.0;
     double cleanup_ms = 0.0;
     CleanupReport cleanup;
+    ScanSize size;        // of what was imported, after `scale`: problem() says what is wrong
+    double scale = 1.0;   // applied to the file's coordinates
 };
 
 // Imports every file; each connected component becomes a tooth. The tooth type and jaw are
-// guessed from the file name. Either all files import and `teeth` gets them, or nothing changes.
+// guessed from the file name. Every coordinate is multiplied by `scale` (a file in another unit
+// than millimetres), and each file's size is checked (summary.size). Either all files import and
+// `teeth` gets them, or nothing changes.
 Result<std::vector<ImportSummary>> importScans(const PluginRegistry& plugins,
                                                const std::vector<std::filesystem::path>& files,
-                                               std::vector<Tooth>& teeth, const ImportOptions& options = {});
+                                               std::vector<Tooth>& teeth, const ImportOptions& options = {},
+                                               double scale = 1.0);
 
 // Builds every tooth's dentine with the dentine-builder plugin of the given method (the paper's
 // "scaling", or the default "robust"). On failure no tooth is changed.
