@@ -9,8 +9,15 @@ cd "$(dirname "$0")/.."
 bash scripts/setup-debian.sh --fuzz
 cmake --preset sanitize >/dev/null
 cmake --build --preset sanitize
-# Five tests build robust dentines of the shared scans (up to 54k triangles) or render them all:
-# minutes each under the sanitizers, for code the bundled samples' tests already run there. They
-# run in the release pass of CI; here they are left out, to keep CI under 25 minutes.
+# Tests left out here (they run in the release pass of CI), to keep CI under 25 minutes:
+#  - five build robust dentines of the shared scans (up to 54k triangles) or render them all:
+#    minutes each under the sanitizers, for code the bundled samples' tests already run there;
+#  - six take 15-36 s each under the sanitizers and repeat code that faster tests run there too:
+#    a transport table walked for a new material (LayeredSlabTest walks slabs and balls), a
+#    save killed at every moment (the atomic save has its own tests), the dentine of a file
+#    (opal-render.dentine-mesh; the GUI's is kept), the open sheet's outer side and an edit of
+#    the bundled samples (the other DentineGuarantees stay), every brush (one sculpt stroke stays).
+# Line tables only for debug information (the presets): the stacks are still symbolized, and
+# the build is smaller and faster.
 xvfb-run -a -s "-screen 0 1920x1080x24" ctest --preset sanitize -j2 \
-  -E '^(RenderTest\.EverySharedScanRendersFramedAndNotBlank|DentineGuarantees\.RobustDentineOfTheSharedScansStaysInsideAtTheIntendedThickness|DentineGuarantees\.OnAStoneArchThatCrossesItselfTheDentineLeavesOutWhatCrossesWhereItHasNoInside|DentineGuarantees\.AnEditOfAStoneArchWithFacesLeftOutIsUpdatedWhereItReaches|DentineGuarantees\.StrokesOverAnOpenSheetAreUpdatedWhereTheyReach)$'
+  -E '^(RenderTest\.EverySharedScanRendersFramedAndNotBlank|DentineGuarantees\.RobustDentineOfTheSharedScansStaysInsideAtTheIntendedThickness|DentineGuarantees\.OnAStoneArchThatCrossesItselfTheDentineLeavesOutWhatCrossesWhereItHasNoInside|DentineGuarantees\.AnEditOfAStoneArchWithFacesLeftOutIsUpdatedWhereItReaches|DentineGuarantees\.StrokesOverAnOpenSheetAreUpdatedWhereTheyReach|LayeredTransportTable\.AViewportGetsItsTableWithoutWaitingAndTheSameTableAsAWaitingRender|SessionTest\.ASaveKilledAtAnyMomentLeavesTheSessionWhole|opal-render\.dentine-mesh|DentineGuarantees\.TheChecksOfAnOpenSheetTellItsOuterSideFromItsInnerSide|DentineGuarantees\.AnEditIsUpdatedWhereItReachesAndKeepsTheGuarantees|EditingTest\.EachBrushDoesWhatItsNameSays)$'
