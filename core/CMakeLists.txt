@@ -20,6 +20,7 @@ add_library(opal-core SHARED
   src/mesh/MeshAdjacency.cpp
   src/scene/ToothKind.cpp
   src/scene/ScanSize.cpp
+  src/scene/ToothShape.cpp
   src/scene/Material.cpp
   src/scene/MaterialParameters.cpp
   src/scene/MaterialControls.cpp

@@ -144,9 +144,11 @@ int main(int argc, char** argv) {
         if (!written) return fail(written.error());
         for (const auto& file : *written) std::cout << file.string() << "\n";
     }
-    for (const ImportSummary& summary : *imported)
+    for (const ImportSummary& summary : *imported) {
         std::cerr << summary.file.string() << ": " << summary.format << ", " << summary.cleanup.summary() << " ("
                   << summary.read_ms << " ms read, " << summary.cleanup_ms << " ms clean-up)\n";
+        if (!summary.kind.empty()) std::cerr << summary.file.string() << ": " << summary.kind << "\n";
+    }
 
     const auto environment_start = std::chrono::steady_clock::now();
     auto environment = loadEnvironment(plugins, options.environment.value_or(bundledEnvironment()));

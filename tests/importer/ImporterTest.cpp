@@ -5,6 +5,7 @@
 #include "TestPaths.h"
 
 #include "opal/app/SceneLoading.h"
+#include "opal/layers/EnamelThickness.h"
 #include "opal/mesh/MeshGeometry.h"
 #include "opal/plugin/PluginRegistry.h"
 #include "opal/plugin/ScanImporter.h"
@@ -150,6 +151,49 @@ TEST_F(ImporterTest, KeepsPerFaceColoursOfAnAsciiPlyAndSplitsComponents) {
     ASSERT_TRUE(summary) << summary.error();
     EXPECT_EQ(teeth.size(), 2u);
     EXPECT_EQ(teeth[1].name(), "two_tetrahedra #2");
+}
+
+// Files from scanners are named by patient or order: every bundled and shared single-tooth scan,
+// copied under a neutral name, gets its type (and, for incisors, its jaw) from its shape. Under
+// its own name it gets the same, whatever the name says ("..._molars_t8.obj" is an incisor, ten
+// times too large, and measured as it would be in millimetres).
+TEST_F(ImporterTest, ATeethsTypeComesFromItsShapeNotItsFileName) {
+    struct Case {
+        std::filesystem::path file;
+        ToothType type;
+        std::optional<Jaw> jaw;  // where the shape tells it
+    };
+    std::vector<Case> cases = {{sampleIncisor(), ToothType::Incisor, Jaw::Upper}, {sampleMolar(), ToothType::Molar, std::nullopt}};
+    if (std::filesystem::is_directory(sharedScansDir()))
+        for (const Case& c : std::vector<Case>{{"incisor_upper_central_crown_U8_bluesky.stl", ToothType::Incisor, Jaw::Upper},
+                                               {"incisor_upper_central_crown_lowpoly_molars_t8.obj", ToothType::Incisor, Jaw::Upper},
+                                               {"molar_upper_first_crown_U3_bluesky.stl", ToothType::Molar, std::nullopt},
+                                               {"molar_mandibular_with_roots_sgldbench.ply", ToothType::Molar, std::nullopt}})
+            cases.push_back({sharedScansDir() / c.file, c.type, c.jaw});
+    int k = 0;
+    for (const Case& c : cases) {
+        const auto neutral = dir_ / ("patient_0042_order_" + std::to_string(++k) + c.file.extension().string());
+        std::filesystem::copy_file(c.file, neutral);
+        for (const auto& file : {neutral, c.file}) {
+            std::vector<Tooth> teeth;
+            auto summary = importScans(*registry_, {file}, teeth);
+            ASSERT_TRUE(summary) << summary.error();
+            ASSERT_EQ(teeth.size(), 1u) << file;
+            EXPECT_EQ(teeth[0].type(), c.type) << file << ": " << summary->front().kind;
+            if (c.jaw) {
+                EXPECT_EQ(teeth[0].jaw(), *c.jaw) << file << ": " << summary->front().kind;
+            }
+            // Eq. 5's range is the type's.
+            EXPECT_EQ(teeth[0].enamelThickness().t_max_mm, layers::defaultEnamelThickness(c.type).t_max_mm) << file;
+            EXPECT_NE(summary->front().kind.find(std::string(toString(c.type)) + ", "), std::string::npos) << summary->front().kind;
+        }
+    }
+    // The name still gives the jaw where the shape does not show it (a molar's).
+    std::vector<Tooth> teeth;
+    const auto named = dir_ / "molar_upper_7.ply";
+    std::filesystem::copy_file(sampleMolar(), named);
+    ASSERT_TRUE(importScans(*registry_, {named}, teeth));
+    EXPECT_EQ(teeth[0].jaw(), Jaw::Upper);
 }
 
 TEST_F(ImporterTest, IgnoresAMissingMaterialLibraryInObj) {

@@ -3,6 +3,7 @@
 #include "opal/layers/EnamelThickness.h"
 #include "opal/mesh/BoundaryLoops.h"
 #include "opal/mesh/LabelRegions.h"
+#include "opal/scene/ToothShape.h"
 
 #include "opal/io/MeshFile.h"
 #include "opal/plugin/DentineBuilder.h"
@@ -20,6 +21,29 @@
 
 namespace opal {
 
+namespace {
+// The type and jaw of a lone tooth from its shape, measured as it would be in millimetres, with
+// the file name as a hint where the shape cannot tell; says what it chose and why.
+std::string inferKind(Tooth& tooth, const std::filesystem::path& file, double to_millimetres) {
+    const InferredKind shape = inferToothKind(measureToothShape(tooth.enamel(), tooth.heightAxis(), to_millimetres));
+    const std::string file_name = file.filename().string();
+    const std::optional<ToothType> named_type = toothTypeNamedIn(file_name);
+    const std::optional<Jaw> named_jaw = jawNamedIn(file_name);
+    // A blade or a molar's width is clear; a canine's point against a premolar's cusps less so.
+    const bool shape_is_clear = shape.type == ToothType::Incisor || shape.type == ToothType::Molar;
+    const ToothType type = shape_is_clear || !named_type ? shape.type : *named_type;
+    const Jaw jaw = named_jaw ? *named_jaw : shape.jaw.value_or(Jaw::Lower);
+    tooth.setType(type);
+    tooth.setJaw(jaw);
+    tooth.setEnamelThickness(layers::defaultEnamelThickness(type));
+    std::string kind = std::string(toString(type)) + ", " + std::string(toString(jaw)) + " jaw: ";
+    kind += type == shape.type ? "from its shape (" + shape.reason + ")" : "from the file name (its shape: " + shape.reason + ")";
+    if (named_type && *named_type != type) kind += "; the file name says " + std::string(toString(*named_type));
+    if (!named_jaw && !shape.jaw) kind += "; the jaw is a guess";
+    return kind;
+}
+}  // namespace
+
 Result<std::vector<ImportSummary>> importScans(const PluginRegistry& plugins,
                                                const std::vector<std::filesystem::path>& files,
                                                std::vector<Tooth>& teeth, const ImportOptions& options, double scale) {
@@ -31,7 +55,12 @@ Result<std::vector<ImportSummary>> importScans(const PluginRegistry& plugins,
         if (!importer) return makeError(importer.error());
         auto scan = (*importer)->import(file, options);
         if (!scan) return makeError(scan.error());
-        ImportSummary summary{file, scan->format, 0, 0, scan->read_ms, scan->cleanup_ms, scan->scan.report};
+        ImportSummary summary;
+        summary.file = file;
+        summary.format = scan->format;
+        summary.read_ms = scan->read_ms;
+        summary.cleanup_ms = scan->cleanup_ms;
+        summary.cleanup = scan->scan.report;
         const std::string stem = file.stem().string();
         const ToothType type = guessToothType(file.filename().string());
         const Jaw jaw = guessJaw(file.filename().string());
@@ -47,6 +76,7 @@ Result<std::vector<ImportSummary>> importScans(const PluginRegistry& plugins,
             const std::string name = components.size() == 1 ? stem : stem + " #" + std::to_string(i + 1);
             auto mesh = std::make_shared<const ToothMesh>(std::move(components[i]));
             imported.emplace_back(name, std::move(mesh), type, jaw);
+            if (components.size() == 1 && !summary.size.arch) summary.kind = inferKind(imported.back(), file, summary.size.suggested_scale);
             imported.back().setColourFlags(scan->scan.has_vertex_colours, scan->scan.has_face_colours);
             summary.triangles += imported.back().triangleCount();
             ++summary.teeth;

@@ -56,20 +56,25 @@ bool contains(const std::string& haystack, std::string_view needle) {
 }
 }  // namespace
 
-ToothType guessToothType(std::string_view file_name) {
+std::optional<ToothType> toothTypeNamedIn(std::string_view file_name) {
     const std::string name = lower(file_name);
     // "premolar" contains "molar": test it first.
     if (contains(name, "premolar") || contains(name, "bicuspid")) return ToothType::Premolar;
     if (contains(name, "molar")) return ToothType::Molar;
     if (contains(name, "canine") || contains(name, "cuspid")) return ToothType::Canine;
     if (contains(name, "incisor")) return ToothType::Incisor;
-    return ToothType::Molar;
+    return std::nullopt;
 }
 
-Jaw guessJaw(std::string_view file_name) {
+std::optional<Jaw> jawNamedIn(std::string_view file_name) {
     const std::string name = lower(file_name);
     if (contains(name, "upper") || contains(name, "maxill")) return Jaw::Upper;
-    return Jaw::Lower;
+    if (contains(name, "lower") || contains(name, "mandib")) return Jaw::Lower;
+    return std::nullopt;
 }
+
+ToothType guessToothType(std::string_view file_name) { return toothTypeNamedIn(file_name).value_or(ToothType::Molar); }
+
+Jaw guessJaw(std::string_view file_name) { return jawNamedIn(file_name).value_or(Jaw::Lower); }
 
 }  // namespace opal

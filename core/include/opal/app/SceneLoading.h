@@ -23,10 +23,15 @@ struct ImportSummary {
     CleanupReport cleanup;
     ScanSize size;        // of what was imported, after `scale`: problem() says what is wrong
     double scale = 1.0;   // applied to the file's coordinates
+    // For a file of one tooth: its type and jaw, and what they came from ("incisor, upper jaw,
+    // from its shape: ends in a blade 6.7 mm wide, 2.1 mm thick; ...").
+    std::string kind;
 };
 
-// Imports every file; each connected component becomes a tooth. The tooth type and jaw are
-// guessed from the file name. Every coordinate is multiplied by `scale` (a file in another unit
+// Imports every file; each connected component becomes a tooth. A file of one tooth gets the
+// type and jaw its shape shows (ToothShape.h; where the shape cannot tell a canine from a
+// premolar, or the jaw, the file name decides if it names them); the parts of an arch, the
+// type and jaw the file name names. Every coordinate is multiplied by `scale` (a file in another unit
 // than millimetres), and each file's size is checked (summary.size). Either all files import and
 // `teeth` gets them, or nothing changes.
 Result<std::vector<ImportSummary>> importScans(const PluginRegistry& plugins,

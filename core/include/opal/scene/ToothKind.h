@@ -21,8 +21,11 @@ std::optional<Jaw> jawFromString(std::string_view text);
 std::string_view toString(SurfaceRole role);  // "tooth", "gingiva", "cast-base"
 std::optional<SurfaceRole> surfaceRoleFromString(std::string_view text);
 
-// A first guess from a scan's file name ("incisor_upper_central.stl" -> incisor, upper), which
-// is how lab files are usually named; the user can change both.
+// What a scan's file name says ("incisor_upper_central.stl" -> incisor, upper), where it names
+// them; files from scanners are named by patient or order, so the shape decides first
+// (ToothShape.h) and the name is a hint. The guesses fall back to molar and lower.
+std::optional<ToothType> toothTypeNamedIn(std::string_view file_name);
+std::optional<Jaw> jawNamedIn(std::string_view file_name);
 ToothType guessToothType(std::string_view file_name);
 Jaw guessJaw(std::string_view file_name);
 
