@@ -10,6 +10,7 @@ add_library(opal-core SHARED
   src/mesh/MeshGeometry.cpp
   src/mesh/MeshCleanup.cpp
   src/mesh/BoundaryLoops.cpp
+  src/mesh/CapCrossings.cpp
   src/mesh/Brush.cpp
   src/mesh/SurfacePick.cpp
   src/mesh/LabelRegions.cpp

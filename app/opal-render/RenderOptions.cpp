@@ -65,7 +65,7 @@ void addOptions(QCommandLineParser& parser) {
     parser.addOption({"height-axis", "Each tooth's height axis, from the cervical end towards the occlusal or incisal "
                              "end, in the scan's coordinates (default: estimated from each tooth's shape). Eq. 5's "
                              "enamel thickness and the dentine follow it.", "X,Y,Z"});
-    parser.addOption({"export-dentine", "Write each tooth's dentine and enamel as DIR/NAME_dentine.ply and DIR/NAME_enamel.ply, holes closed by the caps the renderer draws (the folder is created).", "DIR"});
+    parser.addOption({"export-dentine", "Write each tooth's dentine and enamel as DIR/NAME_dentine.ply and DIR/NAME_enamel.ply, holes closed by the caps the renderer draws, but for those whose cap would pass through the surface (the cut edge of an arch scanned as one sheet; a note says so). The folder is created.", "DIR"});
     parser.addOption({"set", "Set a material parameter (repeatable), coefficients in mm^-1, colours as one value or R,G,B: "
                              "enamel.{eta,sigma_a,sigma_s,g,scattering,t_min,t_max}, dentine.{eta,sigma_a,sigma_s,g}, "
                              "saliva=on|off, saliva.eta, p_t, roughness_exponent. enamel.scattering is transport (the "

@@ -140,8 +140,10 @@ int main(int argc, char** argv) {
     }
     const double dentine_ms = msSince(dentine_start);
     if (options.export_dentine) {
-        auto written = exportDentine(scene.teeth, *options.export_dentine);
+        std::vector<std::string> notes;
+        auto written = exportDentine(scene.teeth, *options.export_dentine, &notes);
         if (!written) return fail(written.error());
+        for (const std::string& note : notes) std::cerr << "opal-render: note: " << note << "\n";
         for (const auto& file : *written) std::cout << file.string() << "\n";
     }
     for (const ImportSummary& summary : *imported) {

@@ -438,6 +438,18 @@ private:
         std::vector<int> on_loops(n_, 0);
         for (const BoundaryLoop& loop : loops)
             for (const auto v : loop.vertices) closable_ = closable_ && ++on_loops[v.idx()] == 1;
+        // (Where the scan's edge touched itself at one vertex, the import split it, one per fan
+        // of faces (MeshCleanup.h): its copies lie on the loops at one point.)
+        if (closable_) {
+            std::vector<std::array<float, 3>> rim;
+            for (const BoundaryLoop& loop : loops)
+                for (const auto v : loop.vertices) {
+                    const auto& p = enamel_.point(v);
+                    rim.push_back({p[0], p[1], p[2]});
+                }
+            std::sort(rim.begin(), rim.end());
+            closable_ = std::adjacent_find(rim.begin(), rim.end()) == rim.end();
+        }
         out_.enamel_closable = closable_;
         for (const BoundaryLoop& loop : loops) {
             auto& cap = caps.emplace_back();
@@ -1110,6 +1122,64 @@ private:
         return built;
     }
 
+    // Faces left out can leave a vertex with two fans of faces that meet only there (a bowtie):
+    // no edge joins them, so to any check of the exported dentine they are two faces that touch,
+    // a crossing (the one pair an outside check found in a merged arch's dentine). A fan of a few
+    // faces hanging by that vertex goes too (and so on, a few times); a larger one stays, so
+    // that leaving out cannot run along a sheet's edge, where every vertex has a fan only.
+    void keepOneFanAtEachVertex(std::vector<char>& leave_out) const {
+        std::vector<VertexHandle> to_check;
+        for (const auto f : enamel_.faces())
+            if (leave_out[f.idx()])
+                for (const auto v : enamel_.fv_range(f)) to_check.push_back(v);
+        constexpr int hanging_fan_faces = 3;
+        std::vector<FaceHandle> kept;
+        std::vector<int> fan;
+        for (int round = 0; round < 4 && !to_check.empty(); ++round) {
+            std::vector<VertexHandle> next;
+            for (const VertexHandle v : to_check) {
+                kept.clear();
+                for (const auto f : enamel_.vf_range(v))
+                    if (!leave_out[f.idx()]) kept.push_back(f);
+                if (kept.size() < 2) continue;
+                // Fans: kept faces around v joined where they share an edge from v.
+                fan.assign(kept.size(), -1);
+                int fans = 0;
+                for (std::size_t i = 0; i < kept.size(); ++i) {
+                    if (fan[i] >= 0) continue;
+                    fan[i] = fans;
+                    for (bool grew = true; grew;) {
+                        grew = false;
+                        for (std::size_t j = 0; j < kept.size(); ++j) {
+                            if (fan[j] >= 0) continue;
+                            for (std::size_t k = 0; k < kept.size() && fan[j] < 0; ++k)
+                                if (fan[k] == fans && shareAnEdgeAt(v, kept[j], kept[k])) fan[j] = fans, grew = true;
+                        }
+                    }
+                    ++fans;
+                }
+                if (fans < 2) continue;
+                std::vector<int> size(std::size_t(fans), 0);
+                for (const int f : fan) ++size[std::size_t(f)];
+                const int largest = int(std::max_element(size.begin(), size.end()) - size.begin());
+                for (std::size_t i = 0; i < kept.size(); ++i)
+                    if (fan[i] != largest && size[std::size_t(fan[i])] <= hanging_fan_faces) {
+                        leave_out[kept[i].idx()] = 1;
+                        for (const auto w : enamel_.fv_range(kept[i])) next.push_back(w);
+                    }
+            }
+            to_check.swap(next);
+        }
+    }
+
+    bool shareAnEdgeAt(VertexHandle v, FaceHandle f, FaceHandle g) const {
+        for (const auto a : enamel_.fv_range(f))
+            if (a != v)
+                for (const auto b : enamel_.fv_range(g))
+                    if (a == b) return true;
+        return false;
+    }
+
     // 7. Where the scan bounds no solid (within 2 t of where it crosses itself, or of where it
     // folds flat onto itself) no dentine fits: the faces still crossing there are left out
     // (NoInside.h), one face of each crossing pair. What crosses elsewhere is kept and counted.
@@ -1176,6 +1246,7 @@ private:
             if (hasNoInside(f)) leave_out[f.idx()] = 1;
             else ++through_kept;
         }
+        keepOneFanAtEachVertex(leave_out);
         out_.left_out_faces = leaveOutFaces(dentine, leave_out);
         if (out_.left_out_faces > 0) left_out_ = std::move(leave_out);
         out_.inherited_crossings = pairs_kept;

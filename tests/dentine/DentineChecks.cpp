@@ -48,14 +48,20 @@ ToothMesh capped(const ToothMesh& enamel) {
     return closed;
 }
 
-// Whether the holes cap into a closed surface: every margin vertex lies on one loop, once (a
-// sheet whose cut meets itself at a vertex has no inside).
+// Whether the holes cap into a closed surface: every margin vertex lies on one loop, once, and no
+// two at one point (a sheet whose cut meets itself at a vertex has no inside; the import splits
+// such a vertex into one per fan of faces, at the same point).
 bool capsClose(const ToothMesh& enamel) {
     std::vector<int> on_loops(enamel.n_vertices(), 0);
+    std::vector<std::array<float, 3>> rim;
     for (const BoundaryLoop& loop : boundaryLoops(enamel))
-        for (const auto v : loop.vertices)
+        for (const auto v : loop.vertices) {
             if (++on_loops[std::size_t(v.idx())] > 1) return false;
-    return true;
+            const auto& p = enamel.point(v);
+            rim.push_back({p[0], p[1], p[2]});
+        }
+    std::sort(rim.begin(), rim.end());
+    return std::adjacent_find(rim.begin(), rim.end()) == rim.end();
 }
 
 using TriangleTree = Tree;

@@ -12,6 +12,10 @@
 #include "DentineChecks.h"
 #include "ToothEdits.h"
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/graph_traits_TriMesh_ArrayKernelT.h>
 #include <CGAL/boost/graph/helpers.h>
 
@@ -26,6 +30,8 @@
 #include <cstdio>
 #include <limits>
 #include <set>
+
+#include <unistd.h>
 
 using namespace opal;
 using checks::checkDentine;
@@ -187,13 +193,14 @@ TEST_F(DentineGuarantees, RobustDentineOfTheBundledSamplesStaysInsideAtTheIntend
 TEST_F(DentineGuarantees, RobustDentineOfTheSharedScansStaysInsideAtTheIntendedThickness) {
     if (!std::filesystem::exists(sharedScans())) GTEST_SKIP() << "no shared scans at " << sharedScans();
     // The stone-model arch has a test of its own (below). The intraoral arch is an open
-    // sheet of teeth and gums without an inside: one face is left out, at a flap of its gum cut
-    // (two faces folded onto each other, with no room between them for any offset).
+    // sheet of teeth and gums without an inside: faces are left out at a flap of its gum cut
+    // (two faces folded onto each other, with no room between them for any offset), and beside
+    // them those that would be left meeting the rest at one vertex only.
     const std::pair<const char*, Expected> scans[] = {
         {"molar_upper_first_crown_U3_bluesky.stl", {}},
         {"incisor_upper_central_crown_U8_bluesky.stl", {}},
         {"molar_mandibular_with_roots_sgldbench.ply", {}},
-        {"arch_lower_intraoral_iosseg_027_L_16k.ply", {false, 0.95, 0, 2}},
+        {"arch_lower_intraoral_iosseg_027_L_16k.ply", {false, 0.95, 0, 3}},
         {"incisor_upper_central_crown_lowpoly_molars_t8.obj", {}},
     };
     for (const auto& [scan, expected] : scans) {
@@ -201,6 +208,36 @@ TEST_F(DentineGuarantees, RobustDentineOfTheSharedScansStaysInsideAtTheIntendedT
         ASSERT_TRUE(buildDentine(plugins_, teeth, "robust")) << scan;
         for (const Tooth& tooth : teeth) expectGuarantees(tooth, expected);
     }
+}
+
+// A merged intraoral arch opened as one sheet, its dentine exported and read back by CGAL's own
+// reader, as an outside check would (docs/dentine.md, guarantee (a)): no pair of faces crosses.
+// It found one before: two faces left meeting the rest at one vertex only, where a face was left
+// out beside a vertex at which the scan's cut edge touched itself (two fans of faces at one
+// vertex, which the reader splits, and then takes the faces on either side for two that touch).
+// The scan's such vertices are now split on import, and the dentine leaves out a fan that would
+// hang by one vertex; the cut edge's caps, which would pass through the teeth, are not written.
+TEST_F(DentineGuarantees, AMergedArchsExportedDentineCrossesItselfNowhereForAnOutsideCheck) {
+    if (!std::filesystem::exists(sharedScans())) GTEST_SKIP() << "no shared scans at " << sharedScans();
+    auto teeth = import(sharedScans() / "arch_lower_intraoral_iosseg_027_L_16k.ply");
+    ASSERT_EQ(teeth.size(), 1u);
+    for (const auto v : teeth.front().enamel().vertices()) ASSERT_TRUE(teeth.front().enamel().is_manifold(v)) << "vertex " << v.idx();
+    ASSERT_TRUE(buildDentine(plugins_, teeth, "robust"));
+    const auto folder = std::filesystem::temp_directory_path() / ("opal-merged-arch-" + std::to_string(::getpid()));
+    std::vector<std::string> notes;
+    auto written = exportDentine(teeth, folder, &notes);
+    ASSERT_TRUE(written) << written.error();
+    ASSERT_EQ(notes.size(), 1u);
+    EXPECT_NE(notes.front().find("holes left open in the export"), std::string::npos) << notes.front();
+    using Mesh = CGAL::Surface_mesh<CGAL::Exact_predicates_inexact_constructions_kernel::Point_3>;
+    Mesh dentine;
+    ASSERT_TRUE(CGAL::Polygon_mesh_processing::IO::read_polygon_mesh(written->front().string(), dentine));
+    // (Fewer where all of a vertex's faces were left out: the reader drops it.)
+    EXPECT_LE(dentine.number_of_vertices(), teeth.front().dentineShared()->n_vertices()) << "no vertex the reader had to split";
+    std::vector<std::pair<Mesh::Face_index, Mesh::Face_index>> pairs;
+    CGAL::Polygon_mesh_processing::self_intersections(dentine, std::back_inserter(pairs));
+    EXPECT_EQ(pairs.size(), 0u);
+    std::filesystem::remove_all(folder);
 }
 
 // The stone-model arch intersects itself in 125 places (its cast base), where it bounds no solid:

@@ -119,3 +119,29 @@ TEST(MeshCleanup, DropsNonManifoldFacesAndReportsThem) {
     EXPECT_GE(cleaned->report.non_manifold_faces_removed, 1u);
     EXPECT_NE(cleaned->report.summary().find("non-manifold"), std::string::npos);
 }
+
+// Two fans of faces that meet at one vertex (an open sheet's cut edge touching itself, as on a
+// merged intraoral arch): the vertex is split, one per fan, so that every vertex of the surface
+// is a manifold one and no check takes the two fans for faces that cross.
+TEST(MeshCleanup, SplitsAVertexWhereTwoFansOfFacesMeet) {
+    TriangleSoup soup;
+    // Two squares of two triangles each, sharing only their corner at the origin.
+    soup.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {-1, 0, 0}, {-1, -1, 0}, {0, -1, 0}};
+    soup.triangles = {{0, 1, 2}, {0, 2, 3}, {0, 4, 5}, {0, 5, 6}};
+    auto cleaned = cleanScan(soup);
+    ASSERT_TRUE(cleaned) << cleaned.error();
+    ASSERT_EQ(cleaned->components.size(), 1u) << "one part: its pieces touched";
+    const ToothMesh& mesh = cleaned->components.front();
+    EXPECT_EQ(mesh.n_faces(), 4u);
+    EXPECT_EQ(mesh.n_vertices(), 8u) << "the shared corner, once per fan";
+    for (const auto v : mesh.vertices()) EXPECT_TRUE(mesh.is_manifold(v)) << "vertex " << v.idx();
+    EXPECT_EQ(cleaned->report.bowtie_vertices_split, 1u);
+    EXPECT_NE(cleaned->report.summary().find("split 1 vertices where parts of the surface touched at a point"), std::string::npos);
+    // A closed cube has none to split.
+    TriangleSoup cube;
+    addCube(cube, {0, 0, 0}, 1.0);
+    auto closed = cleanScan(cube);
+    ASSERT_TRUE(closed);
+    EXPECT_EQ(closed->report.bowtie_vertices_split, 0u);
+    EXPECT_EQ(closed->components.front().n_vertices(), 8u);
+}

@@ -2,6 +2,7 @@
 
 #include "opal/layers/EnamelThickness.h"
 #include "opal/mesh/BoundaryLoops.h"
+#include "opal/mesh/CapCrossings.h"
 #include "opal/mesh/LabelRegions.h"
 #include "opal/scene/ToothShape.h"
 
@@ -88,17 +89,26 @@ Result<std::vector<ImportSummary>> importScans(const PluginRegistry& plugins,
 }
 
 namespace {
-// The surface with every hole closed by the caps the renderer draws (capTriangles).
-ToothMesh closedCopy(const ToothMesh& mesh) {
+// The surface with its holes closed by the caps the renderer draws (capTriangles), but for caps
+// that would pass through it (the cut edge of an arch scanned as one sheet): those holes stay
+// open, and `left_open` counts them.
+ToothMesh closedCopy(const ToothMesh& mesh, std::size_t& left_open) {
     ToothMesh closed = mesh;
-    for (const BoundaryLoop& loop : boundaryLoops(mesh))
-        for (const auto& triangle : capTriangles(mesh, loop))
+    for (const BoundaryLoop& loop : boundaryLoops(mesh)) {
+        const auto cap = capTriangles(mesh, loop);
+        if (capCrossesSurface(mesh, loop, cap)) {
+            ++left_open;
+            continue;
+        }
+        for (const auto& triangle : cap)
             closed.add_face(loop.vertices[triangle[0]], loop.vertices[triangle[1]], loop.vertices[triangle[2]]);
+    }
     return closed;
 }
 }  // namespace
 
-Result<std::vector<std::filesystem::path>> exportDentine(const std::vector<Tooth>& teeth, const std::filesystem::path& folder) {
+Result<std::vector<std::filesystem::path>> exportDentine(const std::vector<Tooth>& teeth, const std::filesystem::path& folder,
+                                                         std::vector<std::string>* notes) {
     std::error_code error;
     std::filesystem::create_directories(folder, error);
     if (error) return makeError(folder.string() + ": cannot create the folder: " + error.message());
@@ -111,11 +121,16 @@ Result<std::vector<std::filesystem::path>> exportDentine(const std::vector<Tooth
             if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '.') c = '_';
         // Both layers closed as the renderer closes them (the cervical cap of a crown shell), so
         // that another renderer, a path tracer, sees the same solids.
+        std::size_t left_open = 0;
         const std::filesystem::path dentine = folder / (name + "_dentine.ply");
-        if (const Status status = writeMesh(dentine, closedCopy(*tooth.dentineShared())); !status) return makeError(status.error());
+        if (const Status status = writeMesh(dentine, closedCopy(*tooth.dentineShared(), left_open)); !status) return makeError(status.error());
         written.push_back(dentine);
         const std::filesystem::path enamel = folder / (name + "_enamel.ply");
-        if (const Status status = writeMesh(enamel, closedCopy(tooth.enamel())); !status) return makeError(status.error());
+        if (const Status status = writeMesh(enamel, closedCopy(tooth.enamel(), left_open)); !status) return makeError(status.error());
+        if (left_open > 0 && notes)
+            notes->push_back(tooth.name() + ": " + std::to_string(left_open) +
+                             " of its holes left open in the export (a flat cap over them would pass through the surface: "
+                             "the cut edge of a scan of more than one tooth)");
         written.push_back(enamel);
     }
     return written;

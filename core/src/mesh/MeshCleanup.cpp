@@ -11,7 +11,6 @@
 #include <numeric>
 #include <limits>
 #include <sstream>
-#include <unordered_map>
 
 namespace opal {
 
@@ -21,6 +20,7 @@ std::string CleanupReport::summary() const {
     if (vertices_welded) out << "; welded " << vertices_welded << " vertices";
     if (degenerate_faces_removed) out << "; dropped " << degenerate_faces_removed << " degenerate faces";
     if (non_manifold_faces_removed) out << "; dropped " << non_manifold_faces_removed << " non-manifold faces";
+    if (bowtie_vertices_split) out << "; split " << bowtie_vertices_split << " vertices where parts of the surface touched at a point";
     if (islands_removed)
         out << "; dropped " << islands_removed << " floating islands (" << island_faces_removed << " faces)";
     if (components_reversed) out << "; turned " << components_reversed << " inside-out parts outward";
@@ -95,42 +95,125 @@ glm::dvec3 position(const TriangleSoup& soup, std::uint32_t i) {
 struct ComponentBuild {
     ToothMesh mesh;
     std::size_t non_manifold = 0;
+    std::size_t vertices_split = 0;
 };
+
+// The corners of a component's triangles, with each vertex where two or more fans of faces meet
+// at one point (a "bowtie": an open sheet's cut edge that touches itself) given one vertex per
+// fan. A shared point is no edge: on it, the dentine offset and any outside check would take two
+// faces that only touch for a crossing. Copies get ids from `first_new` on; `source` says whose.
+struct SplitCorners {
+    std::vector<Triangle> corners;
+    std::vector<std::uint32_t> source;  // for id first_new + k, the soup vertex it copies
+};
+
+SplitCorners splitBowtieVertices(const std::vector<std::size_t>& triangles, const std::vector<Triangle>& welded, std::uint32_t first_new) {
+    SplitCorners split;
+    split.corners.reserve(triangles.size());
+    for (const std::size_t t : triangles) split.corners.push_back(welded[t]);
+    // The corners sorted by vertex: each vertex's faces in one run.
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> by_vertex;  // (vertex, face)
+    by_vertex.reserve(3 * split.corners.size());
+    for (std::uint32_t k = 0; k < split.corners.size(); ++k)
+        for (const std::uint32_t v : split.corners[k]) by_vertex.emplace_back(v, k);
+    std::sort(by_vertex.begin(), by_vertex.end());
+    std::vector<std::uint32_t> faces;
+    for (std::size_t run = 0; run < by_vertex.size();) {
+        const std::uint32_t v = by_vertex[run].first;
+        faces.clear();
+        for (; run < by_vertex.size() && by_vertex[run].first == v; ++run) faces.push_back(by_vertex[run].second);
+        if (faces.size() < 2) continue;
+        // Fans: faces around v joined where they share an edge from v (union-find on the few).
+        std::vector<std::size_t> parent(faces.size());
+        for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = i;
+        auto root = [&](std::size_t i) {
+            while (parent[i] != i) i = parent[i] = parent[parent[i]];
+            return i;
+        };
+        for (std::size_t i = 0; i < faces.size(); ++i)
+            for (std::size_t j = i + 1; j < faces.size(); ++j) {
+                int shared = 0;
+                for (const std::uint32_t a : split.corners[faces[i]])
+                    for (const std::uint32_t b : split.corners[faces[j]]) shared += a == b && a != v;
+                if (shared > 0) parent[root(i)] = root(j);
+            }
+        // The first fan keeps the vertex; each other gets a copy.
+        std::vector<std::pair<std::size_t, std::uint32_t>> id_of_fan = {{root(0), v}};
+        for (std::size_t i = 1; i < faces.size(); ++i) {
+            const std::size_t fan = root(i);
+            auto it = std::find_if(id_of_fan.begin(), id_of_fan.end(), [&](const auto& entry) { return entry.first == fan; });
+            if (it == id_of_fan.end()) {
+                id_of_fan.emplace_back(fan, first_new + std::uint32_t(split.source.size()));
+                split.source.push_back(v);
+                it = id_of_fan.end() - 1;
+            }
+            for (std::uint32_t& corner : split.corners[faces[i]])
+                if (corner == v) corner = it->second;
+        }
+    }
+    return split;
+}
 
 // `local` maps soup vertices to this component's vertices; it is shared between components (each
 // touches only its own vertices) so that it is allocated once per scan, not once per component.
 ComponentBuild buildComponent(const TriangleSoup& soup, const std::vector<std::size_t>& triangles,
-                              const std::vector<Triangle>& welded, bool reverse, std::vector<int>& local) {
+                              const std::vector<Triangle>& welded, bool reverse, std::vector<int>& local,
+                              bool rebuild_without_rejected = true) {
     ComponentBuild build;
     ToothMesh& mesh = build.mesh;
     const bool vertex_colours = !soup.vertex_colours.empty();
     const bool face_colours = !soup.face_colours.empty();
     std::vector<std::uint32_t> touched;
-    auto vertexFor = [&](std::uint32_t i) {
-        if (local[i] < 0) {
+    const auto first_new = static_cast<std::uint32_t>(soup.positions.size());
+    const SplitCorners split = splitBowtieVertices(triangles, welded, first_new);
+    build.vertices_split = split.source.size();
+    std::vector<int> copies(split.source.size(), -1);
+    auto vertexFor = [&](std::uint32_t id) {
+        int& slot = id < first_new ? local[id] : copies[id - first_new];
+        if (slot < 0) {
+            const std::uint32_t i = id < first_new ? id : split.source[id - first_new];
             const auto& p = soup.positions[i];
             const auto v = mesh.add_vertex(OpenMesh::Vec3f(p[0], p[1], p[2]));
             const auto c = vertex_colours ? soup.vertex_colours[i] : TriangleSoup::Colour{255, 255, 255, 255};
             mesh.set_color(v, OpenMesh::Vec4uc(c[0], c[1], c[2], c[3]));
-            local[i] = v.idx();
-            touched.push_back(i);
+            slot = v.idx();
+            if (id < first_new) touched.push_back(id);
         }
-        return OpenMesh::VertexHandle(local[i]);
+        return OpenMesh::VertexHandle(slot);
     };
     mesh.reserve(triangles.size() / 2 + 16, triangles.size() * 3 / 2 + 16, triangles.size());
-    for (const std::size_t t : triangles) {
-        const Triangle& tri = welded[t];
+    std::vector<std::size_t> rejected;  // places in `triangles`
+    for (std::size_t k = 0; k < triangles.size(); ++k) {
+        const std::size_t t = triangles[k];
+        const Triangle& tri = split.corners[k];
         auto a = vertexFor(tri[0]), b = vertexFor(tri[1]), c = vertexFor(tri[2]);
         if (reverse) std::swap(b, c);
         const auto face = mesh.add_face(a, b, c);
         if (!face.is_valid()) {
             ++build.non_manifold;
+            rejected.push_back(k);
             continue;
         }
         const auto fc = face_colours ? soup.face_colours[t] : TriangleSoup::Colour{255, 255, 255, 255};
         mesh.set_color(face, OpenMesh::Vec4uc(fc[0], fc[1], fc[2], fc[3]));
     }
     for (const std::uint32_t i : touched) local[i] = -1;
+    // A face rejected as non-manifold can leave two fans meeting at one of its corners: built
+    // again from the faces kept, whose fans are then split.
+    if (!rejected.empty() && rebuild_without_rejected) {
+        std::vector<std::size_t> kept;
+        kept.reserve(triangles.size() - rejected.size());
+        for (std::size_t k = 0, r = 0; k < triangles.size(); ++k) {
+            if (r < rejected.size() && rejected[r] == k) {
+                ++r;
+                continue;
+            }
+            kept.push_back(triangles[k]);
+        }
+        ComponentBuild again = buildComponent(soup, kept, welded, reverse, local, false);
+        again.non_manifold += build.non_manifold;
+        return again;
+    }
     // Vertices whose every face was rejected as non-manifold would float alone: remove them.
     bool isolated = false;
     for (const auto v : mesh.vertices()) {
@@ -253,6 +336,7 @@ Result<CleanedScan> cleanScan(const TriangleSoup& soup, const CleanupOptions& op
             ++report.components_reversed;
         }
         report.non_manifold_faces_removed += build.non_manifold;
+        report.bowtie_vertices_split += build.vertices_split;
         if (build.mesh.n_faces() > 0) scan.components.push_back(std::move(build.mesh));
     }
     report.components = scan.components.size();

@@ -54,7 +54,10 @@ Status buildEachToothsDentine(const PluginRegistry& plugins, std::vector<Tooth>&
 
 // Writes each tooth's dentine as `folder`/NAME_dentine.ply, creating the folder; returns the
 // files written.
-Result<std::vector<std::filesystem::path>> exportDentine(const std::vector<Tooth>& teeth, const std::filesystem::path& folder);
+// Both layers are closed as the renderer closes them, but for a hole whose cap would pass
+// through the surface (CapCrossings.h): it stays open, and `notes` says so.
+Result<std::vector<std::filesystem::path>> exportDentine(const std::vector<Tooth>& teeth, const std::filesystem::path& folder,
+                                                         std::vector<std::string>* notes = nullptr);
 
 // Gives the tooth a dentine read from a file (for instance segmented from a CT scan, section
 // 1.1), in the same coordinates as the enamel. The file's largest connected part is used.

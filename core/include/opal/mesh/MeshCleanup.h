@@ -27,6 +27,7 @@ struct CleanupReport {
     std::size_t vertices_welded = 0;
     std::size_t degenerate_faces_removed = 0;
     std::size_t non_manifold_faces_removed = 0;
+    std::size_t bowtie_vertices_split = 0;  // copies made where fans of faces met at one vertex
     std::size_t islands_removed = 0;
     std::size_t island_faces_removed = 0;
     std::size_t components_reversed = 0;  // parts whose winding pointed inward

@@ -1,0 +1,22 @@
+#pragma once
+// Whether the cap the renderer draws over a hole (BoundaryLoops.h, capTriangles) passes through
+// the surface. A crown shell's cervical margin is nearly flat and its cap closes the crown; the
+// cut edge of a whole arch scanned as one sheet winds round every tooth, and a cap over it runs
+// through the teeth: closed with it, the surface is no solid (an exported arch's caps crossed
+// it 2,406 times).
+
+#include "opal/mesh/BoundaryLoops.h"
+#include "opal/mesh/ToothMesh.h"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace opal {
+
+// `cap` as capTriangles gives it for `loop`. True where the cap folds over itself, an edge of the
+// cap passes through a face of the surface, or an edge of the surface through a triangle of the
+// cap (beyond the loop's own vertices, where the two meet).
+bool capCrossesSurface(const ToothMesh& mesh, const BoundaryLoop& loop, const std::vector<std::array<std::uint32_t, 3>>& cap);
+
+}  // namespace opal
