@@ -304,7 +304,9 @@ void MainWindow::adoptImported(std::vector<Tooth> teeth, const std::vector<Impor
     for (const QString& file : files) rememberRecentFile(file);
     if (!summaries.empty()) {
         const auto& first = summaries.front();
-        statusBar()->showMessage(QString::fromStdString(first.format + ": " + first.cleanup.summary()), 15000);
+        std::string message = first.format + ": " + first.cleanup.summary();
+        if (summaries.size() == 1 && !first.kind.empty()) message += "; " + first.kind;
+        statusBar()->showMessage(QString::fromStdString(message), 15000);
     }
     // A size no tooth or arch has: the teeth panel offers the factor; the status bar says why.
     for (const auto& summary : summaries)

@@ -32,6 +32,9 @@ using namespace opal::test;
 
 TEST_F(GuiTest, ShowsAScanInTheViewportWithItsTeethAndTriangles) {
     ASSERT_TRUE(window_->openFiles({QString::fromStdString(sampleMolar().string())})) << window_->lastError().toStdString();
+    // What the tooth was taken for, and why.
+    EXPECT_TRUE(window_->statusBar()->currentMessage().contains("molar, lower jaw: from its shape"))
+        << window_->statusBar()->currentMessage().toStdString();
     waitForFrame();
     ASSERT_TRUE(window_->viewport().pipelineReady()) << window_->lastError().toStdString();
     const QImage frame = window_->viewport().grabFramebuffer();
