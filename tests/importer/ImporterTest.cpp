@@ -9,6 +9,7 @@
 #include "opal/mesh/MeshGeometry.h"
 #include "opal/plugin/PluginRegistry.h"
 #include "opal/plugin/ScanImporter.h"
+#include "opal/scene/ToothShape.h"
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
 
@@ -182,6 +183,12 @@ TEST_F(ImporterTest, ATeethsTypeComesFromItsShapeNotItsFileName) {
             EXPECT_EQ(teeth[0].type(), c.type) << file << ": " << summary->front().kind;
             if (c.jaw) {
                 EXPECT_EQ(teeth[0].jaw(), *c.jaw) << file << ": " << summary->front().kind;
+            }
+            // An incisor's estimated height axis points to its incisal edge, the blade (the
+            // closed low-poly crown is wider at its cervical end, which the axis pointed to).
+            if (c.type == ToothType::Incisor) {
+                const ToothShape shape = measureToothShape(teeth[0].enamel(), teeth[0].heightAxis(), summary->front().size.suggested_scale);
+                EXPECT_LT(shape.top_end.depth_mm, 0.45 * shape.top_end.width_mm) << file;
             }
             // Eq. 5's range is the type's.
             EXPECT_EQ(teeth[0].enamelThickness().t_max_mm, layers::defaultEnamelThickness(c.type).t_max_mm) << file;

@@ -1,5 +1,7 @@
 #include "opal/scene/Tooth.h"
 
+#include "opal/scene/ToothShape.h"
+
 #include "opal/layers/EnamelThickness.h"
 #include "opal/mesh/BoundaryLoops.h"
 
@@ -105,6 +107,14 @@ glm::dvec3 estimateHeightAxis(const ToothMesh& mesh) {
         if (h < lowest + band) { spread_low += radial; ++count_low; }
     }
     if (count_high && count_low && spread_low / count_low > spread_high / count_high) axis = -axis;
+    // But an incisor's crown is wider at its cervical end than across its thin incisal edge: where
+    // one end is a blade as wide as the crown and the other is not, the blade is the crown's end.
+    // (A root's apex, however flat, is far narrower than the crown; ToothShape.h. Measured as a
+    // crown 9 mm high, whatever the scan's unit: the test is of proportions.)
+    const ToothShape shape = measureToothShape(mesh, axis, highest > lowest ? 9.0 / (highest - lowest) : 1.0);
+    auto flatness = [](const ToothShape::End& end) { return end.width_mm > 0.0 ? end.depth_mm / end.width_mm : 1.0; };
+    auto isBlade = [&](const ToothShape::End& end) { return flatness(end) < 0.45 && end.width_mm > 0.6 * shape.width_mm; };
+    if (isBlade(shape.bottom_end) && flatness(shape.top_end) > 0.6) axis = -axis;
     return axis;
 }
 
