@@ -41,6 +41,7 @@ add_library(opal-core SHARED
   src/optics/EnamelTransport.cpp
   src/optics/LayeredSlab.cpp
   src/optics/LayeredTransportTable.cpp
+  src/optics/TranslucencyParameter.cpp
   src/colour/Cielab.cpp
   src/scene/Tooth.cpp
   src/scene/Camera.cpp

@@ -12,7 +12,7 @@ add_library(opal-gui STATIC
   LightingPanel.cpp LightingPanel.h
   ImageExport.cpp ImageExport.h
   SoftwareOpenGl.cpp SoftwareOpenGl.h)
-target_link_libraries(opal-gui PUBLIC opal::core Qt6::Widgets Qt6::OpenGLWidgets)
+target_link_libraries(opal-gui PUBLIC opal::core Qt6::Widgets Qt6::OpenGLWidgets PRIVATE Qt6::Concurrent)
 target_include_directories(opal-gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 opal_set_warnings(opal-gui)
 

@@ -1,5 +1,6 @@
 #include "MaterialPanel.h"
 
+#include "opal/optics/TranslucencyParameter.h"
 #include "opal/scene/MaterialControls.h"
 
 #include <QCheckBox>
@@ -14,6 +15,7 @@
 #include <QSignalBlocker>
 #include <QSlider>
 #include <QVBoxLayout>
+#include <QtConcurrent/QtConcurrentRun>
 
 #include <cmath>
 #include <map>
@@ -114,8 +116,45 @@ MaterialPanel::MaterialPanel(QWidget* parent) : QWidget(parent) {
         connect(slider, &QSlider::sliderReleased, this, [this] { ++gesture_; });
         connect(number, &QDoubleSpinBox::editingFinished, this, [this] { ++gesture_; });
     }
+    auto* translucency_box = new QGroupBox("Translucency (TP of a 1 mm slab)", this);
+    auto* translucency_layout = new QVBoxLayout(translucency_box);
+    translucency_ = new QLabel(this);
+    translucency_->setObjectName("translucency");
+    translucency_->setWordWrap(true);
+    translucency_->setToolTip("The CIELAB difference of a 1 mm slab over a black and over a white backing, D65, "
+                              "specular excluded, from these optics by a Monte Carlo walk. Human teeth: enamel "
+                              "about 15-19, dentine about 16 (Yu, Ahn and Lee 2009, Acta Odontol Scand 67)");
+    translucency_layout->addWidget(translucency_);
+    layout->addWidget(translucency_box);
+    connect(&tp_watcher_, &QFutureWatcher<std::pair<double, double>>::finished, this, [this] {
+        const auto [enamel, dentine] = tp_watcher_.result();
+        translucency_->setText(QString("Enamel %1, dentine %2 (human teeth: enamel 15–19, dentine about 16)")
+                                   .arg(enamel, 0, 'f', 1)
+                                   .arg(dentine, 0, 'f', 1));
+        tp_measuring_.reset();
+        if (tp_next_) {
+            const Material next = *tp_next_;
+            tp_next_.reset();
+            measureTranslucency(next);
+        }
+    });
     layout->addStretch(1);
     showMaterial(Material::paperDefaults());
+}
+
+void MaterialPanel::measureTranslucency(const Material& material) {
+    if (tp_measuring_) {
+        if (!(*tp_measuring_ == material)) tp_next_ = material;
+        return;
+    }
+    tp_measuring_ = material;
+    translucency_->setText(translucency_->text().isEmpty() ? "…" : translucency_->text());
+    // 4,000 paths a channel: within about 0.3 of the figure at 20,000, in a few tenths of a second.
+    tp_watcher_.setFuture(QtConcurrent::run([material] {
+        constexpr int paths = 4000;
+        return std::pair{optics::translucencyParameter(material, optics::Tissue::Enamel, 1.0, {}, paths).tp,
+                         optics::translucencyParameter(material, optics::Tissue::Dentine, 1.0, {}, paths).tp};
+    }));
 }
 
 void MaterialPanel::edit(std::size_t index, double value) {
@@ -139,6 +178,11 @@ void MaterialPanel::showMaterial(const Material& material) {
     const QSignalBlocker block_model(enamel_model_), block_saliva(saliva_);
     enamel_model_->setCurrentIndex(enamel_model_->findData(int(material.enamel_scattering)));
     saliva_->setChecked(material.saliva);
+    // The saliva coat and the models do not change a dry specimen's translucency.
+    Material optics = material;
+    optics.saliva = false;
+    optics.enamel_scattering = EnamelScattering::LayeredTransport;
+    if (!tp_measuring_ || !(*tp_measuring_ == optics)) measureTranslucency(optics);
 }
 
 }  // namespace opal::gui

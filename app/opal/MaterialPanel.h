@@ -3,15 +3,22 @@
 // the measured intervals of the paper's Table 1 (scene/MaterialControls.h; the tooltip gives the
 // interval and its source), the enamel's scattering model, the saliva coat, presets and reset.
 // Every move is live: the panel asks for the change, the scene editor makes it (undoably), and
-// the panel is told what the material now is.
+// the panel is told what the material now is. Under the controls, the translucency parameter of
+// 1 mm slabs of the enamel and the dentine (optics/TranslucencyParameter.h), the figure a
+// technician knows, worked out on a worker after each change, beside what human teeth measure.
 
 #include "opal/scene/Material.h"
 
+#include <QFutureWatcher>
 #include <QWidget>
+
+#include <optional>
+#include <utility>
 
 #include <vector>
 
 class QComboBox;
+class QLabel;
 class QCheckBox;
 class QDoubleSpinBox;
 class QSlider;
@@ -29,6 +36,9 @@ public:
     // For tests and scripting: the slider of control `index` of materialControls().
     QSlider& slider(std::size_t index) { return *rows_[index].slider; }
     QComboBox& presets() { return *presets_; }
+    QLabel& translucency() { return *translucency_; }
+    // True while the translucency shown is not yet that of the material shown.
+    bool translucencyPending() const { return tp_measuring_.has_value() || tp_next_.has_value(); }
 
 signals:
     // `merge_key`: changes with the same key in a row are one undo step (a slider being dragged).
@@ -41,6 +51,9 @@ private:
         QDoubleSpinBox* number;
     };
     void edit(std::size_t control, double value);
+    // Works out the translucency of `material` on a worker; one at a time, the latest asked for
+    // next.
+    void measureTranslucency(const Material& material);
 
     Material shown_;
     // Bumped when a slider is let go or a number is entered: the next change is a new undo step.
@@ -49,6 +62,9 @@ private:
     QComboBox* presets_ = nullptr;
     QComboBox* enamel_model_ = nullptr;
     QCheckBox* saliva_ = nullptr;
+    QLabel* translucency_ = nullptr;
+    QFutureWatcher<std::pair<double, double>> tp_watcher_;  // enamel, dentine
+    std::optional<Material> tp_measuring_, tp_next_;
 };
 
 }  // namespace opal::gui

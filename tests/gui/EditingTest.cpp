@@ -5,14 +5,18 @@
 
 #include "opal/mesh/LabelPaint.h"
 #include "opal/mesh/MeshGeometry.h"
+#include "opal/optics/LayeredTransportTable.h"
 #include "opal/scene/MaterialControls.h"
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QLabel>
 #include <QListWidget>
 #include <QMouseEvent>
 #include <QSlider>
 #include <QStatusBar>
+#include <QRegularExpression>
+#include <QThread>
 #include <QUndoStack>
 
 #include <glm/geometric.hpp>
@@ -95,6 +99,11 @@ TEST_F(EditingTest, MovingAMaterialSliderChangesTheRenderAndUndoBringsItBack) {
     slider.setValue(slider.maximum());
     EXPECT_DOUBLE_EQ(window_->scene().material.enamel.sigma_s.g, 13.5);  // 105 + 30 cm^-1
     EXPECT_EQ(window_->scene().material.enamel.sigma_s.r, Material::paperDefaults().enamel.sigma_s.r);
+    // The viewport draws with the last tables until the new material's are walked (seconds, on
+    // a machine that never used it), then draws again by itself.
+    for (int waited = 0; !optics::layeredTransportTableReady(window_->scene().material) && waited < 60000; waited += 50)
+        QTest::qWait(50);
+    ASSERT_TRUE(optics::layeredTransportTableReady(window_->scene().material)) << "the new material's tables never came";
     const QImage after = frame();
     EXPECT_GT(meanAbsoluteDifference(before, after), 0.05) << "the render should follow the slider";
     // More scattering in green alone: the enamel sends back more green, and the other channels
@@ -119,6 +128,53 @@ TEST_F(EditingTest, MovingAMaterialSliderChangesTheRenderAndUndoBringsItBack) {
     EXPECT_EQ(window_->scene().material, Material::paperDefaults());
     EXPECT_EQ(slider.value(), (slider.maximum() * 1) / 2) << "the panel shows the material it has";
     EXPECT_TRUE(frame() == before) << "undo should give back the identical image";
+}
+
+namespace {
+// The enamel's and the dentine's TP as the material panel shows them ("Enamel 26.9, dentine 3.0
+// ..."), once its worker has finished.
+std::pair<double, double> shownTranslucency(gui::MaterialPanel& panel) {
+    for (int i = 0; i < 600 && panel.translucencyPending(); ++i) {
+        QApplication::processEvents();
+        QThread::msleep(10);
+    }
+    EXPECT_FALSE(panel.translucencyPending()) << "the translucency never came";
+    const QRegularExpressionMatch match =
+        QRegularExpression("Enamel ([0-9.]+), dentine ([0-9.]+)").match(panel.translucency().text());
+    EXPECT_TRUE(match.hasMatch()) << panel.translucency().text().toStdString();
+    return {match.captured(1).toDouble(), match.captured(2).toDouble()};
+}
+}  // namespace
+
+TEST_F(EditingTest, TheMaterialPanelShowsTheTranslucencyOfOneMillimetreSlabsAndFollowsTheSliders) {
+    openMolar();
+    gui::MaterialPanel& panel = window_->materialPanel();
+    // Table 1's optics: enamel more translucent than human enamel (TP 15-19), dentine far less
+    // than human dentine (about 16) (the figures of optics/TranslucencyParameterTest.cpp).
+    const auto [enamel, dentine] = shownTranslucency(panel);
+    EXPECT_NEAR(enamel, 26.9, 1.0);
+    EXPECT_NEAR(dentine, 3.0, 0.5);
+    // More enamel scattering, in all three channels: a more opaque enamel, the dentine as it was.
+    for (int c = 0; c < 3; ++c) {
+        QSlider& slider = panel.slider(controlIndex("enamel.sigma_s", c));
+        slider.setValue(slider.maximum());
+    }
+    const auto [more_scattering, same_dentine] = shownTranslucency(panel);
+    // (Table 1's interval is narrow: about one unit of TP; every figure walks the same random
+    // numbers, so the step is the optics' and not the walk's noise.)
+    EXPECT_LT(more_scattering, enamel - 2.0);
+    EXPECT_NEAR(same_dentine, dentine, 0.05);
+    // Less dentine absorption and scattering, to the low ends of Table 1: a more translucent
+    // dentine.
+    for (const char* name : {"dentine.sigma_a", "dentine.sigma_s"})
+        for (int c = 0; c < 3; ++c) {
+            QSlider& slider = panel.slider(controlIndex(name, c));
+            slider.setValue(slider.minimum());
+        }
+    const auto [same_enamel, clearer_dentine] = shownTranslucency(panel);
+    EXPECT_NEAR(same_enamel, more_scattering, 0.05);
+    EXPECT_GT(clearer_dentine, dentine + 0.5);
+    std::printf("TP enamel %.1f -> %.1f, dentine %.1f -> %.1f\n", enamel, more_scattering, dentine, clearer_dentine);
 }
 
 TEST_F(EditingTest, APresetSetsMaterialAndThicknessAsOneStep) {
