@@ -30,6 +30,7 @@ add_library(opal-core SHARED
   src/layers/EnamelThickness.cpp
   src/layers/DentineScaling.cpp
   src/layers/DentineMap.cpp
+  src/layers/InwardChord.cpp
   src/optics/Fresnel.cpp
   src/optics/PlainSurface.cpp
   src/optics/PhaseFunction.cpp

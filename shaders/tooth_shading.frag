@@ -38,6 +38,7 @@ layout(binding = 2) uniform sampler2D enamelMap;       // xyz dentine position, 
 layout(binding = 3) uniform sampler2D thicknessMap;    // r tooth, g dentine, along the view (mm)
 layout(binding = 4) uniform sampler1D dentineProfile;
 layout(binding = 5) uniform sampler2D enamelBackNormal;
+layout(binding = 12) uniform sampler2D chordMap;        // mm: the tooth's chord along the inward normal
 layout(binding = 6) uniform sampler1D enamelTransportTable;  // by path length, [0, transportMaxPath]  // Rd(r) of the dentine, r in [0, profileRadius]
 
 uniform mat4 viewProjection;
@@ -220,9 +221,11 @@ void main() {
         // around here, out to millimetres in the enamel's light guide.
         // The same taps measure how the tooth curves there: the angle between the normals over
         // the distance between the points, where the surface bends away (a hollow bends light
-        // no way a ball does: it counts as flat).
+        // no way a ball does: it counts as flat); and they average its depth behind the surface.
         vec3 spread = vec3(0.0);
         float bend = 0.0, reach = 0.0;
+        float centreChord = texelFetch(chordMap, pixel, 0).r;
+        float chordSum = 0.0, chordWeight = 0.0;
         for (int i = 0; i < 12; ++i) {
             ivec2 tapPixel;
             vec3 tapPosition, tapNormal;
@@ -231,9 +234,12 @@ void main() {
                 vec3 offset = tapPosition - x;
                 reach += length(offset);
                 if (dot(tapNormal - n, offset) > 0.0) bend += acos(clamp(dot(n, tapNormal), -1.0, 1.0));
+                chordSum += tapWeight[i].g * texelFetch(chordMap, tapPixel, 0).r;
             } else {
                 tapNormal = n;
+                chordSum += tapWeight[i].g * centreChord;
             }
+            chordWeight += tapWeight[i].g;
             spread += tapWeight[i] * opalIrradiance(tapNormal);
         }
         float radius = bend > 1e-4 ? reach / bend : ballRadii.y;
@@ -258,9 +264,26 @@ void main() {
         vec3 band1 = 0.5 * (front - back), band2 = 0.5 * (front + back) - environmentMeanRadiance;
         vec2 at = ballCoordinate(t, radius);
         vec3 ballLight[3];
-        for (int k = 0; k < 3; ++k)
-            ballLight[k] = ball(float(3 * k), at) *
+        vec3 share[3];
+        for (int k = 0; k < 3; ++k) share[k] = ball(float(3 * k), at);
+        // The far side is another matter: how much of the light that entered there comes
+        // through depends on how far away it is, which the curvature does not say (a cusp curves
+        // as tightly as a root, but behind it lies the whole crown). The ball for that part is the
+        // one whose diameter is the tooth's chord along the inward normal, averaged over the taps
+        // like the light (the chord jumps where the inward ray passes from one wall to another;
+        // the light that crosses does not).
+        // What the ball of the curvature sends out in all stays (so that a tooth that absorbs
+        // nothing returns all the light of a uniform world); the far part's share of it is the
+        // deep ball's, and the near parts keep their proportions in the rest.
+        float chord = chordSum / max(chordWeight, 1e-6);
+        vec2 atFar = ballCoordinate(t, 0.5 * chord);
+        vec3 total = share[0] + share[1] + share[2];
+        vec3 farShare = min(ball(6.0, atFar), total);
+        vec3 nearScale = (total - farShare) / max(share[0] + share[1], vec3(1e-6));
+        for (int k = 0; k < 2; ++k)
+            ballLight[k] = share[k] * nearScale *
                            max(vec3(0.0), environmentMeanRadiance + ball(float(3 * k + 1), at) * band1 + ball(float(3 * k + 2), at) * band2);
+        ballLight[2] = farShare * max(vec3(0.0), environmentMeanRadiance + ball(7.0, atFar) * band1 + ball(8.0, atFar) * band2);
         float plate = (1.0 - smoothstep(0.5, 2.0, viewThickness.y)) * (1.0 - smoothstep(1.0, 2.5, viewThickness.x)) *
                       smoothstep(0.35, 0.7, cosV);
         float rounded = 1.0 - plate;

@@ -38,7 +38,8 @@ const char* const aov_names[] = {"aov.saliva_reflection", "aov.enamel_reflection
 
 PassDeclaration ToothShadingPass::doDeclare() const {
     PassDeclaration declaration{"tooth-shading",
-                                {"enamel.front.position", "enamel.front.normal", "enamel.map", "enamel.back.normal", "thickness"},
+                                {"enamel.front.position", "enamel.front.normal", "enamel.map", "enamel.back.normal", "thickness",
+                                 "enamel.front.chord"},
                                 {{"radiance", TextureFormat::RGBA16F}}};
     for (const char* aov : aov_names) declaration.writes.push_back({aov, TextureFormat::RGBA16F});
     return declaration;
@@ -55,6 +56,7 @@ void ToothShadingPass::doExecute(FrameContext& frame) {
     gl.glBindTextureUnit(2, frame.texture("enamel.map"));
     gl.glBindTextureUnit(3, frame.texture("thickness"));
     gl.glBindTextureUnit(5, frame.texture("enamel.back.normal"));
+    gl.glBindTextureUnit(12, frame.texture("enamel.front.chord"));
     frame.bindEnvironment(program);
 
     auto uniform = [&](const char* name) { return gl.glGetUniformLocation(program, name); };

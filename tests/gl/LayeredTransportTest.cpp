@@ -64,23 +64,31 @@ TEST_F(LayeredTransportTest, AbsorbingDentineDarkensTheBody) {
     // With Table 1's absorption the light that entered the dentine is what dims.
     scene_.environment.image = uniformEnvironment(1.f);
     const FloatImage thickness = render("thickness", width, height);
+    const FloatImage chord = render("enamel.front.chord", width, height);
     const FloatImage dentine = render("aov.dentine_multiple", width, height);
     const FloatImage backlit = render("aov.backlit", width, height);
     const FloatImage image = render(radiance_output, width, height);
-    double body = 0.0, body_backlit = 0.0, body_dentine = 0.0;
-    int body_n = 0;
+    // The body: millimetres of dentine along the view, and the tooth deep behind the surface.
+    // The thin: a root whose other side lies a few millimetres behind.
+    double body = 0.0, body_backlit = 0.0, body_dentine = 0.0, thin = 0.0, thin_backlit = 0.0;
+    int body_n = 0, thin_n = 0;
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x) {
-            const float t = thickness.at(x, y, 0), d = thickness.at(x, y, 1);
+            const float t = thickness.at(x, y, 0), d = thickness.at(x, y, 1), deep = chord.at(x, y, 0);
             if (t <= 0.f) continue;
-            if (d > 3.f) {
+            if (d > 3.f && deep > 8.f) {
                 body += image.at(x, y, 1);
                 body_backlit += backlit.at(x, y, 1);
                 body_dentine += dentine.at(x, y, 1);
                 ++body_n;
+            } else if (deep > 0.f && deep < 4.5f) {
+                thin += image.at(x, y, 1);
+                thin_backlit += backlit.at(x, y, 1);
+                ++thin_n;
             }
         }
     ASSERT_GT(body_n, 500);
+    ASSERT_GT(thin_n, 100);
     body /= body_n;
     EXPECT_LT(body, 0.6) << "dentine absorbs: the body is far from white";
     EXPECT_GT(body_dentine / body_n, 0.3 * body) << "most of the body's light has been in the dentine";
@@ -88,4 +96,9 @@ TEST_F(LayeredTransportTest, AbsorbingDentineDarkensTheBody) {
     // light that entered on the tooth's far side and came round it in the enamel.
     EXPECT_LT(body_backlit / body_n, 0.1 * body) << "little comes round from the far side";
     EXPECT_GT(body_backlit, 0.0) << "but some does";
+    // Where the far side is a few millimetres behind, as much of it comes through as through a
+    // ball that size: a third of what a 2 mm ball under 1 mm of enamel sends out comes from its
+    // far half (the table: 0.20 of 0.56). The radius of curvature alone says a tenth.
+    EXPECT_GT(thin_backlit / thin, 0.25) << "a thin root passes a third of its light from behind";
+    EXPECT_LT(thin_backlit / thin, 0.45);
 }

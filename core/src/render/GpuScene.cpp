@@ -2,6 +2,7 @@
 
 #include "opal/layers/DentineMap.h"
 #include "opal/layers/EnamelThickness.h"
+#include "opal/layers/InwardChord.h"
 #include "opal/mesh/BoundaryLoops.h"
 #include "opal/mesh/VertexClustering.h"
 
@@ -22,8 +23,9 @@ struct Vertex {
     std::uint8_t colour[4];
     float dentine_position[3];
     float thickness_mm;
+    float inward_chord_mm;
 };
-static_assert(sizeof(Vertex) == 44);
+static_assert(sizeof(Vertex) == 48);
 
 struct SurfaceVertex {
     float position[3];
@@ -172,6 +174,7 @@ void GpuScene::update(QOpenGLFunctions_4_5_Core& gl, const Scene& scene, int hid
     const int budget = hidden_layer_triangle_budget;
     const auto upload_start = std::chrono::steady_clock::now();
     clustering_ms_ = 0.0;
+    chord_ms_ = 0.0;
     auto clusteredCopy = [&](const IndexedTriangles& surface) {
         const auto start = std::chrono::steady_clock::now();
         IndexedTriangles result = hiddenLayerSurface(surface, budget);
@@ -198,9 +201,24 @@ void GpuScene::update(QOpenGLFunctions_4_5_Core& gl, const Scene& scene, int hid
                                                          : p;
             const double thickness = layers::enamelThicknessAt(frame, tooth.enamelThickness(), toGlm(p));
             vertices[v.idx()] = {{p[0], p[1], p[2]}, {n[0], n[1], n[2]}, {c[0], c[1], c[2], c[3]}, {d[0], d[1], d[2]},
-                                 static_cast<float>(thickness)};
+                                 static_cast<float>(thickness), 0.f};
         }
         std::vector<std::uint32_t> indices = triangleIndices(mesh);
+        {
+            // The chords are measured through the closed surface, before the caps' corners copy
+            // their wall vertices, chords and all.
+            std::vector<Vertex> closed_vertices = vertices;
+            std::vector<std::uint32_t> closed_indices = indices;
+            appendCaps(mesh, closed_vertices, closed_indices);
+            std::vector<glm::vec3> normals(mesh.n_vertices());
+            for (std::size_t v = 0; v < normals.size(); ++v)
+                normals[v] = glm::vec3(vertices[v].normal[0], vertices[v].normal[1], vertices[v].normal[2]);
+            const auto start = std::chrono::steady_clock::now();
+            const std::vector<float> chords =
+                layers::inwardChords(positionsOf(closed_vertices, std::move(closed_indices)), normals, kLongestInwardChordMm);
+            chord_ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+            for (std::size_t v = 0; v < chords.size(); ++v) vertices[v].inward_chord_mm = chords[v];
+        }
         const int caps = appendCaps(mesh, vertices, indices);
 
         GpuMesh gpu;
@@ -224,6 +242,7 @@ void GpuScene::update(QOpenGLFunctions_4_5_Core& gl, const Scene& scene, int hid
         attribute(gl, gpu.vertex_array, 2, 4, GL_UNSIGNED_BYTE, true, offsetof(Vertex, colour));
         attribute(gl, gpu.vertex_array, 3, 3, GL_FLOAT, false, offsetof(Vertex, dentine_position));
         attribute(gl, gpu.vertex_array, 4, 1, GL_FLOAT, false, offsetof(Vertex, thickness_mm));
+        attribute(gl, gpu.vertex_array, 5, 1, GL_FLOAT, false, offsetof(Vertex, inward_chord_mm));
         if (overBudget(indices.size() / 3, budget)) {
             const IndexedTriangles far_enamel = clusteredCopy(positionsOf(vertices, indices));
             uploadSurface(gl, far_enamel, vertexNormals(far_enamel), gpu.far_enamel_vertex_array,

@@ -16,7 +16,8 @@ namespace opal {
 
 // Per tooth: the enamel, whose vertices also carry their dentine position (the enamel-to-dentine
 // map) and their enamel thickness t (eq. 5), and the dentine surface on its own.
-//   enamel attributes: 0 position, 1 normal, 2 colour, 3 dentine position, 4 enamel thickness (mm)
+//   enamel attributes: 0 position, 1 normal, 2 colour, 3 dentine position, 4 enamel thickness (mm),
+//   5 the tooth's chord along the inward normal (mm, layers/InwardChord.h)
 //   dentine attributes: 0 position, 1 normal
 struct GpuMesh {
     std::shared_ptr<const ToothMesh> source;
@@ -51,6 +52,9 @@ struct GpuMesh {
 // copy of about this many, by default. The bundled scans and most single teeth stay below it.
 inline constexpr int kHiddenLayerTriangleBudget = 65536;
 
+// The longest inward chord measured (mm): the ball table's largest diameter.
+inline constexpr float kLongestInwardChordMm = 64.f;
+
 class GpuScene {
 public:
     ~GpuScene();
@@ -61,12 +65,13 @@ public:
     // The last update that uploaded anything: all of it, and the clustering within it.
     double uploadMs() const { return upload_ms_; }
     double clusteringMs() const { return clustering_ms_; }
+    double chordMs() const { return chord_ms_; }
 
 private:
     QOpenGLFunctions_4_5_Core* gl_ = nullptr;
     std::vector<GpuMesh> meshes_;
     int hidden_layer_triangle_budget_ = kHiddenLayerTriangleBudget;
-    double upload_ms_ = 0.0, clustering_ms_ = 0.0;
+    double upload_ms_ = 0.0, clustering_ms_ = 0.0, chord_ms_ = 0.0;
 };
 
 // The environment as OpenGL state, prefiltered on the GPU when a map is loaded:

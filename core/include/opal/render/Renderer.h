@@ -57,6 +57,8 @@ public:
     double environmentPrefilterMs() const { return gpu_environment_.prefilterMs(); }
     // The last upload of changed meshes, and the part of it spent clustering hidden layers.
     double sceneUploadMs() const { return gpu_scene_.uploadMs(); }
+    // The part of it spent measuring the inward chords (layers/InwardChord.h).
+    double inwardChordMs() const { return gpu_scene_.chordMs(); }
     double hiddenLayerClusteringMs() const { return gpu_scene_.clusteringMs(); }
 
     void release();
