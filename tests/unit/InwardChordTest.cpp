@@ -123,5 +123,38 @@ TEST(InwardChordTest, ARayThatLeavesThroughAHoleOrHasNoDirectionGetsTheLongest) 
     EXPECT_NEAR(chords[side_centre], 10.0, 1e-3);
 }
 
+TEST(InwardChordTest, AnEditCastsAgainOnlyTheRaysOfTheVerticesItMovedAndAgreesWithAWholeMeasure) {
+    std::vector<glm::vec3> normals;
+    IndexedTriangles ball = sphere(3.0, 48, 96, normals);
+    InwardChordCache cache(64.f);
+    cache.update(ball, ball.positions, normals);
+    EXPECT_EQ(cache.lastCast(), ball.positions.size());
+
+    // A dab: the vertices within 1 mm of the north pole pushed 0.3 mm outwards.
+    IndexedTriangles edited = ball;
+    std::size_t pushed = 0;
+    for (glm::vec3& p : edited.positions)
+        if (glm::distance(p, glm::vec3(0.f, 0.f, 3.f)) < 1.f) p += 0.3f * glm::normalize(p), ++pushed;
+    ASSERT_GT(pushed, 10u);
+    const std::vector<float> kept = cache.update(edited, edited.positions, normals);
+    EXPECT_EQ(cache.lastCast(), pushed);
+    const std::vector<float> whole = inwardChords(edited, normals, 64.f);
+    for (std::size_t v = 0; v < whole.size(); ++v) {
+        // The pushed ones: 0.3 mm longer, against the far side as it was; the rest as they were
+        // (the pole's antipode sees the dab only after the next whole measure).
+        EXPECT_NEAR(kept[v], whole[v], 0.31) << "vertex " << v;
+        if (glm::distance(edited.positions[v], glm::vec3(0.f, 0.f, 3.3f)) < 1.f) EXPECT_NEAR(kept[v], 6.3f, 0.02f) << v;
+    }
+
+    // The same positions again cast nothing; a surface of another size casts every ray.
+    cache.update(edited, edited.positions, normals);
+    EXPECT_EQ(cache.lastCast(), 0u);
+    std::vector<glm::vec3> other_normals;
+    const IndexedTriangles other = sphere(2.0, 24, 48, other_normals);
+    const std::vector<float> other_chords = cache.update(other, other.positions, other_normals);
+    EXPECT_EQ(cache.lastCast(), other.positions.size());
+    EXPECT_NEAR(other_chords[100], 4.0, 0.02);
+}
+
 }  // namespace
 }  // namespace opal::layers

@@ -210,14 +210,17 @@ void GpuScene::update(QOpenGLFunctions_4_5_Core& gl, const Scene& scene, int hid
             std::vector<Vertex> closed_vertices = vertices;
             std::vector<std::uint32_t> closed_indices = indices;
             appendCaps(mesh, closed_vertices, closed_indices);
-            std::vector<glm::vec3> normals(mesh.n_vertices());
-            for (std::size_t v = 0; v < normals.size(); ++v)
+            std::vector<glm::vec3> positions(vertices.size()), normals(vertices.size());
+            for (std::size_t v = 0; v < vertices.size(); ++v) {
+                positions[v] = glm::vec3(vertices[v].position[0], vertices[v].position[1], vertices[v].position[2]);
                 normals[v] = glm::vec3(vertices[v].normal[0], vertices[v].normal[1], vertices[v].normal[2]);
+            }
             const auto start = std::chrono::steady_clock::now();
-            const std::vector<float> chords =
-                layers::inwardChords(positionsOf(closed_vertices, std::move(closed_indices)), normals, kLongestInwardChordMm);
+            while (chord_caches_.size() <= t) chord_caches_.emplace_back(kLongestInwardChordMm);
+            const std::vector<float>& chords =
+                chord_caches_[t].update(positionsOf(closed_vertices, std::move(closed_indices)), std::move(positions), std::move(normals));
             chord_ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-            for (std::size_t v = 0; v < chords.size(); ++v) vertices[v].inward_chord_mm = chords[v];
+            for (std::size_t v = 0; v < vertices.size(); ++v) vertices[v].inward_chord_mm = chords[v];
         }
         const int caps = appendCaps(mesh, vertices, indices);
 

@@ -2,6 +2,7 @@
 // The teeth as OpenGL buffers: one vertex array per tooth, uploaded when its mesh changes (a
 // mesh is immutable once shared, so its address identifies its contents).
 
+#include "opal/layers/InwardChord.h"
 #include "opal/scene/Scene.h"
 #include "opal/util/Result.h"
 
@@ -68,6 +69,9 @@ public:
     double chordMs() const { return chord_ms_; }
 
 private:
+    // The inward chords of each tooth's enamel, by index, kept from one upload to the next
+    // (an edit casts again only the rays of the vertices it moved).
+    std::vector<layers::InwardChordCache> chord_caches_;
     QOpenGLFunctions_4_5_Core* gl_ = nullptr;
     std::vector<GpuMesh> meshes_;
     int hidden_layer_triangle_budget_ = kHiddenLayerTriangleBudget;
