@@ -19,6 +19,7 @@
 
 #include <cmath>
 #include <map>
+#include <utility>
 
 namespace opal::gui {
 
@@ -131,7 +132,7 @@ MaterialPanel::MaterialPanel(QWidget* parent) : QWidget(parent) {
         translucency_->setText(QString("Enamel %1, dentine %2 (human teeth: enamel 15–19, dentine about 16)")
                                    .arg(enamel, 0, 'f', 1)
                                    .arg(dentine, 0, 'f', 1));
-        tp_measuring_.reset();
+        tp_shown_ = std::exchange(tp_measuring_, std::nullopt);
         if (tp_next_) {
             const Material next = *tp_next_;
             tp_next_.reset();
@@ -148,7 +149,7 @@ void MaterialPanel::measureTranslucency(const Material& material) {
         return;
     }
     tp_measuring_ = material;
-    translucency_->setText(translucency_->text().isEmpty() ? "…" : translucency_->text());
+    if (translucency_->text().isEmpty()) translucency_->setText("…");
     // 4,000 paths a channel: within about 0.3 of the figure at 20,000, in a few tenths of a second.
     tp_watcher_.setFuture(QtConcurrent::run([material] {
         constexpr int paths = 4000;
@@ -182,7 +183,13 @@ void MaterialPanel::showMaterial(const Material& material) {
     Material optics = material;
     optics.saliva = false;
     optics.enamel_scattering = EnamelScattering::LayeredTransport;
-    if (!tp_measuring_ || !(*tp_measuring_ == optics)) measureTranslucency(optics);
+    // (A material shown again, after an undo or another tooth's selection, is not walked again.)
+    if (tp_measuring_ && *tp_measuring_ == optics) {
+        tp_next_.reset();
+        return;
+    }
+    if (!tp_measuring_ && tp_shown_ && *tp_shown_ == optics) return;
+    measureTranslucency(optics);
 }
 
 }  // namespace opal::gui

@@ -65,6 +65,7 @@ private:
     QLabel* translucency_ = nullptr;
     QFutureWatcher<std::pair<double, double>> tp_watcher_;  // enamel, dentine
     std::optional<Material> tp_measuring_, tp_next_;
+    std::optional<Material> tp_shown_;  // whose translucency the label shows
 };
 
 }  // namespace opal::gui

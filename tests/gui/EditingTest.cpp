@@ -175,6 +175,11 @@ TEST_F(EditingTest, TheMaterialPanelShowsTheTranslucencyOfOneMillimetreSlabsAndF
     EXPECT_NEAR(same_enamel, more_scattering, 0.05);
     EXPECT_GT(clearer_dentine, dentine + 0.5);
     std::printf("TP enamel %.1f -> %.1f, dentine %.1f -> %.1f\n", enamel, more_scattering, dentine, clearer_dentine);
+    // Shown again (after an undo, or on selecting another tooth), the material whose figures are
+    // on display is not walked again.
+    panel.showMaterial(window_->scene().material);
+    EXPECT_FALSE(panel.translucencyPending());
+    EXPECT_EQ(shownTranslucency(panel), std::pair(same_enamel, clearer_dentine));
 }
 
 TEST_F(EditingTest, APresetSetsMaterialAndThicknessAsOneStep) {
