@@ -112,9 +112,8 @@ glm::dvec3 estimateHeightAxis(const ToothMesh& mesh) {
     // (A root's apex, however flat, is far narrower than the crown; ToothShape.h. Measured as a
     // crown 9 mm high, whatever the scan's unit: the test is of proportions.)
     const ToothShape shape = measureToothShape(mesh, axis, highest > lowest ? 9.0 / (highest - lowest) : 1.0);
-    auto flatness = [](const ToothShape::End& end) { return end.width_mm > 0.0 ? end.depth_mm / end.width_mm : 1.0; };
-    auto isBlade = [&](const ToothShape::End& end) { return flatness(end) < 0.45 && end.width_mm > 0.6 * shape.width_mm; };
-    if (isBlade(shape.bottom_end) && flatness(shape.top_end) > 0.6) axis = -axis;
+    auto isBlade = [&](const ToothShape::End& end) { return end.flatness() < 0.45 && end.width_mm > 0.6 * shape.width_mm; };
+    if (isBlade(shape.bottom_end) && shape.top_end.flatness() > 0.6) axis = -axis;
     return axis;
 }
 

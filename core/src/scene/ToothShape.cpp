@@ -88,14 +88,13 @@ ToothShape measureToothShape(const ToothMesh& mesh, const glm::dvec3& height_axi
 
 InferredKind inferToothKind(const ToothShape& s) {
     InferredKind kind;
-    auto flatness = [](const ToothShape::End& end) { return end.width_mm > 0.0 ? end.depth_mm / end.width_mm : 1.0; };
-    const ToothShape::End& flatter = flatness(s.top_end) < flatness(s.bottom_end) ? s.top_end : s.bottom_end;
+    const ToothShape::End& flatter = s.top_end.flatness() < s.bottom_end.flatness() ? s.top_end : s.bottom_end;
     const ToothShape::End& crown_end = s.top_end;  // where the estimated axis puts the crown
     if (s.width_mm >= 9.5) {
         // (First: a molar's roots end flat too.)
         kind.type = ToothType::Molar;
         kind.reason = "a crown " + mm(s.width_mm) + " x " + mm(s.depth_mm) + " mm across";
-    } else if (flatness(flatter) < 0.45) {
+    } else if (flatter.flatness() < 0.45) {
         kind.type = ToothType::Incisor;
         kind.jaw = s.width_mm >= 7.0 ? Jaw::Upper : Jaw::Lower;
         kind.reason = "ends in a blade " + mm(flatter.width_mm) + " mm wide, " + mm(flatter.depth_mm) + " mm thick; " +

@@ -24,6 +24,9 @@ struct ToothShape {
     // The same two over the last 1.2 mm of each end along the axis (which may point either way).
     struct End {
         double width_mm = 0.0, depth_mm = 0.0;
+        // How thin it is for its width: under about 0.45 a blade (an incisal edge), near 1 round
+        // (a cusp's tip, a root's apex).
+        double flatness() const { return width_mm > 0.0 ? depth_mm / width_mm : 1.0; }
     };
     End top_end, bottom_end;
 };
