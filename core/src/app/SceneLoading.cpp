@@ -94,9 +94,12 @@ namespace {
 // open, and `left_open` counts them.
 ToothMesh closedCopy(const ToothMesh& mesh, std::size_t& left_open) {
     ToothMesh closed = mesh;
-    for (const BoundaryLoop& loop : boundaryLoops(mesh)) {
+    const std::vector<BoundaryLoop> loops = boundaryLoops(mesh);
+    if (loops.empty()) return closed;
+    const CapCrossingCheck check(mesh);
+    for (const BoundaryLoop& loop : loops) {
         const auto cap = capTriangles(mesh, loop);
-        if (capCrossesSurface(mesh, loop, cap)) {
+        if (check.crosses(loop, cap)) {
             ++left_open;
             continue;
         }

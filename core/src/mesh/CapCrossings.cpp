@@ -25,9 +25,8 @@ bool segmentMeets(const TriangleBvh& tree, const glm::dvec3& a, const glm::dvec3
 
 }  // namespace
 
-bool capCrossesSurface(const ToothMesh& mesh, const BoundaryLoop& loop, const std::vector<std::array<std::uint32_t, 3>>& cap) {
-    if (cap.empty()) return false;
-    std::vector<TriangleBvh::Triangle> surface_triangles, cap_triangles;
+CapCrossingCheck::CapCrossingCheck(const ToothMesh& mesh) : mesh_(mesh) {
+    std::vector<TriangleBvh::Triangle> surface_triangles;
     surface_triangles.reserve(mesh.n_faces());
     for (const auto f : mesh.faces()) {
         TriangleBvh::Triangle t;
@@ -35,13 +34,27 @@ bool capCrossesSurface(const ToothMesh& mesh, const BoundaryLoop& loop, const st
         for (const auto v : mesh.fv_range(f)) t[k++] = at(mesh, v);
         surface_triangles.push_back(t);
     }
+    surface_ = std::make_unique<const TriangleBvh>(std::move(surface_triangles));
+}
+
+CapCrossingCheck::~CapCrossingCheck() = default;
+
+bool capCrossesSurface(const ToothMesh& mesh, const BoundaryLoop& loop, const std::vector<std::array<std::uint32_t, 3>>& cap) {
+    return !cap.empty() && CapCrossingCheck(mesh).crosses(loop, cap);
+}
+
+bool CapCrossingCheck::crosses(const BoundaryLoop& loop, const std::vector<std::array<std::uint32_t, 3>>& cap) const {
+    if (cap.empty()) return false;
+    const ToothMesh& mesh = mesh_;
+    const TriangleBvh& surface = *surface_;
+    std::vector<TriangleBvh::Triangle> cap_triangles;
     for (const auto& triangle : cap)
         cap_triangles.push_back({at(mesh, loop.vertices[triangle[0]]), at(mesh, loop.vertices[triangle[1]]), at(mesh, loop.vertices[triangle[2]])});
     // A cap that folds over itself (a small loop that winds in projection): a triangle of it
     // faces against the loop's own normal.
     for (const auto& t : cap_triangles)
         if (glm::dot(glm::cross(t[1] - t[0], t[2] - t[0]), loop.newell_normal) < 0.0) return true;
-    const TriangleBvh surface(std::move(surface_triangles)), lid(std::move(cap_triangles));
+    const TriangleBvh lid(std::move(cap_triangles));
     // The cap's edges through the surface (each chord once, from either triangle beside it; a
     // chord that is an edge of the surface lies in its faces, and is no crossing).
     for (const auto& triangle : cap)

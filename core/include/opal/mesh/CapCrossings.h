@@ -9,14 +9,31 @@
 #include "opal/mesh/ToothMesh.h"
 
 #include <array>
+#include <memory>
 #include <cstdint>
 #include <vector>
 
 namespace opal {
 
-// `cap` as capTriangles gives it for `loop`. True where the cap folds over itself, an edge of the
-// cap passes through a face of the surface, or an edge of the surface through a triangle of the
-// cap (beyond the loop's own vertices, where the two meet).
+class TriangleBvh;
+
+// The surface's faces in a hierarchy, built once for every cap of a mesh (an arch's sheet has
+// dozens of holes).
+class CapCrossingCheck {
+public:
+    explicit CapCrossingCheck(const ToothMesh& mesh);
+    ~CapCrossingCheck();
+    // `cap` as capTriangles gives it for `loop`, a hole of the mesh. True where the cap folds over
+    // itself, an edge of the cap passes through a face of the surface, or an edge of the surface
+    // through a triangle of the cap (beyond the loop's own vertices, where the two meet).
+    bool crosses(const BoundaryLoop& loop, const std::vector<std::array<std::uint32_t, 3>>& cap) const;
+
+private:
+    const ToothMesh& mesh_;
+    std::unique_ptr<const TriangleBvh> surface_;
+};
+
+// One cap's check, the hierarchy built for it alone.
 bool capCrossesSurface(const ToothMesh& mesh, const BoundaryLoop& loop, const std::vector<std::array<std::uint32_t, 3>>& cap);
 
 }  // namespace opal
