@@ -12,6 +12,7 @@
 #include "opal/mesh/MeshGeometry.h"
 #include "opal/mesh/PatchedTriangleBvh.h"
 #include "opal/mesh/TriangleBvh.h"
+#include "opal/mesh/VertexFans.h"
 #include "opal/util/ParallelFor.h"
 
 #include <glm/geometric.hpp>
@@ -1134,6 +1135,7 @@ private:
                 for (const auto v : enamel_.fv_range(f)) to_check.push_back(v);
         constexpr int hanging_fan_faces = 3;
         std::vector<FaceHandle> kept;
+        std::vector<std::array<std::uint32_t, 3>> corners;
         std::vector<int> fan;
         for (int round = 0; round < 4 && !to_check.empty(); ++round) {
             std::vector<VertexHandle> next;
@@ -1142,22 +1144,12 @@ private:
                 for (const auto f : enamel_.vf_range(v))
                     if (!leave_out[f.idx()]) kept.push_back(f);
                 if (kept.size() < 2) continue;
-                // Fans: kept faces around v joined where they share an edge from v.
-                fan.assign(kept.size(), -1);
-                int fans = 0;
+                corners.resize(kept.size());
                 for (std::size_t i = 0; i < kept.size(); ++i) {
-                    if (fan[i] >= 0) continue;
-                    fan[i] = fans;
-                    for (bool grew = true; grew;) {
-                        grew = false;
-                        for (std::size_t j = 0; j < kept.size(); ++j) {
-                            if (fan[j] >= 0) continue;
-                            for (std::size_t k = 0; k < kept.size() && fan[j] < 0; ++k)
-                                if (fan[k] == fans && shareAnEdgeAt(v, kept[j], kept[k])) fan[j] = fans, grew = true;
-                        }
-                    }
-                    ++fans;
+                    int k = 0;
+                    for (const auto w : enamel_.fv_range(kept[i])) corners[i][std::size_t(k++)] = std::uint32_t(w.idx());
                 }
+                const int fans = vertexFans(std::uint32_t(v.idx()), corners, fan);
                 if (fans < 2) continue;
                 std::vector<int> size(std::size_t(fans), 0);
                 for (const int f : fan) ++size[std::size_t(f)];
@@ -1170,14 +1162,6 @@ private:
             }
             to_check.swap(next);
         }
-    }
-
-    bool shareAnEdgeAt(VertexHandle v, FaceHandle f, FaceHandle g) const {
-        for (const auto a : enamel_.fv_range(f))
-            if (a != v)
-                for (const auto b : enamel_.fv_range(g))
-                    if (a == b) return true;
-        return false;
     }
 
     // 7. Where the scan bounds no solid (within 2 t of where it crosses itself, or of where it

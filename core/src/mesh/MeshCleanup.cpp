@@ -1,8 +1,8 @@
 #include "opal/mesh/MeshCleanup.h"
 
 #include "opal/mesh/BoundaryLoops.h"
-
 #include "opal/mesh/MeshGeometry.h"
+#include "opal/mesh/VertexFans.h"
 
 #include <glm/geometric.hpp>
 
@@ -117,38 +117,28 @@ SplitCorners splitBowtieVertices(const std::vector<std::size_t>& triangles, cons
     for (std::uint32_t k = 0; k < split.corners.size(); ++k)
         for (const std::uint32_t v : split.corners[k]) by_vertex.emplace_back(v, k);
     std::sort(by_vertex.begin(), by_vertex.end());
-    std::vector<std::uint32_t> faces;
+    std::vector<std::uint32_t> faces, id_of_fan;
+    std::vector<Triangle> corners;
+    std::vector<int> fan;
     for (std::size_t run = 0; run < by_vertex.size();) {
         const std::uint32_t v = by_vertex[run].first;
         faces.clear();
         for (; run < by_vertex.size() && by_vertex[run].first == v; ++run) faces.push_back(by_vertex[run].second);
         if (faces.size() < 2) continue;
-        // Fans: faces around v joined where they share an edge from v (union-find on the few).
-        std::vector<std::size_t> parent(faces.size());
-        for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = i;
-        auto root = [&](std::size_t i) {
-            while (parent[i] != i) i = parent[i] = parent[parent[i]];
-            return i;
-        };
-        for (std::size_t i = 0; i < faces.size(); ++i)
-            for (std::size_t j = i + 1; j < faces.size(); ++j) {
-                int shared = 0;
-                for (const std::uint32_t a : split.corners[faces[i]])
-                    for (const std::uint32_t b : split.corners[faces[j]]) shared += a == b && a != v;
-                if (shared > 0) parent[root(i)] = root(j);
-            }
+        corners.resize(faces.size());
+        for (std::size_t i = 0; i < faces.size(); ++i) corners[i] = split.corners[faces[i]];
+        const int fans = vertexFans(v, corners, fan);
         // The first fan keeps the vertex; each other gets a copy.
-        std::vector<std::pair<std::size_t, std::uint32_t>> id_of_fan = {{root(0), v}};
+        id_of_fan.assign(std::size_t(fans), UINT32_MAX);
+        id_of_fan[std::size_t(fan[0])] = v;
         for (std::size_t i = 1; i < faces.size(); ++i) {
-            const std::size_t fan = root(i);
-            auto it = std::find_if(id_of_fan.begin(), id_of_fan.end(), [&](const auto& entry) { return entry.first == fan; });
-            if (it == id_of_fan.end()) {
-                id_of_fan.emplace_back(fan, first_new + std::uint32_t(split.source.size()));
+            std::uint32_t& id = id_of_fan[std::size_t(fan[i])];
+            if (id == UINT32_MAX) {
+                id = first_new + std::uint32_t(split.source.size());
                 split.source.push_back(v);
-                it = id_of_fan.end() - 1;
             }
             for (std::uint32_t& corner : split.corners[faces[i]])
-                if (corner == v) corner = it->second;
+                if (corner == v) corner = id;
         }
     }
     return split;
