@@ -175,6 +175,8 @@ void GpuScene::update(QOpenGLFunctions_4_5_Core& gl, const Scene& scene, int hid
     const auto upload_start = std::chrono::steady_clock::now();
     clustering_ms_ = 0.0;
     chord_ms_ = 0.0;
+    // (A tooth removed takes its chords' hierarchy with it.)
+    if (chord_caches_.size() > scene.teeth.size()) chord_caches_.erase(chord_caches_.begin() + std::ptrdiff_t(scene.teeth.size()), chord_caches_.end());
     auto clusteredCopy = [&](const IndexedTriangles& surface) {
         const auto start = std::chrono::steady_clock::now();
         IndexedTriangles result = hiddenLayerSurface(surface, budget);
