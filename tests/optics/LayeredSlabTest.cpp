@@ -88,8 +88,11 @@ TEST(LayeredSlab, WithoutAbsorptionEveryEnteringPhotonLeaves) {
 }
 
 TEST(LayeredSlab, TheSimilarityWalkAgreesWithTheFullPhaseFunction) {
-    // The tables walk enamel thicker than 0.6 mm at g* = 0.9 and dentine at 0.8 (the same reduced
-    // scattering): every share within 4% of the walk with Table 1's own g.
+    // The tables walk enamel thicker than 0.6 mm at g* = 0.8 and dentine at 0.5 (the same reduced
+    // scattering), in under half the steps of the layers' own g (0.96, 0.93): every share within 4%
+    // of the walk with Table 1's own g, and the ball's whole light within 2%. (The steps saved buy
+    // paths: what the tables hold is nearer the truth with twice the paths than with the phase
+    // function's last percent.)
     const SlabChannel o = tableOneGreen();
     SlabWalkSettings exact;
     exact.paths = 6000;
@@ -101,6 +104,9 @@ TEST(LayeredSlab, TheSimilarityWalkAgreesWithTheFullPhaseFunction) {
             EXPECT_NEAR(b.transmitted, a.transmitted, 0.04 * a.transmitted);
         }
     }
+    const BallResponse a = simulateBall(o, 1.3, 6.0, exact), b = simulateBall(o, 1.3, 6.0, tableWalkSettings(6000, 1.3));
+    auto total = [](const BallResponse& r) { return r.near_enamel.share + r.near_dentine.share + r.far.share; };
+    EXPECT_NEAR(total(b), total(a), 0.02 * total(a));
 }
 
 TEST(LayeredSlab, EnamelOverDentineBehavesAsATooth) {

@@ -27,8 +27,8 @@ namespace opal::optics {
 SlabWalkSettings tableWalkSettings(int paths, double enamel_mm) {
     SlabWalkSettings settings;
     settings.paths = paths;
-    settings.enamel_similarity_g = enamel_mm > 0.6 ? 0.9 : -1.0;
-    settings.dentine_similarity_g = 0.8;
+    settings.enamel_similarity_g = enamel_mm > 0.6 ? 0.8 : -1.0;
+    settings.dentine_similarity_g = 0.5;
     return settings;
 }
 
@@ -174,7 +174,7 @@ LayeredTransportTable buildLayeredTransportTable(const Material& material, const
 namespace {
 // What the table depends on, as the doubles that make up the key.
 std::vector<double> tableKey(const Material& m) {
-    std::vector<double> key = {6.0 /* format version */, double(LayeredTransportTable::enamel_samples),
+    std::vector<double> key = {7.0 /* format version */, double(LayeredTransportTable::enamel_samples),
                                double(LayeredTransportTable::dentine_samples), double(TransportTableSettings{}.paths),
                                double(TransportTableSettings{}.profile_paths)};
     for (const LayerOptics* layer : {&m.enamel, &m.dentine}) {

@@ -67,7 +67,7 @@ struct LayeredTransportTable {
 SlabWalkSettings tableWalkSettings(int paths, double enamel_mm);
 
 struct TransportTableSettings {
-    int paths = 1024;          // per sample and channel
+    int paths = 2048;          // per sample and channel
     int profile_paths = 8192;  // per channel
 };
 
