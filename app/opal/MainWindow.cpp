@@ -30,6 +30,7 @@
 #include <QLabel>
 #include <QListWidget>
 #include <QLocale>
+#include <QInputDialog>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
@@ -777,6 +778,18 @@ void MainWindow::buildLayerMenu(QMenu* view) {
     };
     add("&Realistic", LayerView::Realistic, {}, Qt::Key_R)->setChecked(true);
     add("&Enamel thickness", LayerView::EnamelThickness, {}, Qt::Key_T);
+    add("&Wall thickness", LayerView::WallThickness, {}, Qt::Key_W);
+    QAction* wall_minimum = layers->addAction("Minimal &wall thickness…");
+    connect(wall_minimum, &QAction::triggered, this, [this] {
+        LayerViewChoice choice = viewport_->layerView();
+        bool ok = false;
+        const double mm = QInputDialog::getDouble(this, "Minimal wall thickness",
+                                                  "Walls thinner than this show red (mm; 0.5 for zirconia, 1.0 for lithium disilicate):",
+                                                  choice.wall_minimum_mm, 0.05, 10.0, 2, &ok);
+        if (!ok) return;
+        choice.wall_minimum_mm = mm;
+        setLayerView(choice);
+    });
     add("&Plain shading", LayerView::PlainShading, {}, Qt::Key_P);
     colours_view_action_ = add("Scan &colours and labels", LayerView::SurfaceColour, {}, Qt::Key_C);
     layers->addSeparator();
@@ -973,7 +986,7 @@ void MainWindow::showMouseHelp() {
                              "1–6: front, occlusal, buccal, lingual, mesial, distal views\n"
                              "S: sculpt (left drag on a tooth); G: the gizmo on the selected tooth\n"
                              "Ctrl+Z, Ctrl+Shift+Z: undo, redo\n"
-                             "R, T, P: realistic, enamel thickness, plain shading; V: split view\n"
+                             "R, T, W, P: realistic, enamel thickness, wall thickness, plain shading; V: split view\n"
                              "Ctrl+E: export an image; Ctrl+S: save the session\n"
                              "Drop scan files on the window to open them.");
 }

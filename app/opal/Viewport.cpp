@@ -47,7 +47,8 @@ private:
         const int left = choice.split ? width() / 2 : 0;
         painter.setPen(QColor(255, 255, 255, 200));
         if (choice.split) painter.drawLine(left, 0, left, height());
-        if (choice.view != LayerView::EnamelThickness) return;
+        if (choice.view != LayerView::EnamelThickness && choice.view != LayerView::WallThickness) return;
+        const bool wall = choice.view == LayerView::WallThickness;
         const QRect bar(width() - 34, 40, 14, std::max(height() - 80, 40));
         QLinearGradient gradient(bar.bottomLeft(), bar.topLeft());
         for (int i = 0; i <= 16; ++i) {
@@ -63,7 +64,15 @@ private:
             const int y = bar.bottom() - int(std::lround(bar.height() * i / 4.0));
             painter.drawText(bar.left() - 6 - metrics.horizontalAdvance(label), y + metrics.ascent() / 2, label);
         }
-        painter.drawText(QRect(width() - 160, 8, 150, 24), Qt::AlignRight, "Enamel along the view");
+        if (!wall) {
+            painter.drawText(QRect(width() - 160, 8, 150, 24), Qt::AlignRight, "Enamel along the view");
+            return;
+        }
+        // The wall's report: the legend's title, what is red, and the thinnest wall.
+        QString report = QString("Wall behind the surface\nred: under %1 mm").arg(choice.wall_minimum_mm, 0, 'f', 2);
+        if (const auto thinnest = viewport_.thinnestWall())
+            report += QString("\nthinnest: %1 mm").arg(thinnest->mm, 0, 'f', 2);
+        painter.drawText(QRect(width() - 260, 8, 250, 60), Qt::AlignRight | Qt::AlignTop, report);
     }
 
 public:

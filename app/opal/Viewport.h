@@ -16,6 +16,7 @@
 #include <QPoint>
 
 #include <memory>
+#include <optional>
 
 class QOpenGLFunctions_4_5_Core;
 
@@ -37,6 +38,10 @@ public:
     // What the viewport shows: the realistic image, a layer view, or both side by side.
     void setLayerView(const LayerViewChoice& choice);
     const LayerViewChoice& layerView() const { return layer_view_; }
+    // The thinnest wall of the teeth drawn last (the wall thickness view's report).
+    std::optional<GpuScene::ThinnestWall> thinnestWall() const {
+        return renderer_ ? renderer_->thinnestWall() : std::nullopt;
+    }
     // The display and view of the display transform (a new pipeline), and the frame's settings
     // (background, tone mapping).
     Status setPipelineChoice(const PipelineChoice& choice);

@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
             std::cout << "Usage: opal [SCAN...]\n"
                          "Opens the scans (STL, PLY, OBJ, OFF), or the bundled sample when none is given.\n"
                          "  --list-plugins  list the plugins found, loaded and failed, and exit\n"
-                         "  --layer NAME    start with a layer view: thickness, plain, colours (the scan's colours or\n"
+                         "  --layer NAME    start with a layer view: thickness, wall, plain, colours (the scan's colours or\n"
                          "                  labels), or a term (enamel_single,\n"
                          "                  dentine_multiple, ...; see View > Layers); --split puts it beside\n"
                          "                  the realistic image\n"
@@ -75,13 +75,14 @@ int main(int argc, char** argv) {
     if (const auto at = files.indexOf("--layer"); at >= 0) {
         const QString name = at + 1 < files.size() ? files.at(at + 1) : QString();
         if (name == "thickness") layer_view.view = opal::LayerView::EnamelThickness;
+        else if (name == "wall") layer_view.view = opal::LayerView::WallThickness;
         else if (name == "plain") layer_view.view = opal::LayerView::PlainShading;
         else if (name == "colours") layer_view.view = opal::LayerView::SurfaceColour;
         else if (name != "realistic") {
             bool known = false;
             for (const auto& term : opal::shadingTermNames()) known = known || term.name == name.toStdString();
             if (!known) {
-                std::cerr << "opal: --layer " << name.toStdString() << ": not a layer view (thickness, plain, colours, realistic or a term)\n";
+                std::cerr << "opal: --layer " << name.toStdString() << ": not a layer view (thickness, wall, plain, colours, realistic or a term)\n";
                 return 2;
             }
             layer_view.view = opal::LayerView::Term;

@@ -11,7 +11,14 @@
 
 #include <glm/geometric.hpp>
 
+#include <OpenMesh/Core/IO/MeshIO.hh>
+
+#include <glm/gtc/constants.hpp>
+
 #include <cmath>
+#include <filesystem>
+
+#include <unistd.h>
 
 using namespace opal;
 using namespace opal::test;
@@ -178,4 +185,107 @@ TEST_F(LayerViewTest, TheLabelViewShowsEachFacesLabelUnderPlainShading) {
     EXPECT_GT(red_right, 20 * (red_left + 1)) << "the label is on the half it was painted on";
     EXPECT_GT(red_right, covered / 4);
     EXPECT_LT(worst, 3e-3);
+}
+
+namespace {
+// A bowl: the outer and inner halves of two spheres (radii `outer` and `inner`, the opening
+// towards -z) joined by a flat ring at their rim, one closed surface wound outwards. Written as a
+// PLY for the importer.
+std::filesystem::path writeBowl(double outer, double inner, int rings, int segments) {
+    ToothMesh mesh;
+    std::vector<std::vector<ToothMesh::VertexHandle>> outer_rings, inner_rings;
+    const auto pole_out = mesh.add_vertex({0.f, 0.f, float(outer)}), pole_in = mesh.add_vertex({0.f, 0.f, float(inner)});
+    for (int i = 1; i <= rings; ++i) {
+        const double theta = 0.5 * glm::pi<double>() * i / rings;
+        std::vector<ToothMesh::VertexHandle> o, n;
+        for (int j = 0; j < segments; ++j) {
+            const double phi = 2.0 * glm::pi<double>() * j / segments;
+            const glm::dvec3 d(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
+            o.push_back(mesh.add_vertex(ToothMesh::Point(float(outer * d.x), float(outer * d.y), float(outer * d.z))));
+            n.push_back(mesh.add_vertex(ToothMesh::Point(float(inner * d.x), float(inner * d.y), float(inner * d.z))));
+        }
+        outer_rings.push_back(o);
+        inner_rings.push_back(n);
+    }
+    for (int j = 0; j < segments; ++j) {
+        const int k = (j + 1) % segments;
+        mesh.add_face(pole_out, outer_rings[0][j], outer_rings[0][k]);
+        mesh.add_face(pole_in, inner_rings[0][k], inner_rings[0][j]);
+        for (int i = 0; i + 1 < rings; ++i) {
+            mesh.add_face(outer_rings[i][j], outer_rings[i + 1][j], outer_rings[i + 1][k]);
+            mesh.add_face(outer_rings[i][j], outer_rings[i + 1][k], outer_rings[i][k]);
+            mesh.add_face(inner_rings[i][j], inner_rings[i + 1][k], inner_rings[i + 1][j]);
+            mesh.add_face(inner_rings[i][j], inner_rings[i][k], inner_rings[i + 1][k]);
+        }
+        const auto& o = outer_rings.back();
+        const auto& n = inner_rings.back();
+        mesh.add_face(o[j], n[j], n[k]);
+        mesh.add_face(o[j], n[k], o[k]);
+    }
+    const std::filesystem::path file = std::filesystem::temp_directory_path() / ("opal-bowl-" + std::to_string(::getpid()) + ".ply");
+    EXPECT_TRUE(OpenMesh::IO::write_mesh(mesh, file.string()));
+    return file;
+}
+}  // namespace
+
+class WallThicknessTest : public RenderFixture {};
+
+TEST_F(WallThicknessTest, TheWallMapOfAShellOfKnownThicknessReadsItsThickness) {
+    // A bowl 1 mm thick (radii 5 and 4 mm), seen from above its dome: every point of the dome
+    // has the other wall 1 mm behind it.
+    const std::filesystem::path bowl = writeBowl(5.0, 4.0, 40, 120);
+    loadSample(bowl);
+    std::filesystem::remove(bowl);
+    scene_.camera.lookAt({0.0, 0.0, 40.0}, glm::dvec3(0.0), {0.0, 1.0, 0.0});  // down -z onto the dome
+    auto& gl = context_->gl();
+    auto renderer = createRenderer(gl, plugins_);
+    ASSERT_TRUE(renderer) << renderer.error();
+    ASSERT_TRUE((*renderer)->render(scene_, width, height, FrameSettings{}));
+    auto chords = (*renderer)->read("enamel.front.chord");
+    auto front = (*renderer)->read("enamel.front.position");
+    ASSERT_TRUE(chords && front);
+    int dome = 0;
+    double worst = 0.0;
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            if (front->at(x, y, 3) < 0.5f) continue;
+            const glm::dvec3 p(front->at(x, y, 0), front->at(x, y, 1), front->at(x, y, 2));
+            if (p.z < 5.0 * std::cos(glm::pi<double>() / 3.0)) continue;  // the dome, away from the rim
+            ++dome;
+            worst = std::max(worst, std::abs(double(chords->at(x, y, 0)) - 1.0));
+        }
+    ASSERT_GT(dome, 2000);
+    EXPECT_LT(worst, 0.02) << "the wall map within 2% of the wall";
+    const auto thinnest = (*renderer)->thinnestWall();
+    ASSERT_TRUE(thinnest);
+    EXPECT_NEAR(thinnest->mm, 1.0, 0.02);
+
+    // Shown: the colour scale at 1 mm, or red where the minimal wall is thicker than that.
+    LayerViewPresenter presenter;
+    ASSERT_TRUE(presenter.initialise(gl, ShaderLibrary()));
+    unsigned target = 0, framebuffer = 0;
+    gl.glCreateTextures(GL_TEXTURE_2D, 1, &target);
+    gl.glTextureStorage2D(target, 1, GL_RGBA32F, width, height);
+    gl.glCreateFramebuffers(1, &framebuffer);
+    gl.glNamedFramebufferTexture(framebuffer, GL_COLOR_ATTACHMENT0, target, 0);
+    auto centre = [&](double minimum) {
+        LayerViewChoice choice{LayerView::WallThickness, {}, 3.0, false};
+        choice.wall_minimum_mm = minimum;
+        presenter.draw(gl, **renderer, choice, glm::vec3(scene_.camera.eye()), 0.0, framebuffer, width, height, 0);
+        std::vector<float> pixels(std::size_t(width) * height * 4);
+        gl.glGetTextureImage(target, 0, GL_RGBA, GL_FLOAT, GLsizei(pixels.size() * sizeof(float)), pixels.data());
+        const std::size_t at = (std::size_t(height / 2) * width + width / 2) * 4;
+        return glm::vec3(pixels[at], pixels[at + 1], pixels[at + 2]);
+    };
+    const glm::vec3 on_scale = centre(0.5), red = centre(1.5);
+    const glm::vec3 expected = viridis(1.0 / 3.0);
+    EXPECT_NEAR(on_scale.r, expected.r, 0.02);
+    EXPECT_NEAR(on_scale.g, expected.g, 0.02);
+    EXPECT_NEAR(on_scale.b, expected.b, 0.02);
+    EXPECT_GT(red.r, 0.8f);
+    EXPECT_LT(red.g, 0.15f);
+    presenter.release(gl);
+    gl.glDeleteFramebuffers(1, &framebuffer);
+    gl.glDeleteTextures(1, &target);
+    (*renderer)->release();
 }

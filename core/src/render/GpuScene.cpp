@@ -140,6 +140,18 @@ void uploadSurface(QOpenGLFunctions_4_5_Core& gl, const IndexedTriangles& surfac
 
 GpuScene::~GpuScene() { release(); }
 
+std::optional<GpuScene::ThinnestWall> GpuScene::thinnestWall() const {
+    std::optional<ThinnestWall> thinnest;
+    for (std::size_t t = 0; t < chord_caches_.size() && t < is_tooth_.size(); ++t) {
+        if (!is_tooth_[t]) continue;
+        const std::vector<float>& chords = chord_caches_[t].chords();
+        const std::vector<glm::vec3>& positions = chord_caches_[t].positions();
+        for (std::size_t v = 0; v < chords.size() && v < positions.size(); ++v)
+            if (!thinnest || chords[v] < thinnest->mm) thinnest = ThinnestWall{chords[v], positions[v], int(t)};
+    }
+    return thinnest;
+}
+
 void GpuScene::release() {
     if (!gl_) return;
     for (GpuMesh& mesh : meshes_) {
@@ -160,6 +172,8 @@ void GpuScene::release() {
 
 void GpuScene::update(QOpenGLFunctions_4_5_Core& gl, const Scene& scene, int hidden_layer_triangle_budget) {
     gl_ = &gl;
+    is_tooth_.assign(scene.teeth.size(), 0);
+    for (std::size_t t = 0; t < scene.teeth.size(); ++t) is_tooth_[t] = scene.teeth[t].isTooth();
     bool unchanged = meshes_.size() == scene.teeth.size() && hidden_layer_triangle_budget == hidden_layer_triangle_budget_;
     for (std::size_t i = 0; unchanged && i < meshes_.size(); ++i) {
         const Tooth& tooth = scene.teeth[i];

@@ -60,12 +60,15 @@ void LayerViewPresenter::draw(QOpenGLFunctions_4_5_Core& gl, const Renderer& ren
     gl.glBindTextureUnit(3, renderer.outputTexture("enamel.front.normal"));
     gl.glBindTextureUnit(4, choice.view == LayerView::Term ? renderer.outputTexture("aov." + choice.term) : 0);
     gl.glBindTextureUnit(5, renderer.outputTexture("enamel.front.colour"));
+    gl.glBindTextureUnit(6, renderer.outputTexture("enamel.front.chord"));
     const int mode = choice.view == LayerView::EnamelThickness ? 1
                      : choice.view == LayerView::PlainShading  ? 2
                      : choice.view == LayerView::SurfaceColour ? 4
+                     : choice.view == LayerView::WallThickness ? 5
                                                                : 3;
     gl.glUniform1i(gl.glGetUniformLocation(program_, "mode"), mode);
     gl.glUniform1f(gl.glGetUniformLocation(program_, "rangeMm"), static_cast<float>(choice.thickness_range_mm));
+    gl.glUniform1f(gl.glGetUniformLocation(program_, "wallMinimumMm"), static_cast<float>(choice.wall_minimum_mm));
     gl.glUniform1f(gl.glGetUniformLocation(program_, "exposureScale"), static_cast<float>(std::exp2(exposure_stops)));
     gl.glUniform1f(gl.glGetUniformLocation(program_, "toneMapWhite"), tone_map_white);
     gl.glUniform3fv(gl.glGetUniformLocation(program_, "eye"), 1, &eye.x);

@@ -53,6 +53,9 @@ public:
     const std::vector<float>& update(const IndexedTriangles& closed, std::vector<glm::vec3> positions, std::vector<glm::vec3> normals);
     // How many rays the last update cast.
     std::size_t lastCast() const { return last_cast_; }
+    // The vertices and their chords as last updated.
+    const std::vector<glm::vec3>& positions() const { return positions_; }
+    const std::vector<float>& chords() const { return chords_; }
 
 private:
     float longest_mm_;

@@ -9,6 +9,7 @@
 #include <glm/vec3.hpp>
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 class QOpenGLFunctions_4_5_Core;
@@ -67,11 +68,20 @@ public:
     double uploadMs() const { return upload_ms_; }
     double clusteringMs() const { return clustering_ms_; }
     double chordMs() const { return chord_ms_; }
+    // The thinnest wall of the teeth as last uploaded (not the gingiva or a cast base): the
+    // shortest inward chord, where it starts and on which tooth (none without teeth).
+    struct ThinnestWall {
+        double mm = 0.0;
+        glm::vec3 position{0.f};
+        int tooth = -1;
+    };
+    std::optional<ThinnestWall> thinnestWall() const;
 
 private:
     // The inward chords of each tooth's enamel, by index, kept from one upload to the next
     // (an edit casts again only the rays of the vertices it moved).
     std::vector<layers::InwardChordCache> chord_caches_;
+    std::vector<char> is_tooth_;  // by index, as last uploaded: gingiva and bases have no wall
     QOpenGLFunctions_4_5_Core* gl_ = nullptr;
     std::vector<GpuMesh> meshes_;
     int hidden_layer_triangle_budget_ = kHiddenLayerTriangleBudget;

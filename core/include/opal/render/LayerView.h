@@ -17,13 +17,17 @@ namespace opal {
 
 // SurfaceColour: plain shading in the scan's own colours (a colour intraoral scan) or its label
 // colours (a segmented scan, or regions painted by hand), white where it has none.
-enum class LayerView { Realistic = 0, EnamelThickness, PlainShading, Term, SurfaceColour };
+// WallThickness: how thick the tooth or crown is behind each point, from its surface to the
+// opposite wall along the inward normal (layers/InwardChord.h), on the colour scale, red where it
+// is thinner than the material allows (a crown's minimal wall).
+enum class LayerView { Realistic = 0, EnamelThickness, PlainShading, Term, SurfaceColour, WallThickness };
 
 struct LayerViewChoice {
     LayerView view = LayerView::Realistic;
     std::string term;               // for Term: "enamel_single", ... (ShadingTerm's AOV names)
     double thickness_range_mm = 3.0;  // the top of the thickness colour scale
     bool split = false;             // realistic on the left half, the layer view on the right
+    double wall_minimum_mm = 0.5;   // WallThickness: thinner is red (0.5 mm zirconia, 1.0 lithium disilicate)
 };
 
 // The terms the shading pass writes out alone, as "aov.NAME" textures, with their labels.

@@ -59,6 +59,8 @@ public:
     double sceneUploadMs() const { return gpu_scene_.uploadMs(); }
     // The part of it spent measuring the inward chords (layers/InwardChord.h).
     double inwardChordMs() const { return gpu_scene_.chordMs(); }
+    // The thinnest wall of the teeth rendered last (LayerView::WallThickness).
+    std::optional<GpuScene::ThinnestWall> thinnestWall() const { return gpu_scene_.thinnestWall(); }
     double hiddenLayerClusteringMs() const { return gpu_scene_.clusteringMs(); }
 
     void release();
