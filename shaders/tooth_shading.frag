@@ -13,8 +13,10 @@
 //
 // The default model (layeredTransport) replaces (a)-(c) by one physics: the layered slab's
 // response walked by Monte Carlo once per material (core/optics/LayeredTransportTable.h), read
-// by the enamel's thickness over the dentine and the dentine's thickness along the view, lit by
-// the environment's irradiance spread over the slab's exit profile (the 12 taps). Its terms:
+// by the enamel's thickness over the dentine and the dentine's thickness along the view (the
+// slab), or by the enamel's thickness, the radius of curvature and the tooth's depth behind the
+// point (the ball; the depth, the inward chord, for the light from its far side), lit by the
+// environment's irradiance spread over the slab's exit profile (the 12 taps). Its terms:
 // enamel_multiple = light that scattered in the enamel alone, dentine_multiple = light that
 // entered the dentine, backlit = light through the tooth from the back face; enamel_single and
 // dentine_single are in those and stay dark.
