@@ -143,7 +143,9 @@ TEST(InwardChordTest, AnEditCastsAgainOnlyTheRaysOfTheVerticesItMovedAndAgreesWi
         // The pushed ones: 0.3 mm longer, against the far side as it was; the rest as they were
         // (the pole's antipode sees the dab only after the next whole measure).
         EXPECT_NEAR(kept[v], whole[v], 0.31) << "vertex " << v;
-        if (glm::distance(edited.positions[v], glm::vec3(0.f, 0.f, 3.3f)) < 1.f) EXPECT_NEAR(kept[v], 6.3f, 0.02f) << v;
+        if (glm::distance(edited.positions[v], glm::vec3(0.f, 0.f, 3.3f)) < 1.f) {
+            EXPECT_NEAR(kept[v], 6.3f, 0.02f) << v;
+        }
     }
 
     // The same positions again cast nothing; a surface of another size casts every ray.

@@ -37,7 +37,7 @@ void castInwardChords(const TriangleBvh& surface, const std::vector<glm::vec3>& 
             const glm::dvec3 across =
                 glm::normalize(glm::cross(inward, std::abs(inward.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0)));
             const glm::dvec3 other_across = glm::cross(inward, across);
-            for (const glm::dvec3 tilt : {glm::dvec3(0.0), across, other_across}) {
+            for (const glm::dvec3& tilt : {glm::dvec3(0.0), across, other_across}) {
                 const auto hit = surface.firstHit(origin, glm::normalize(inward + 0.006 * tilt), longest_mm);
                 if (!hit) continue;
                 chords[v] = static_cast<float>(std::min<double>(longest_mm, *hit + start));
