@@ -189,9 +189,11 @@ TEST(LayeredSlab, ABallIsBrighterThanASlabAndItsLightComesFromNearby) {
     EXPECT_GT(ball.near_dentine.p1, 0.5);
     EXPECT_LT(ball.far.p1, 0.0);
     EXPECT_LT(ball.far.share, 0.2 * ball_total);
-    // A ball far larger than the light's reach is a slab.
+    // A ball far larger than the light's reach is a slab: within 8% (a 6 mm ball is 35% above
+    // it). At 6,000 paths the two walks' noise is a few percent; at 40,000 the 64 mm ball is 3-5%
+    // brighter than 1.3 mm of enamel over 8 mm of dentine, whichever phase function.
     const BallResponse flat = simulateBall(o, 1.3, 64.0, settings);
-    EXPECT_NEAR(flat.near_enamel.share + flat.near_dentine.share + flat.far.share, slab.reflected(), 0.05 * slab.reflected());
+    EXPECT_NEAR(flat.near_enamel.share + flat.near_dentine.share + flat.far.share, slab.reflected(), 0.08 * slab.reflected());
     EXPECT_GT(flat.near_dentine.p1, 0.95);
 }
 
