@@ -45,8 +45,10 @@ std::vector<std::uint32_t> triangleIndices(const ToothMesh& mesh) {
 // walls' normals nor, where a ragged loop folds in projection and a cap triangle turns over,
 // faces the viewer with a normal that points away. The caps share the walls' positions
 // exactly, so the closed surface is watertight for the rasteriser.
+// `source`, if given, gets for each vertex appended the wall vertex it copies.
 template <class V>
-int appendCaps(const ToothMesh& mesh, std::vector<V>& vertices, std::vector<std::uint32_t>& indices) {
+int appendCaps(const ToothMesh& mesh, std::vector<V>& vertices, std::vector<std::uint32_t>& indices,
+               std::vector<std::uint32_t>* source = nullptr) {
     const std::vector<BoundaryLoop> loops = boundaryLoops(mesh);
     for (const BoundaryLoop& loop : loops) {
         for (const auto& triangle : capTriangles(mesh, loop)) {
@@ -57,6 +59,8 @@ int appendCaps(const ToothMesh& mesh, std::vector<V>& vertices, std::vector<std:
             const float length = glm::length(cross);
             const glm::vec3 normal = length > 0.f ? cross / length : glm::vec3(0.f);
             const auto first = static_cast<std::uint32_t>(vertices.size());
+            if (source)
+                for (int k = 0; k < 3; ++k) source->push_back(std::uint32_t(loop.vertices[triangle[std::size_t(k)]].idx()));
             for (V& corner : corners) {
                 corner.normal[0] = normal.x;
                 corner.normal[1] = normal.y;
@@ -220,25 +224,24 @@ void GpuScene::update(QOpenGLFunctions_4_5_Core& gl, const Scene& scene, int hid
                                  static_cast<float>(thickness), 0.f};
         }
         std::vector<std::uint32_t> indices = triangleIndices(mesh);
+        // The chords are measured through the closed surface, for the scan's vertices; each cap
+        // corner takes its wall vertex's.
+        std::vector<std::uint32_t> cap_source;
+        const int caps = appendCaps(mesh, vertices, indices, &cap_source);
         {
-            // The chords are measured through the closed surface, before the caps' corners copy
-            // their wall vertices, chords and all.
-            std::vector<Vertex> closed_vertices = vertices;
-            std::vector<std::uint32_t> closed_indices = indices;
-            appendCaps(mesh, closed_vertices, closed_indices);
-            std::vector<glm::vec3> positions(vertices.size()), normals(vertices.size());
-            for (std::size_t v = 0; v < vertices.size(); ++v) {
+            const std::size_t walls = mesh.n_vertices();
+            std::vector<glm::vec3> positions(walls), normals(walls);
+            for (std::size_t v = 0; v < walls; ++v) {
                 positions[v] = glm::vec3(vertices[v].position[0], vertices[v].position[1], vertices[v].position[2]);
                 normals[v] = glm::vec3(vertices[v].normal[0], vertices[v].normal[1], vertices[v].normal[2]);
             }
             const auto start = std::chrono::steady_clock::now();
             while (chord_caches_.size() <= t) chord_caches_.emplace_back(kLongestInwardChordMm);
-            const std::vector<float>& chords =
-                chord_caches_[t].update(positionsOf(closed_vertices, std::move(closed_indices)), std::move(positions), std::move(normals));
+            const std::vector<float>& chords = chord_caches_[t].update(positionsOf(vertices, indices), std::move(positions), std::move(normals));
             chord_ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-            for (std::size_t v = 0; v < vertices.size(); ++v) vertices[v].inward_chord_mm = chords[v];
+            for (std::size_t v = 0; v < walls; ++v) vertices[v].inward_chord_mm = chords[v];
+            for (std::size_t k = 0; k < cap_source.size(); ++k) vertices[walls + k].inward_chord_mm = chords[cap_source[k]];
         }
-        const int caps = appendCaps(mesh, vertices, indices);
 
         GpuMesh gpu;
         gpu.source = tooth.enamelShared();
