@@ -99,7 +99,11 @@ int main(int argc, char** argv) {
             ++edits;
         }
         scene.camera.orbit(0.01, 0.0);
-        if (auto timing = (*renderer)->render(scene, width, height, FrameSettings{}); !timing) return fail(timing.error());
+        // As the viewport draws: what is walked (tables, the light through the teeth's shapes) is
+        // walked on workers while the frames go on, and an edit cancels the walk of the last.
+        FrameSettings interactive;
+        interactive.wait_for_material_tables = false;
+        if (auto timing = (*renderer)->render(scene, width, height, interactive); !timing) return fail(timing.error());
         if (frame == warm_up) warm_mb = residentMegabytes();
         if (frame % std::max(frames / 10, 1) == 0 || frame == frames) {
             const double mb = residentMegabytes();

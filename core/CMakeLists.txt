@@ -31,6 +31,7 @@ add_library(opal-core SHARED
   src/layers/DentineScaling.cpp
   src/layers/DentineMap.cpp
   src/layers/InwardChord.cpp
+  src/layers/TransportSamples.cpp
   src/optics/Fresnel.cpp
   src/optics/PlainSurface.cpp
   src/optics/PhaseFunction.cpp
@@ -41,6 +42,9 @@ add_library(opal-core SHARED
   src/optics/KubelkaMunk.cpp
   src/optics/EnamelTransport.cpp
   src/optics/LayeredSlab.cpp
+  src/optics/SphericalHarmonics.cpp
+  src/optics/SurfaceTransport.cpp
+  src/optics/SurfaceTransportCache.cpp
   src/optics/LayeredTransportTable.cpp
   src/optics/TranslucencyParameter.cpp
   src/colour/Cielab.cpp
@@ -55,6 +59,7 @@ add_library(opal-core SHARED
   src/render/ShaderLibrary.cpp
   src/render/ShaderWatcher.cpp
   src/render/GpuScene.cpp
+  src/render/ToothTransport.cpp
   src/render/FrameResources.cpp
   src/render/RenderPass.cpp
   src/render/ShaderPass.cpp

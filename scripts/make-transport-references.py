@@ -99,6 +99,10 @@ def main():
                    "--dentine-sigma-a", *map(str, triple(optics["dentine.sigma_a"])),
                    "--dentine-sigma-s", *map(str, triple(optics["dentine.sigma_s"])),
                    "--dentine-g", optics["dentine.g"], "--dentine-ior", optics["dentine.eta"],
+                   # Flat triangles, as the meshes are: with normals interpolated across them the
+                   # path tracer's dielectric loses light (a white furnace on the U3 crown returns
+                   # 0.91 of it, against 0.98 flat), where the surface has nothing to absorb it.
+                   "--face-normals",
                    "--no-strict", "--no-check", "--out", os.path.join(out_dir, scene["name"])]
             print(" ".join(cmd), flush=True)
             subprocess.run(cmd, check=True)

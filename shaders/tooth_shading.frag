@@ -41,6 +41,10 @@ layout(binding = 3) uniform sampler2D thicknessMap;    // r tooth, g dentine, al
 layout(binding = 4) uniform sampler1D dentineProfile;
 layout(binding = 5) uniform sampler2D enamelBackNormal;
 layout(binding = 12) uniform sampler2D chordMap;        // mm: the tooth's chord along the inward normal
+// The light through the tooth's own shape (render/ToothTransport.h), per part; w 0 where not walked.
+layout(binding = 13) uniform sampler2D transportEnamel;
+layout(binding = 14) uniform sampler2D transportDentine;
+layout(binding = 15) uniform sampler2D transportFar;
 layout(binding = 6) uniform sampler1D enamelTransportTable;  // by path length, [0, transportMaxPath]  // Rd(r) of the dentine, r in [0, profileRadius]
 
 uniform mat4 viewProjection;
@@ -139,6 +143,19 @@ float frontFaceTransmittance(float cosI) {
     return (1.0 - coat) * (1.0 - under) / (1.0 - coat * under);
 }
 
+// The spread of the light of one part over the directions it leaves in, beside the front face's
+// transmittance: a + b mu from the part's flux-weighted mean exit cosine (optics/LayeredSlab.h,
+// exitSpread; frontFaceMoments = int T(mu) mu^k dmu, k = 1, 2, 3).
+uniform vec3 frontFaceMoments;
+uniform float exitCosine;  // of all the light together
+float exitSpread(float meanCosine, float mu) {
+    vec3 m = frontFaceMoments;
+    float c = clamp(meanCosine, (m.y - m.z) / (m.x - m.y), m.z / m.y);
+    float p = m.y - c * m.x, q = m.z - c * m.y;
+    float scale = 1.0 / (2.0 * (q * m.x - p * m.y));
+    return max(0.0, (q - p * mu) * scale);
+}
+
 // The tooth's front surface where a tap aimed at p lands: its pixel, position and normal, if the
 // pixel shows the same tooth near where the tap was aimed (not another tooth, nor a surface
 // across a step in depth). A tap that misses stands for the centre.
@@ -218,6 +235,17 @@ void main() {
 
     vec3 tangent = normalize(cross(n, abs(n.y) < 0.9 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0)));
     vec3 bitangent = cross(n, tangent);
+    vec4 walkedEnamel = texelFetch(transportEnamel, pixel, 0);
+    if (layeredTransport && walkedEnamel.w > 0.5) {
+        // The light walked through the tooth's own surfaces, leaving through the front face
+        // towards the eye, spread over the directions as the walk of a ball sees it leave (less
+        // along the normal, more at a slant: forward-scattering enamel).
+        float exitShape = frontFaceTransmittance(cosV) * exitSpread(exitCosine, cosV);
+        writeTerms(salivaReflection, enamelReflection, vec3(0.0), walkedEnamel.rgb * exitShape,
+                   texelFetch(transportDentine, pixel, 0).rgb * exitShape, texelFetch(transportFar, pixel, 0).rgb * exitShape,
+                   vec3(0.0));
+        return;
+    }
     if (layeredTransport) {
         // The irradiance spread over the slab's exit profile: light that leaves here entered
         // around here, out to millimetres in the enamel's light guide.

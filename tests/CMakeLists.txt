@@ -5,7 +5,7 @@ set(test_definitions OPAL_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}" OPAL_TEST_BUILD_
 set(opal_plugins opal-importer-openmesh opal-dentine-scaling opal-dentine-robust opal-pass-layers opal-pass-tooth-shading opal-environment-openimageio opal-display-srgb opal-display-ocio)
 
 function(opal_add_test name)
-  cmake_parse_arguments(ARG "GL" "" "SOURCES;LIBRARIES" ${ARGN})
+  cmake_parse_arguments(ARG "GL" "" "SOURCES;LIBRARIES;ENVIRONMENT" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE opal::core GTest::gtest ${ARG_LIBRARIES})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
@@ -14,7 +14,7 @@ function(opal_add_test name)
   opal_set_warnings(${name})
   if(ARG_GL)
     # Listed when they run, under the X server that the test command provides.
-    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb" LABELS gl)
+    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb;${ARG_ENVIRONMENT}" LABELS gl)
   else()
     # Listing a test binary on a loaded two-core machine can take longer than the default 5 s.
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
@@ -22,7 +22,7 @@ function(opal_add_test name)
 endfunction()
 
 opal_add_test(opal-unit-tests
-  SOURCES unit/RenderGraphTest.cpp unit/CameraTest.cpp unit/LayerGeometryTest.cpp unit/MaterialParametersTest.cpp unit/MeshCleanupTest.cpp unit/SceneTest.cpp unit/PluginKindTest.cpp unit/BoundaryLoopsTest.cpp unit/BrushTest.cpp unit/SurfacePickTest.cpp unit/MaterialControlsTest.cpp unit/LabelRegionsTest.cpp unit/EffectSettingsTest.cpp unit/VertexClusteringTest.cpp unit/NumberListTest.cpp unit/LabelPaintTest.cpp unit/TriangleBvhTest.cpp unit/ParallelForTest.cpp unit/MeshAdjacencyTest.cpp unit/UnfilledVectorTest.cpp unit/ScanSizeTest.cpp unit/CapCrossingsTest.cpp unit/InwardChordTest.cpp
+  SOURCES unit/RenderGraphTest.cpp unit/CameraTest.cpp unit/LayerGeometryTest.cpp unit/MaterialParametersTest.cpp unit/MeshCleanupTest.cpp unit/SceneTest.cpp unit/PluginKindTest.cpp unit/BoundaryLoopsTest.cpp unit/BrushTest.cpp unit/SurfacePickTest.cpp unit/MaterialControlsTest.cpp unit/LabelRegionsTest.cpp unit/EffectSettingsTest.cpp unit/VertexClusteringTest.cpp unit/NumberListTest.cpp unit/LabelPaintTest.cpp unit/TriangleBvhTest.cpp unit/ParallelForTest.cpp unit/MeshAdjacencyTest.cpp unit/UnfilledVectorTest.cpp unit/ScanSizeTest.cpp unit/CapCrossingsTest.cpp unit/InwardChordTest.cpp unit/TransportSamplesTest.cpp
           unit/NoInsideTest.cpp ${CMAKE_SOURCE_DIR}/plugins/dentine-robust/NoInside.cpp
           unit/RecentDentinesTest.cpp ${CMAKE_SOURCE_DIR}/plugins/dentine-robust/RecentDentines.cpp
   LIBRARIES GTest::gtest_main)
@@ -30,12 +30,14 @@ opal_add_test(opal-unit-tests
 # tested directly.
 target_include_directories(opal-unit-tests PRIVATE ${CMAKE_SOURCE_DIR}/plugins/dentine-robust)
 opal_add_test(opal-reliability-tests SOURCES reliability/AtomicSaveTest.cpp reliability/SessionMeshReaderTest.cpp LIBRARIES GTest::gtest_main)
-opal_add_test(opal-optics-tests SOURCES optics/OpticsTest.cpp optics/LayeredSlabTest.cpp optics/CielabTest.cpp optics/TranslucencyParameterTest.cpp LIBRARIES GTest::gtest_main)
+opal_add_test(opal-optics-tests SOURCES optics/OpticsTest.cpp optics/LayeredSlabTest.cpp optics/CielabTest.cpp optics/TranslucencyParameterTest.cpp optics/SurfaceTransportTest.cpp LIBRARIES GTest::gtest_main)
 opal_add_test(opal-importer-tests SOURCES importer/ImporterTest.cpp LIBRARIES GTest::gtest_main)
 opal_add_test(opal-plugin-host-tests SOURCES plugin_host/PluginHostTest.cpp LIBRARIES GTest::gtest_main)
 add_dependencies(opal-plugin-host-tests ${OPAL_FIXTURE_PLUGINS})
 opal_add_test(opal-gl-tests GL SOURCES gl/GlTestMain.cpp gl/RenderTest.cpp gl/ShaderOpticsTest.cpp gl/AppearanceTest.cpp gl/LayeredTransportTest.cpp gl/DisplayTransformTest.cpp gl/EnvironmentPrefilterTest.cpp gl/GlDebugTest.cpp gl/LayerViewTest.cpp app/SessionTest.cpp LIBRARIES PkgConfig::OIIO Qt6::Gui)
-opal_add_test(opal-gui-tests GL SOURCES gui/GuiTest.cpp gui/EditingTest.cpp gui/OutputTest.cpp LIBRARIES opal-gui Qt6::Test)
+# The GUI's tests are of what the user does, not of the light: the walk through the teeth's
+# shapes at draft quality (render/ToothTransport.h), a fiftieth of its cost, for every edit.
+opal_add_test(opal-gui-tests GL ENVIRONMENT "OPAL_SURFACE_TRANSPORT=draft" SOURCES gui/GuiTest.cpp gui/EditingTest.cpp gui/OutputTest.cpp LIBRARIES opal-gui Qt6::Test)
 add_dependencies(opal-gui-tests opal)  # the crash-recovery tests start the real opal
 
 # The command-line tools, as a user runs them.

@@ -208,6 +208,7 @@ int main(int argc, char** argv) {
     stats.setup_ms.emplace_back("environment_prefilter", (*renderer)->environmentPrefilterMs());
     stats.setup_ms.emplace_back("scene_upload", (*renderer)->sceneUploadMs());
     stats.setup_ms.emplace_back("inward_chords", (*renderer)->inwardChordMs());
+    stats.setup_ms.emplace_back("surface_transport", (*renderer)->surfaceTransportMs());
     stats.setup_ms.emplace_back("hidden_layer_clustering", (*renderer)->hiddenLayerClusteringMs());
     for (int frame = 0; frame < options.frames; ++frame) {
         const auto frame_start = std::chrono::steady_clock::now();

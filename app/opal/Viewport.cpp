@@ -204,10 +204,10 @@ void Viewport::paintGL() {
     FrameSettings interactive = frame_settings_;
     interactive.wait_for_material_tables = false;
     auto timing = renderer_->render(scene_, w, h, interactive);
-    // A material whose transport tables are still being walked was drawn with the last ones:
-    // look again shortly.
-    if (scene_.material.enamel_scattering == EnamelScattering::LayeredTransport &&
-        !optics::layeredTransportTableReady(scene_.material))
+    // A material whose transport tables are still being walked was drawn with the last ones, a
+    // tooth whose light through its shape is being walked with its tables or the walk's passes
+    // so far: look again shortly.
+    if (lightPending())
         QTimer::singleShot(100, this, [this] { update(); });
     if (!timing) {
         if (!reported_error_) emit renderError(QString::fromStdString(timing.error()));
@@ -307,5 +307,10 @@ void Viewport::wheelEvent(QWheelEvent* event) {
 }
 
 void Viewport::mouseDoubleClickEvent(QMouseEvent*) { fitView(); }
+
+bool Viewport::lightPending() const {
+    return renderer_ && scene_.material.enamel_scattering == EnamelScattering::LayeredTransport &&
+           (!optics::layeredTransportTableReady(scene_.material) || renderer_->transportPending());
+}
 
 }  // namespace opal::gui

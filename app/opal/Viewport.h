@@ -31,6 +31,9 @@ public:
     void fitView();
     void showStandardView(StandardView view);
     bool pipelineReady() const { return renderer_ != nullptr; }
+    // Whether the picture is still on its way: the material's tables or a tooth's light through
+    // its shape being walked (each frame meanwhile draws what there is, and another follows).
+    bool lightPending() const;
     // Builds the pipeline again, its shaders read anew from the override directories. If that
     // fails (a GLSL error, say), the pipeline that was running stays, and the error is returned.
     Status reloadShaders();

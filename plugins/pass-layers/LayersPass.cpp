@@ -12,6 +12,9 @@ PassDeclaration LayersPass::doDeclare() const {
              {"enamel.map", TextureFormat::RGBA32F},
              {"enamel.front.colour", TextureFormat::RGBA8},
              {"enamel.front.chord", TextureFormat::R32F},
+             {"enamel.front.transport.enamel", TextureFormat::RGBA16F},
+             {"enamel.front.transport.dentine", TextureFormat::RGBA16F},
+             {"enamel.front.transport.far", TextureFormat::RGBA16F},
              {"enamel.back.position", TextureFormat::RGBA32F},
              {"enamel.back.normal", TextureFormat::RGBA16F},
              {"dentine.front.position", TextureFormat::RGBA32F},
@@ -87,8 +90,10 @@ void LayersPass::doExecute(FrameContext& frame) {
     // rasteriser their cost grows with the bytes each fragment writes, and it is the only part
     // of the frame that grows with the triangle count.
     // (a) The enamel: nearest surface, then farthest.
-    frame.bindTargets({"enamel.front.normal", "enamel.map", "enamel.front.colour", "enamel.front.chord"}, "depth.enamel.front");
-    drawSurfaces(enamel_front_program_, 4, false, false);
+    frame.bindTargets({"enamel.front.normal", "enamel.map", "enamel.front.colour", "enamel.front.chord",
+                       "enamel.front.transport.enamel", "enamel.front.transport.dentine", "enamel.front.transport.far"},
+                      "depth.enamel.front");
+    drawSurfaces(enamel_front_program_, 7, false, false);
     frame.bindTargets({"enamel.back.normal"}, "depth.enamel.back");
     drawSurfaces(enamel_back_program_, 1, false, true);
 

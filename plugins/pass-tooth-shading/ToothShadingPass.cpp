@@ -39,7 +39,8 @@ const char* const aov_names[] = {"aov.saliva_reflection", "aov.enamel_reflection
 PassDeclaration ToothShadingPass::doDeclare() const {
     PassDeclaration declaration{"tooth-shading",
                                 {"enamel.front.position", "enamel.front.normal", "enamel.map", "enamel.back.normal", "thickness",
-                                 "enamel.front.chord"},
+                                 "enamel.front.chord", "enamel.front.transport.enamel", "enamel.front.transport.dentine",
+                                 "enamel.front.transport.far"},
                                 {{"radiance", TextureFormat::RGBA16F}}};
     for (const char* aov : aov_names) declaration.writes.push_back({aov, TextureFormat::RGBA16F});
     return declaration;
@@ -57,6 +58,9 @@ void ToothShadingPass::doExecute(FrameContext& frame) {
     gl.glBindTextureUnit(3, frame.texture("thickness"));
     gl.glBindTextureUnit(5, frame.texture("enamel.back.normal"));
     gl.glBindTextureUnit(12, frame.texture("enamel.front.chord"));
+    gl.glBindTextureUnit(13, frame.texture("enamel.front.transport.enamel"));
+    gl.glBindTextureUnit(14, frame.texture("enamel.front.transport.dentine"));
+    gl.glBindTextureUnit(15, frame.texture("enamel.front.transport.far"));
     frame.bindEnvironment(program);
 
     auto uniform = [&](const char* name) { return gl.glGetUniformLocation(program, name); };
@@ -116,6 +120,9 @@ void ToothShadingPass::doExecute(FrameContext& frame) {
         gl.glUniform2f(uniform("layeredSamples"), static_cast<float>(optics::LayeredTransportTable::enamel_samples),
                        static_cast<float>(optics::LayeredTransportTable::dentine_samples));
         gl.glUniform1f(uniform("layeredDiffuseTransmittance"), static_cast<float>(table.diffuse_front_transmittance));
+        gl.glUniform3f(uniform("frontFaceMoments"), float(table.front_face_moments[0]), float(table.front_face_moments[1]),
+                       float(table.front_face_moments[2]));
+        gl.glUniform1f(uniform("exitCosine"), float(table.exit_cosine));
     } else {
         for (int i = 0; i < 12; ++i) {
             offsets[i] = glm::vec2(kernel.taps[i].offset_mm);

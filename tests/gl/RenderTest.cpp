@@ -116,6 +116,11 @@ TEST_F(RenderTest, AShaderErrorNamesTheGlslFileAndLine) {
 
 TEST_F(RenderTest, EverySharedScanRendersFramedAndNotBlank) {
     OPAL_SKIP_WITHOUT_SHARED_SCANS();
+    // Framing and coverage, not the light: the walk through each scan's shape at draft quality.
+    ::setenv("OPAL_SURFACE_TRANSPORT", "draft", 1);
+    struct Restore {
+        ~Restore() { ::unsetenv("OPAL_SURFACE_TRANSPORT"); }
+    } restore;
     for (const auto& entry : std::filesystem::directory_iterator(sharedScansDir())) {
         const std::string extension = entry.path().extension().string();
         if (extension != ".stl" && extension != ".ply" && extension != ".obj") continue;

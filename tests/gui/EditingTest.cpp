@@ -74,7 +74,7 @@ protected:
         waitForFrame();
     }
     QImage frame() {
-        waitForFrame();
+        waitForSettledFrame();
         return window_->viewport().grabFramebuffer();
     }
     // A stroke across the middle of the viewport, where the fitted tooth is.

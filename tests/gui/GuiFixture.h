@@ -50,6 +50,19 @@ protected:
         window_->viewport().update();
         ASSERT_TRUE(frames.wait(10000)) << "no frame was rendered";
     }
+    // A frame once the picture has come whole: the material's tables and every tooth's light
+    // through its shape walked (seconds the first time, read from the disk after).
+    void waitForSettledFrame() { waitForSettledFrame(*window_); }
+    static void waitForSettledFrame(opal::gui::MainWindow& window) {
+        for (int waited = 0; waited < 180000; waited += 50) {
+            QSignalSpy frames(&window.viewport(), &opal::gui::Viewport::frameRendered);
+            window.viewport().update();
+            ASSERT_TRUE(frames.wait(10000)) << "no frame was rendered";
+            if (!window.viewport().lightPending()) return;
+            QTest::qWait(50);
+        }
+        FAIL() << "the light through the teeth never came";
+    }
     // Until the worker's dentine has come, or a minute has passed.
     void waitForRobustDentine() {
         for (int waited = 0; window_->dentinePending() && waited < 60000; waited += 50) QTest::qWait(50);

@@ -257,7 +257,7 @@ TEST_F(GuiTest, ASessionSavedAndOpenedAgainShowsTheSameImage) {
     // The same viewport size in both windows (the panels beside it size themselves to what they show).
     window_->viewport().setFixedSize(480, 360);
     window_->viewport().showStandardView(StandardView::Buccal);
-    waitForFrame();
+    waitForSettledFrame();
     const QImage before = window_->viewport().grabFramebuffer();
     const auto file = scratchDir("gui-session") / "crown for Mrs. Ødegård.opal";
     ASSERT_TRUE(window_->saveSessionFile(QString::fromStdString(file.string()))) << window_->lastError().toStdString();
@@ -272,9 +272,7 @@ TEST_F(GuiTest, ASessionSavedAndOpenedAgainShowsTheSameImage) {
     ASSERT_TRUE(reopened->openFiles({QString::fromStdString(file.string())})) << reopened->lastError().toStdString();
     EXPECT_FALSE(reopened->dentinePending()) << "the dentine comes with the session";
     EXPECT_TRUE(reopened->scene().teeth.front().heightAxisOverridden());
-    QSignalSpy frames(&reopened->viewport(), &gui::Viewport::frameRendered);
-    reopened->viewport().update();
-    ASSERT_TRUE(frames.wait(10000));
+    waitForSettledFrame(*reopened);
     const QImage after = reopened->viewport().grabFramebuffer();
     ASSERT_EQ(before.size(), after.size());
     EXPECT_TRUE(before == after) << "the reopened session should show the identical image";

@@ -29,7 +29,7 @@ protected:
         waitForFrame();
     }
     QImage frame() {
-        waitForFrame();
+        waitForSettledFrame();
         return window_->viewport().grabFramebuffer();
     }
 };

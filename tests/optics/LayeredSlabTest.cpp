@@ -221,3 +221,39 @@ TEST(LayeredTransportTable, AViewportGetsItsTableWithoutWaitingAndTheSameTableAs
     ::unsetenv("OPAL_CACHE_DIR");
     std::filesystem::remove_all(cache);
 }
+
+TEST(LayeredSlab, TheExitSpreadKeepsTheExitanceAndTakesTheMeanCosine) {
+    const SlabChannel o = tableOneGreen();
+    const std::array<double, 3> m = frontFaceMoments(o);
+    // The front face's transmittance alone, T / T_diffuse, is the spread of mean cosine M2 / M1.
+    const ExitSpread plain = exitSpread(m, m[1] / m[0]);
+    EXPECT_NEAR(plain.a, 1.0 / frontFaceDiffuseTransmittance(o), 1e-3);
+    EXPECT_NEAR(plain.b, 0.0, 1e-9);
+    for (double mean : {0.55, 0.7, 0.75}) {
+        const ExitSpread s = exitSpread(m, mean);
+        double exitance = 0.0, second = 0.0;
+        constexpr int steps = 4000;
+        for (int i = 0; i < steps; ++i) {
+            const double mu = (i + 0.5) / steps, spread = frontFaceTransmittance(o, mu) * (s.a + s.b * mu);
+            EXPECT_GE(s.a + s.b * mu, -1e-9);
+            exitance += 2.0 * spread * mu / steps;
+            second += 2.0 * spread * mu * mu / steps;
+        }
+        EXPECT_NEAR(exitance, 1.0, 2e-3) << mean;
+        EXPECT_NEAR(second / exitance, mean, 2e-3) << mean;
+    }
+    // Past what a positive spread can give: the nearer end.
+    EXPECT_NEAR(exitSpread(m, 0.99).a, 0.0, 1e-9);
+    // Forward-scattering enamel leaves the ball more at a slant than T alone spreads it, and
+    // without absorption the ball's light, all of it together, leaves as T spreads it (every
+    // direction of a white furnace is as bright).
+    const BallResponse ball = simulateBall(o, 1.3, 6.0, tableWalkSettings(20000, 1.3));
+    EXPECT_LT(ball.near_enamel.exit_cosine, m[1] / m[0] - 0.01);
+    SlabChannel white = o;
+    white.enamel_sigma_a = white.dentine_sigma_a = 0.0;
+    const BallResponse furnace = simulateBall(white, 1.3, 6.0, tableWalkSettings(20000, 1.3));
+    const BallPart* parts[3] = {&furnace.near_enamel, &furnace.near_dentine, &furnace.far};
+    double share = 0.0, cosine = 0.0;
+    for (const BallPart* part : parts) share += part->share, cosine += part->share * part->exit_cosine;
+    EXPECT_NEAR(cosine / share, m[1] / m[0], 0.005);
+}

@@ -418,6 +418,14 @@ std::optional<double> TriangleBvh::firstHit(const glm::dvec3& origin, const glm:
     return firstHit(origin, direction, farthest, SkipNone{});
 }
 
+std::optional<TriangleBvh::Hit> TriangleBvh::firstHitTriangle(const glm::dvec3& origin, const glm::dvec3& direction,
+                                                              double farthest) const {
+    int triangle = -1;
+    const std::optional<double> distance = firstHit(origin, direction, farthest, SkipNone{}, &triangle);
+    if (!distance) return std::nullopt;
+    return Hit{*distance, triangle};
+}
+
 std::optional<double> TriangleBvh::firstHit(const glm::dvec3& origin, const glm::dvec3& direction, double farthest,
                                             const std::vector<char>& skipped) const {
     return firstHit(origin, direction, farthest, SkipFlagged{skipped});
@@ -546,7 +554,7 @@ std::optional<RayHit> rayMeets(const TriangleBvh::Triangle& t, const glm::dvec3&
 
 template <class Skip>
 std::optional<double> TriangleBvh::firstHit(const glm::dvec3& origin, const glm::dvec3& direction, double farthest,
-                                            const Skip& skip) const {
+                                            const Skip& skip, int* hit_triangle) const {
     if (wide_.empty()) return std::nullopt;
     // The slabs of a node's four boxes side by side, in floats. An axis the ray runs across gets
     // a step too small to matter rather than an infinite one (whose product with zero is no
@@ -615,8 +623,10 @@ std::optional<double> TriangleBvh::firstHit(const glm::dvec3& origin, const glm:
             for (std::uint32_t i = node.child[k]; i < node.child[k] + node.count[k]; ++i)
                 if (skip(triangles_[i].original)) continue;
                 else if (const std::optional<RayHit> hit = rayMeets(triangles_[i].corners, origin, direction);
-                         hit && hit->distance >= 0.0 && hit->distance <= best)
+                         hit && hit->distance >= 0.0 && hit->distance <= best) {
                     best = hit->distance, found = true;
+                    if (hit_triangle) *hit_triangle = triangles_[i].original;
+                }
         }
     }
     if (!found) return std::nullopt;

@@ -2,6 +2,7 @@
 
 #include "opal/optics/Fresnel.h"
 #include "opal/optics/PhaseFunction.h"
+#include "WalkSteps.h"
 
 #include <glm/geometric.hpp>
 
@@ -15,28 +16,15 @@ namespace opal::optics {
 
 namespace {
 
-// splitmix64 seeded per path (seed, path index): every slab walks its paths from the same
-// random numbers, so a table of slabs varies smoothly from entry to entry.
-class PathRandom {
-public:
-    PathRandom(std::uint64_t seed, std::uint64_t path) : state_(seed * 0x9E3779B97F4A7C15ull ^ (path + 0x632BE59BD9B4E019ull)) {
-        next();
-    }
-    double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+using walk_steps::enteringDirection;
+using walk_steps::freePath;
+using walk_steps::outsideCosine;
+using walk_steps::PathRandom;
+using walk_steps::survivesRoulette;
+using walk_steps::turn;
 
-private:
-    std::uint64_t next() {
-        std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
-        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-        z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-        return z ^ (z >> 31);
-    }
-    std::uint64_t state_;
-};
-
-struct Layer {
+struct Layer : walk_steps::Medium {
     double top = 0.0, bottom = 0.0;  // z from the front face, top < bottom
-    double sigma_t = 0.0, albedo = 0.0, g = 0.0, eta = 1.0;
     bool dentine = false;
 };
 
@@ -44,13 +32,11 @@ struct Layer {
 // of twice the thickness (a junction with nothing behind it would reflect light for nothing).
 std::vector<Layer> slabLayers(const SlabChannel& o, double enamel_mm, double dentine_mm, const SlabWalkSettings& settings) {
     auto layer = [&](double top, double bottom, double sigma_a, double sigma_s, double g, double eta, bool dentine) {
-        const double similar = dentine ? settings.dentine_similarity_g : settings.enamel_similarity_g;
-        if (similar >= 0.0 && g > similar) {
-            sigma_s *= (1.0 - g) / (1.0 - similar);
-            g = similar;
-        }
-        const double sigma_t = sigma_a + sigma_s;
-        return Layer{top, bottom, sigma_t, sigma_t > 0.0 ? sigma_s / sigma_t : 0.0, g, eta, dentine};
+        Layer l;
+        static_cast<walk_steps::Medium&>(l) =
+            walk_steps::medium(sigma_a, sigma_s, g, eta, dentine ? settings.dentine_similarity_g : settings.enamel_similarity_g);
+        l.top = top, l.bottom = bottom, l.dentine = dentine;
+        return l;
     };
     if (dentine_mm <= 0.0)
         return {layer(0.0, 2.0 * enamel_mm, o.enamel_sigma_a, o.enamel_sigma_s, o.enamel_g, o.enamel_eta, false)};
@@ -58,37 +44,6 @@ std::vector<Layer> slabLayers(const SlabChannel& o, double enamel_mm, double den
             layer(enamel_mm, enamel_mm + dentine_mm, o.dentine_sigma_a, o.dentine_sigma_s, o.dentine_g, o.dentine_eta, true),
             layer(enamel_mm + dentine_mm, 2.0 * enamel_mm + dentine_mm, o.enamel_sigma_a, o.enamel_sigma_s, o.enamel_g,
                   o.enamel_eta, false)};
-}
-
-// The distance to the next scattering event in a layer (infinite in a clear one).
-double freePath(const Layer& layer, PathRandom& random) {
-    return layer.sigma_t > 0.0 ? -std::log(1.0 - random.uniform()) / layer.sigma_t : std::numeric_limits<double>::infinity();
-}
-
-// Russian roulette once little of a path's weight is left: unbiased, and it ends the long walks
-// in dentine. False where the path ends.
-bool survivesRoulette(double& weight, PathRandom& random) {
-    if (weight >= 1e-3) return true;
-    if (random.uniform() >= 0.1) return false;
-    weight *= 10.0;
-    return true;
-}
-
-// A new direction at angle acos(cos_theta) from `d`, turned by phi about it.
-glm::dvec3 turn(const glm::dvec3& d, double cos_theta, double phi) {
-    const double sin_theta = std::sqrt(std::max(0.0, 1.0 - cos_theta * cos_theta));
-    const glm::dvec3 helper = std::abs(d.z) < 0.9 ? glm::dvec3(0.0, 0.0, 1.0) : glm::dvec3(1.0, 0.0, 0.0);
-    const glm::dvec3 u = glm::normalize(glm::cross(helper, d));
-    const glm::dvec3 v = glm::cross(d, u);
-    return glm::normalize(sin_theta * (std::cos(phi) * u + std::sin(phi) * v) + cos_theta * d);
-}
-
-// The cosine outside of light leaving the enamel at cos_inside (a coat of no thickness bends
-// nothing: Snell's invariant carries through it), or nothing at total internal reflection.
-std::optional<double> outsideCosine(const SlabChannel& o, double cos_inside) {
-    const double sin_outside = o.enamel_eta * std::sqrt(std::max(0.0, 1.0 - cos_inside * cos_inside));
-    if (sin_outside >= 1.0) return std::nullopt;
-    return std::sqrt(1.0 - sin_outside * sin_outside);
 }
 
 // One path from `position` along `direction` (inside the first layer, going in), carrying
@@ -147,16 +102,6 @@ void walk(const std::vector<Layer>& layers, const SlabChannel& o, glm::dvec3 pos
         index = going_back ? index + 1 : index - 1;
         visited_dentine = visited_dentine || next.dentine;
     }
-}
-
-// A direction of uniform diffuse light entering the front face, and the share of its flux that
-// crosses the face.
-glm::dvec3 enteringDirection(const SlabChannel& o, PathRandom& random, double& crossing) {
-    const double cos_outside = std::sqrt(random.uniform());
-    const double phi = 2.0 * std::numbers::pi * random.uniform();
-    crossing = frontFaceTransmittance(o, cos_outside);
-    const double sin_inside = std::sqrt(std::max(0.0, 1.0 - cos_outside * cos_outside)) / o.enamel_eta;
-    return {sin_inside * std::cos(phi), sin_inside * std::sin(phi), std::sqrt(1.0 - sin_inside * sin_inside)};
 }
 
 }  // namespace
@@ -279,6 +224,7 @@ BallResponse simulateBall(const SlabChannel& o, double enamel_mm, double radius_
                     part.share += escaping;
                     part.p1 += escaping * cos_psi;
                     part.p2 += escaping * (1.5 * cos_psi * cos_psi - 0.5);
+                    part.exit_cosine += escaping * *cos_outside;
                 }
                 weight -= escaping;
                 d = glm::normalize(glm::reflect(d, n));
@@ -301,10 +247,32 @@ BallResponse simulateBall(const SlabChannel& o, double enamel_mm, double radius_
         if (part->share > 0.0) {
             part->p1 /= part->share;
             part->p2 /= part->share;
+            part->exit_cosine /= part->share;
         }
         part->share /= settings.paths;
     }
     return tally;
+}
+
+std::array<double, 3> frontFaceMoments(const SlabChannel& optics) {
+    constexpr int steps = 2048;
+    std::array<double, 3> m{};
+    for (int i = 0; i < steps; ++i) {
+        const double mu = (i + 0.5) / steps, t = frontFaceTransmittance(optics, mu) / steps;
+        m[0] += t * mu, m[1] += t * mu * mu, m[2] += t * mu * mu * mu;
+    }
+    return m;
+}
+
+ExitSpread exitSpread(const std::array<double, 3>& m, double mean_cosine) {
+    // The ends: T mu (a = 0) is the most forward spread, T (1 - mu) (a + b = 0) the least.
+    const double least = (m[1] - m[2]) / (m[0] - m[1]), most = m[2] / m[1];
+    const double c = std::clamp(mean_cosine, least, most);
+    // a (M2 - c M1) + b (M3 - c M2) = 0 makes (a, b) a multiple of (M3 - c M2, c M1 - M2); the
+    // normalisation's denominator is M1 M3 - M2^2 > 0 (Cauchy-Schwarz).
+    const double p = m[1] - c * m[0], q = m[2] - c * m[1];
+    const double scale = 1.0 / (2.0 * (q * m[0] - p * m[1]));
+    return {q * scale, -p * scale};
 }
 
 std::vector<double> slabExitProfile(const SlabChannel& o, double enamel_mm, double max_radius_mm, int bins,

@@ -1,4 +1,5 @@
 #include "opal/optics/LayeredTransportTable.h"
+#include "opal/util/Paths.h"
 
 #include "opal/optics/LayeredSlab.h"
 #include "opal/util/ParallelFor.h"
@@ -98,11 +99,12 @@ LayeredTransportTable buildLayeredTransportTable(const Material& material, const
     for (auto& part : table.ball) part.assign(ball_samples, glm::vec3(0.f));
     const std::array<SlabChannel, 3> channels = {slabChannel(material, 0), slabChannel(material, 1), slabChannel(material, 2)};
     table.diffuse_front_transmittance = frontFaceDiffuseTransmittance(channels[0]);
+    table.front_face_moments = frontFaceMoments(channels[1]);
 
-    // Every slab and ball of every channel is one task, and one more for each channel's exit
-    // profile.
+    // Every slab and ball of every channel is one task, one more for each channel's exit
+    // profile, and one for the exit directions.
     std::array<std::vector<double>, 3> profiles;
-    parallelTasks(3 * (samples + ball_samples) + 3, [&](std::size_t task) {
+    parallelTasks(3 * (samples + ball_samples) + 6, [&](std::size_t task) {
         const int c = static_cast<int>(task % 3);
         int k = static_cast<int>(task / 3);
         if (k >= samples && k < samples + ball_samples) {
@@ -116,6 +118,16 @@ LayeredTransportTable buildLayeredTransportTable(const Material& material, const
                 table.ball[3 * part + 1][k][c] = static_cast<float>(parts[part]->p1);
                 table.ball[3 * part + 2][k][c] = static_cast<float>(parts[part]->p2);
             }
+            return;
+        }
+        if (k == samples + ball_samples + 1) {
+            // The exit directions of a ball of a crown's size, green.
+            if (c != 1) return;
+            const BallResponse r = simulateBall(channels[c], 1.3, 6.0, tableWalkSettings(4 * settings.paths, 1.3));
+            const BallPart* parts[3] = {&r.near_enamel, &r.near_dentine, &r.far};
+            double share = 0.0, cosine = 0.0;
+            for (const BallPart* part : parts) share += part->share, cosine += part->share * part->exit_cosine;
+            table.exit_cosine = share > 0.0 ? cosine / share : 0.0;
             return;
         }
         if (k == samples + ball_samples) {
@@ -174,7 +186,7 @@ LayeredTransportTable buildLayeredTransportTable(const Material& material, const
 namespace {
 // What the table depends on, as the doubles that make up the key.
 std::vector<double> tableKey(const Material& m) {
-    std::vector<double> key = {7.0 /* format version */, double(LayeredTransportTable::enamel_samples),
+    std::vector<double> key = {9.0 /* format version */, double(LayeredTransportTable::enamel_samples),
                                double(LayeredTransportTable::dentine_samples), double(TransportTableSettings{}.paths),
                                double(TransportTableSettings{}.profile_paths)};
     for (const LayerOptics* layer : {&m.enamel, &m.dentine}) {
@@ -195,12 +207,7 @@ std::uint64_t hashOf(const std::vector<double>& key) {
     return h;
 }
 
-std::filesystem::path cacheFolder() {
-    if (const char* dir = std::getenv("OPAL_CACHE_DIR"); dir && *dir) return std::filesystem::path(dir) / "transport";
-    if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) return std::filesystem::path(xdg) / "opal" / "transport";
-    if (const char* home = std::getenv("HOME"); home && *home) return std::filesystem::path(home) / ".cache" / "opal" / "transport";
-    return {};
-}
+std::filesystem::path cacheFolder() { return cacheDirectory("transport"); }
 
 // The file holds the key, then every float of the table: a file of another key or size is
 // ignored (a hash collision, or a table of an older layout).
@@ -236,7 +243,11 @@ bool readTable(const std::filesystem::path& file, const std::vector<double>& key
         if (!get(in, offset)) return false;
     for (glm::vec3& weight : table.tap_weight)
         if (!get(in, weight)) return false;
-    return get(in, table.kernel_radius_mm) && get(in, table.diffuse_front_transmittance);
+    if (!get(in, table.kernel_radius_mm)) return false;
+    if (!get(in, table.exit_cosine)) return false;
+    for (double& m : table.front_face_moments)
+        if (!get(in, m)) return false;
+    return get(in, table.diffuse_front_transmittance);
 }
 
 void writeTable(const std::filesystem::path& file, const std::vector<double>& key, const LayeredTransportTable& table) {
@@ -257,6 +268,8 @@ void writeTable(const std::filesystem::path& file, const std::vector<double>& ke
         for (const glm::vec2& offset : table.tap_offset_mm) put(out, offset);
         for (const glm::vec3& weight : table.tap_weight) put(out, weight);
         put(out, table.kernel_radius_mm);
+        put(out, table.exit_cosine);
+        for (double m : table.front_face_moments) put(out, m);
         put(out, table.diffuse_front_transmittance);
         if (!out) {
             out.close();

@@ -8,6 +8,7 @@
 
 #include <QOpenGLFunctions_4_5_Core>
 
+#include "opal/optics/SphericalHarmonics.h"
 #include "opal/render/ShaderLibrary.h"
 
 #include <algorithm>
@@ -114,11 +115,21 @@ IndexedTriangles positionsOf(const std::vector<V>& vertices, std::vector<std::ui
 }
 
 void attribute(QOpenGLFunctions_4_5_Core& gl, unsigned vertex_array, unsigned location, int size, unsigned type,
-               bool normalised, std::size_t offset) {
+               bool normalised, std::size_t offset, unsigned binding = 0) {
     gl.glEnableVertexArrayAttrib(vertex_array, location);
     gl.glVertexArrayAttribFormat(vertex_array, location, size, type, normalised ? GL_TRUE : GL_FALSE,
                                  static_cast<unsigned>(offset));
-    gl.glVertexArrayAttribBinding(vertex_array, location, 0);
+    gl.glVertexArrayAttribBinding(vertex_array, location, binding);
+}
+
+double surfaceArea(const IndexedTriangles& surface, std::size_t triangles) {
+    double area = 0.0;
+    for (std::size_t t = 0; t < triangles; ++t) {
+        const glm::dvec3 a(surface.positions[surface.indices[3 * t]]), b(surface.positions[surface.indices[3 * t + 1]]),
+            c(surface.positions[surface.indices[3 * t + 2]]);
+        area += 0.5 * glm::length(glm::cross(b - a, c - a));
+    }
+    return area;
 }
 
 // Uploads a position-and-normal surface as a vertex array of its own.
@@ -162,6 +173,7 @@ void GpuScene::release() {
         gl_->glDeleteVertexArrays(1, &mesh.vertex_array);
         gl_->glDeleteBuffers(1, &mesh.vertex_buffer);
         gl_->glDeleteBuffers(1, &mesh.index_buffer);
+        gl_->glDeleteBuffers(1, &mesh.light_buffer);
         gl_->glDeleteVertexArrays(1, &mesh.dentine_vertex_array);
         gl_->glDeleteBuffers(1, &mesh.dentine_vertex_buffer);
         gl_->glDeleteBuffers(1, &mesh.dentine_index_buffer);
@@ -174,7 +186,7 @@ void GpuScene::release() {
     meshes_.clear();
 }
 
-void GpuScene::update(QOpenGLFunctions_4_5_Core& gl, const Scene& scene, int hidden_layer_triangle_budget) {
+void GpuScene::update(QOpenGLFunctions_4_5_Core& gl, const Scene& scene, int hidden_layer_triangle_budget, bool wait_for_transport) {
     gl_ = &gl;
     is_tooth_.assign(scene.teeth.size(), 0);
     for (std::size_t t = 0; t < scene.teeth.size(); ++t) is_tooth_[t] = scene.teeth[t].isTooth();
@@ -185,8 +197,12 @@ void GpuScene::update(QOpenGLFunctions_4_5_Core& gl, const Scene& scene, int hid
                     meshes_[i].thickness.t_min_mm == tooth.enamelThickness().t_min_mm &&
                     meshes_[i].thickness.t_max_mm == tooth.enamelThickness().t_max_mm;
     }
-    if (unchanged) return;
+    if (unchanged) {
+        updateTransport(scene, wait_for_transport);
+        return;
+    }
     release();
+    transport_surfaces_.assign(scene.teeth.size(), nullptr);
     gl_ = &gl;
     hidden_layer_triangle_budget_ = hidden_layer_triangle_budget;
     const int budget = hidden_layer_triangle_budget;
@@ -265,6 +281,27 @@ void GpuScene::update(QOpenGLFunctions_4_5_Core& gl, const Scene& scene, int hid
         attribute(gl, gpu.vertex_array, 3, 3, GL_FLOAT, false, offsetof(Vertex, dentine_position));
         attribute(gl, gpu.vertex_array, 4, 1, GL_FLOAT, false, offsetof(Vertex, thickness_mm));
         attribute(gl, gpu.vertex_array, 5, 1, GL_FLOAT, false, offsetof(Vertex, inward_chord_mm));
+        // The light through the tooth's shape, per part, written when it has been walked and the
+        // environment is known (w = 0 until then: the shading pass falls back on its tables).
+        gpu.light_vertices = static_cast<int>(vertices.size());
+        gl.glCreateBuffers(1, &gpu.light_buffer);
+        {
+            const std::vector<glm::vec4> unlit(3 * vertices.size(), glm::vec4(0.f));
+            gl.glNamedBufferStorage(gpu.light_buffer, static_cast<GLsizeiptr>(unlit.size() * sizeof(glm::vec4)), unlit.data(),
+                                    GL_DYNAMIC_STORAGE_BIT);
+        }
+        gl.glVertexArrayVertexBuffer(gpu.vertex_array, 1, gpu.light_buffer, 0, 3 * sizeof(glm::vec4));
+        for (unsigned part = 0; part < 3; ++part)
+            attribute(gl, gpu.vertex_array, 6 + part, 4, GL_FLOAT, false, part * sizeof(glm::vec4), 1);
+        std::shared_ptr<ToothTransport::Surfaces> transport_surfaces;
+        if (tooth.isTooth()) {
+            transport_surfaces = std::make_shared<ToothTransport::Surfaces>();
+            transport_surfaces->shape.enamel = positionsOf(vertices, indices);
+            transport_surfaces->walls = mesh.n_vertices();
+            transport_surfaces->enamel_area_mm2 = surfaceArea(transport_surfaces->shape.enamel, mesh.n_faces());
+            transport_surfaces->cap_source = cap_source;
+            for (const Vertex& v : vertices) transport_surfaces->shape.enamel_normals.emplace_back(v.normal[0], v.normal[1], v.normal[2]);
+        }
         if (overBudget(indices.size() / 3, budget)) {
             const IndexedTriangles far_enamel = clusteredCopy(positionsOf(vertices, indices));
             uploadSurface(gl, far_enamel, vertexNormals(far_enamel), gpu.far_enamel_vertex_array,
@@ -285,6 +322,10 @@ void GpuScene::update(QOpenGLFunctions_4_5_Core& gl, const Scene& scene, int hid
             appendCaps(*dentine, surface, dentine_indices);
             gpu.dentine_source_triangles = static_cast<int>(dentine_indices.size() / 3);
             IndexedTriangles drawn = positionsOf(surface, std::move(dentine_indices));
+            if (transport_surfaces) {
+                transport_surfaces->shape.dentine = drawn;
+                for (const SurfaceVertex& v : surface) transport_surfaces->shape.dentine_normals.emplace_back(v.normal[0], v.normal[1], v.normal[2]);
+            }
             std::vector<glm::vec3> normals;
             if (overBudget(drawn.triangleCount(), budget)) {
                 drawn = clusteredCopy(drawn);
@@ -296,9 +337,52 @@ void GpuScene::update(QOpenGLFunctions_4_5_Core& gl, const Scene& scene, int hid
             uploadSurface(gl, drawn, normals, gpu.dentine_vertex_array, gpu.dentine_vertex_buffer,
                           gpu.dentine_index_buffer, gpu.dentine_index_count);
         }
+        transport_surfaces_[t] = std::move(transport_surfaces);
         meshes_.push_back(gpu);
     }
+    lit_ = false;
     upload_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - upload_start).count();
+    updateTransport(scene, wait_for_transport);
+}
+
+void GpuScene::updateTransport(const Scene& scene, bool wait) {
+    if (!gl_) return;
+    const bool transport =
+        scene.material.enamel_scattering == EnamelScattering::LayeredTransport && TransportQuality::fromEnvironment().on;
+    if (transports_.size() > meshes_.size()) transports_.erase(transports_.begin() + std::ptrdiff_t(meshes_.size()), transports_.end());
+    while (transports_.size() < meshes_.size()) transports_.emplace_back();
+    bool walked = false;
+    for (std::size_t t = 0; t < meshes_.size(); ++t) {
+        if (!transport || t >= transport_surfaces_.size() || !transport_surfaces_[t]) continue;
+        const Tooth& tooth = scene.teeth[t];
+        if (!transports_[t].requestedFor(tooth.enamelShared(), tooth.dentineShared(), scene.material)) {
+            transports_[t].request(tooth.enamelShared(), tooth.dentineShared(), scene.material, transport_surfaces_[t], wait);
+            walked = walked || wait;
+            if (wait) transport_ms_ = transports_[t].walkMs();
+        }
+        if (transports_[t].collect()) {
+            walked = true;
+            transport_ms_ = transports_[t].walkMs();
+        }
+    }
+    const std::shared_ptr<const EnvironmentImage>& image = scene.environment.image;
+    if (!walked && lit_ && lit_transport_ == transport && image == lit_image_ && scene.environment.rotation_degrees == lit_rotation_) return;
+    lit_ = true, lit_transport_ = transport, lit_image_ = image, lit_rotation_ = scene.environment.rotation_degrees;
+    const std::array<glm::dvec3, optics::kHarmonics> light =
+        image ? optics::projectEnvironment(*image, scene.environment.rotation_degrees) : std::array<glm::dvec3, optics::kHarmonics>{};
+    for (std::size_t t = 0; t < meshes_.size(); ++t) {
+        const GpuMesh& mesh = meshes_[t];
+        // A walk of a surface with other vertices than the one drawn (before an edit that added
+        // some) is not read: the shading falls back on its tables until the new walk is done.
+        std::vector<glm::vec4> per_vertex;
+        if (transport && transports_[t].vertexCount() == std::size_t(mesh.light_vertices)) per_vertex = transports_[t].vertexLight(light);
+        per_vertex.resize(3 * std::size_t(mesh.light_vertices), glm::vec4(0.f));
+        gl_->glNamedBufferSubData(mesh.light_buffer, 0, static_cast<GLsizeiptr>(per_vertex.size() * sizeof(glm::vec4)), per_vertex.data());
+    }
+}
+
+bool GpuScene::transportPending() const {
+    return std::any_of(transports_.begin(), transports_.end(), [](const ToothTransport& t) { return t.pending(); });
 }
 
 GpuEnvironment::~GpuEnvironment() { release(); }

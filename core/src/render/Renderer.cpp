@@ -57,7 +57,7 @@ std::string Renderer::describeGraph() const { return graph_description_; }
 Result<FrameTiming> Renderer::render(const Scene& scene, int width, int height, const FrameSettings& settings) {
     if (!initialised_) return makeError("the renderer is not initialised");
     if (width <= 0 || height <= 0) return makeError("the frame size must be positive");
-    gpu_scene_.update(gl_, scene, settings.hidden_layer_triangle_budget);
+    gpu_scene_.update(gl_, scene, settings.hidden_layer_triangle_budget, settings.wait_for_material_tables);
     if (const Status environment = gpu_environment_.update(gl_, scene.environment, shaders_); !environment)
         return makeError(environment.error());
     resources_.prepare(compiled_.textures, width, height);

@@ -56,4 +56,11 @@ std::filesystem::path dataDirectory() {
     return (executableDirectory() / ".." / "share" / "opal").lexically_normal();
 }
 
+std::filesystem::path cacheDirectory(const char* kind) {
+    if (const char* dir = std::getenv("OPAL_CACHE_DIR"); dir && *dir) return std::filesystem::path(dir) / kind;
+    if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) return std::filesystem::path(xdg) / "opal" / kind;
+    if (const char* home = std::getenv("HOME"); home && *home) return std::filesystem::path(home) / ".cache" / "opal" / kind;
+    return {};
+}
+
 }  // namespace opal

@@ -54,6 +54,13 @@ public:
     std::optional<double> firstHit(const glm::dvec3& origin, const glm::dvec3& direction,
                                    double farthest = std::numeric_limits<double>::infinity()) const;
 
+    // The same, with the triangle it meets (its index among those given).
+    struct Hit {
+        double distance = 0.0;
+        int triangle = -1;
+    };
+    std::optional<Hit> firstHitTriangle(const glm::dvec3& origin, const glm::dvec3& direction,
+                                        double farthest = std::numeric_limits<double>::infinity()) const;
     // The ray's signed crossings beyond `origin`: +1 for each triangle it leaves through the front
     // of (its corners counter-clockwise seen from outside), -1 for each it enters through. Of a
     // closed surface, the winding number about `origin`: 1 inside, 0 outside, 2 where the surface
@@ -122,7 +129,8 @@ private:
     template <class Skip>
     Closest closest(const glm::dvec3& p, double bound2, double tolerance, const Skip& skip) const;
     template <class Skip>
-    std::optional<double> firstHit(const glm::dvec3& origin, const glm::dvec3& direction, double farthest, const Skip& skip) const;
+    std::optional<double> firstHit(const glm::dvec3& origin, const glm::dvec3& direction, double farthest, const Skip& skip,
+                                   int* hit_triangle = nullptr) const;
     template <class Skip>
     int signedCrossings(const glm::dvec3& origin, const glm::dvec3& direction, const Skip& skip) const;
 

@@ -80,12 +80,26 @@ struct BallPart {
     double share = 0.0;  // of the flux of uniform diffuse light falling on the ball
     double p1 = 0.0;     // <P1(cos psi)>
     double p2 = 0.0;     // <P2(cos psi)>
+    double exit_cosine = 0.0;  // the mean cosine outside of the directions it leaves in, by flux
 };
 struct BallResponse {
     BallPart near_enamel, near_dentine, far;
 };
 
 BallResponse simulateBall(const SlabChannel& optics, double enamel_mm, double radius_mm, const SlabWalkSettings& settings);
+
+// How the light that leaves a layered surface spreads over the directions, per unit of its
+// exitance: S(mu) = T(mu) (a + b mu), T the front face's transmittance, with 2 int S mu dmu = 1
+// (so the exitance is pi times the share, as T / T_diffuse alone gives) and a flux-weighted mean
+// cosine int S mu^2 / int S mu equal to `mean_cosine`, clamped to where a + b mu stays positive
+// on [0, 1]. Light from forward-scattering enamel leaves less along the normal and more at a
+// slant than T alone spreads it (BallPart::exit_cosine says by how much).
+struct ExitSpread {
+    double a = 1.0, b = 0.0;
+};
+// int_0^1 T(mu) mu^k dmu for k = 1, 2, 3.
+std::array<double, 3> frontFaceMoments(const SlabChannel& optics);
+ExitSpread exitSpread(const std::array<double, 3>& moments, double mean_cosine);
 
 // The radial distribution of the light that a pencil beam of diffuse light entering the front at
 // one point sends back out of the front (enamel of `enamel_mm` over thick dentine): the share of

@@ -41,6 +41,13 @@ struct LayeredTransportTable {
     // parts (near, enamel alone; near, through the dentine; far), nine in all.
     std::array<std::vector<glm::vec3>, 9> ball;
     double diffuse_front_transmittance = 1.0;  // 1 - F_diffuse of the front face (coat included)
+    // The flux-weighted mean exit cosine of the light a ball of a crown's size sends out (green; a
+    // 6 mm ball under 1.3 mm of enamel, all its parts together), for its spread over the
+    // directions (LayeredSlab.h, exitSpread), and the front face's moments that needs. One spread
+    // for all the parts: without absorption theirs sum to the front face's own, as a white furnace
+    // needs in every direction.
+    double exit_cosine = 0.0;
+    std::array<double, 3> front_face_moments{};
 
     // The exit profile as 12 taps in the tangent plane: each stands for a ring of the light that
     // enters at one point and leaves elsewhere (enamel of 1 mm over thick dentine); its weights,

@@ -3,6 +3,7 @@
 // mesh is immutable once shared, so its address identifies its contents).
 
 #include "opal/layers/InwardChord.h"
+#include "opal/render/ToothTransport.h"
 #include "opal/scene/Scene.h"
 #include "opal/util/Result.h"
 
@@ -48,6 +49,11 @@ struct GpuMesh {
     unsigned far_enamel_vertex_buffer = 0;  // 0 where the enamel's own arrays are drawn
     unsigned far_enamel_index_buffer = 0;
     int dentine_source_triangles = 0;       // the dentine's own, caps included, that its arrays stand for
+    // The light through the tooth's own shape (render/ToothTransport.h), per enamel vertex (caps
+    // included): attributes 6, 7, 8 from binding 1, the enamel, dentine and far-side parts (w 1
+    // where walked, 0 where the shading falls back on its tables).
+    unsigned light_buffer = 0;
+    int light_vertices = 0;
 };
 
 // Past this many triangles (caps included) a surface's hidden layers are drawn from a clustered
@@ -61,7 +67,10 @@ class GpuScene {
 public:
     ~GpuScene();
     // hidden_layer_triangle_budget: see GpuMesh; 0 draws every layer from the meshes themselves.
-    void update(QOpenGLFunctions_4_5_Core& gl, const Scene& scene, int hidden_layer_triangle_budget = kHiddenLayerTriangleBudget);
+    // wait_for_transport: walk the light through teeth that changed before returning (seconds;
+    // images written to files), rather than on a worker while the frames fall back on the tables.
+    void update(QOpenGLFunctions_4_5_Core& gl, const Scene& scene, int hidden_layer_triangle_budget = kHiddenLayerTriangleBudget,
+                bool wait_for_transport = true);
     void release();
     const std::vector<GpuMesh>& meshes() const { return meshes_; }
     // The last update that uploaded anything: all of it, and the clustering within it.
@@ -77,7 +86,21 @@ public:
     };
     std::optional<ThinnestWall> thinnestWall() const;
 
+    // The time the last walk of a tooth's light took (on a worker, or in update when waited for).
+    double transportMs() const { return transport_ms_; }
+    // Whether a walk of a tooth's light is still being made: the frames fall back on the tables
+    // (or the last walk) meanwhile, and another frame should follow.
+    bool transportPending() const;
+
 private:
+    // The walks of each tooth's light (by index) when its surfaces or the material change, and
+    // the per-vertex light when they or the environment do.
+    void updateTransport(const Scene& scene, bool wait);
+    std::vector<ToothTransport> transports_;
+    std::vector<std::shared_ptr<const ToothTransport::Surfaces>> transport_surfaces_;  // by index, as uploaded; none: not a tooth
+    bool lit_ = false, lit_transport_ = false;
+    std::shared_ptr<const EnvironmentImage> lit_image_;
+    double lit_rotation_ = 0.0, transport_ms_ = 0.0;
     // The inward chords of each tooth's enamel, by index, kept from one upload to the next
     // (an edit casts again only the rays of the vertices it moved).
     std::vector<layers::InwardChordCache> chord_caches_;

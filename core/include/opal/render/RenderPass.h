@@ -45,9 +45,10 @@ struct FrameSettings {
     // drawn from a clustered copy of about this many (GpuScene.h); 0: from the meshes themselves.
     int hidden_layer_triangle_budget = kHiddenLayerTriangleBudget;
     // Whether a frame waits for the layered transport tables of a material it has not seen
-    // (seconds, the first time on a machine). The interactive viewport does not: it draws with
-    // the last tables while the new ones are walked (optics/LayeredTransportTable.h) and asks for
-    // another frame; images written to files always wait.
+    // (seconds, the first time on a machine), and for the light through the shape of a tooth
+    // that changed (render/ToothTransport.h, seconds). The interactive viewport does not: it
+    // draws with the last tables (or walk) while the new ones are walked and asks for another
+    // frame; images written to files always wait.
     bool wait_for_material_tables = true;
 };
 

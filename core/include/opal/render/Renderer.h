@@ -59,8 +59,11 @@ public:
     double sceneUploadMs() const { return gpu_scene_.uploadMs(); }
     // The part of it spent measuring the inward chords (layers/InwardChord.h).
     double inwardChordMs() const { return gpu_scene_.chordMs(); }
+    double surfaceTransportMs() const { return gpu_scene_.transportMs(); }
     // The thinnest wall of the teeth rendered last (LayerView::WallThickness).
     std::optional<GpuScene::ThinnestWall> thinnestWall() const { return gpu_scene_.thinnestWall(); }
+    // Whether the light through a tooth's shape is still being walked (another frame will show it).
+    bool transportPending() const { return gpu_scene_.transportPending(); }
     double hiddenLayerClusteringMs() const { return gpu_scene_.clusteringMs(); }
 
     void release();

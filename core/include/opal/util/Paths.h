@@ -15,5 +15,8 @@ std::vector<std::filesystem::path> splitPathList(const char* list);
 std::vector<std::filesystem::path> pluginSearchPath();
 // $OPAL_DATA_DIR, or bin/../share/opal.
 std::filesystem::path dataDirectory();
+// Where what Opal computed once per machine is kept, by kind ("transport"): $OPAL_CACHE_DIR/kind,
+// else $XDG_CACHE_HOME/opal/kind, else ~/.cache/opal/kind; empty where none of them is set.
+std::filesystem::path cacheDirectory(const char* kind);
 
 }  // namespace opal

@@ -1,0 +1,92 @@
+#pragma once
+// One tooth's light transport through its own shape (optics/SurfaceTransport.h), walked from
+// samples of its enamel (layers/TransportSamples.h) when its surfaces or its material change, and
+// read out per vertex of the uploaded enamel for the environment of the moment: what each vertex
+// sends out, per part (enamel, dentine, far side), before it leaves through the front face.
+//
+// The walk takes seconds: it runs on a worker of its own, in passes of a few paths each, and each
+// pass's running mean can be read as soon as it is done, so that the picture refines as a path
+// tracer's does; a newer request cancels an older one. Until the first pass is done the last
+// walk's light stays readable where the vertices are the same (an edit that moved some of them:
+// their light a dab out of date), and nothing where they are not (the shading then falls back on
+// its layered tables). A walk asked for with `wait` is made whole before the request returns
+// (what a written image does). A finished walk is kept on disk (SurfaceTransport.h): a scan
+// opened again shows its light at once.
+
+#include "opal/layers/TransportSamples.h"
+#include "opal/mesh/ToothMesh.h"
+#include "opal/optics/SurfaceTransport.h"
+#include "opal/scene/Material.h"
+
+#include <glm/vec4.hpp>
+
+#include <array>
+#include <memory>
+#include <vector>
+
+namespace opal {
+
+// How much of the walk is made: samples per tooth, passes and paths per pass (per sample and
+// channel). `Full` is the picture; `Draft` a fiftieth of its cost, for machines too slow for it
+// and for tests of what is not the light itself; `Off` leaves the shading to its tables.
+// $OPAL_SURFACE_TRANSPORT (full, draft, off) chooses; full where it is not set.
+struct TransportQuality {
+    std::size_t samples = 1500;
+    int passes = 8;
+    int paths_per_pass = 32;
+    bool on = true;
+    static TransportQuality fromEnvironment();
+};
+
+class ToothTransport {
+public:
+    // The surfaces as uploaded: the enamel closed, its first `walls` vertices the scan's, then
+    // the caps' corners, each a copy of wall vertex cap_source[k]; the dentine closed (or empty).
+    struct Surfaces {
+        optics::ToothShape shape;
+        std::size_t walls = 0;
+        std::vector<std::uint32_t> cap_source;
+        double enamel_area_mm2 = 0.0;
+    };
+    ToothTransport() = default;
+    ToothTransport(ToothTransport&&) = default;
+    ToothTransport& operator=(ToothTransport&&) = default;
+    ~ToothTransport();
+
+    bool requestedFor(const std::shared_ptr<const ToothMesh>& enamel, const std::shared_ptr<const ToothMesh>& dentine,
+                      const Material& material) const {
+        return requested_ && enamel_ == enamel && dentine_ == dentine && material_ == material;
+    }
+    void request(std::shared_ptr<const ToothMesh> enamel, std::shared_ptr<const ToothMesh> dentine, const Material& material,
+                 std::shared_ptr<const Surfaces> surfaces, bool wait);
+    // Takes the newest pass of the walk asked for last: true if one was taken.
+    bool collect();
+    bool pending() const { return job_ != nullptr; }
+
+    // Per vertex of the uploaded enamel, walls then caps, of the walk last taken: the light of
+    // each part (rgb; w 1). Empty before any walk.
+    std::vector<glm::vec4> vertexLight(const std::array<glm::dvec3, optics::kHarmonics>& environment) const;
+    // The vertices (walls and caps) of the surface the walk last taken was made on.
+    std::size_t vertexCount() const { return walked_ ? walked_->samples.nearest.size() + walked_->cap_source.size() : 0; }
+    double walkMs() const { return walked_ ? walked_->ms : 0.0; }
+    std::size_t samples() const { return walked_ ? walked_->samples.vertices.size() : 0; }
+
+    struct Walk {
+        layers::TransportSamples samples;
+        optics::SurfaceTransport transport;  // the running mean of the passes done
+        std::vector<std::uint32_t> cap_source;
+        int passes = 0;                      // done so far
+        double ms = 0.0;                     // since the walk began
+    };
+    int passesDone() const { return walked_ ? walked_->passes : 0; }
+    struct Job;
+
+private:
+    std::shared_ptr<const ToothMesh> enamel_, dentine_;
+    Material material_;
+    bool requested_ = false;
+    std::shared_ptr<Job> job_;
+    std::shared_ptr<const Walk> walked_;
+};
+
+}  // namespace opal

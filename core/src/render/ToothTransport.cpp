@@ -1,0 +1,140 @@
+#include "opal/render/ToothTransport.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <string>
+#include <mutex>
+#include <cstdlib>
+#include <thread>
+
+namespace opal {
+
+struct ToothTransport::Job {
+    std::atomic<bool> cancel{false}, done{false};
+    std::mutex guard;
+    std::shared_ptr<const Walk> newest;  // under guard
+    bool fresh = false;                  // newest not yet taken
+};
+
+TransportQuality TransportQuality::fromEnvironment() {
+    TransportQuality quality;
+    const char* chosen = std::getenv("OPAL_SURFACE_TRANSPORT");
+    const std::string text = chosen ? chosen : "";
+    if (text == "off") quality.on = false;
+    if (text == "draft") quality.samples = 500, quality.passes = 1, quality.paths_per_pass = 16;
+    return quality;
+}
+
+namespace {
+// Walks the tooth pass by pass (each of its own paths), handing each pass's running mean to
+// `publish`; read whole from the disk where it was walked before.
+template <class Publish>
+void walkTooth(const ToothTransport::Surfaces& surfaces, const Material& material, const std::atomic<bool>* cancel, Publish&& publish) {
+    const auto start = std::chrono::steady_clock::now();
+    auto walk = std::make_shared<ToothTransport::Walk>();
+    const std::vector<glm::vec3>& positions = surfaces.shape.enamel.positions;
+    const std::vector<glm::vec3>& normals = surfaces.shape.enamel_normals;
+    const std::vector<glm::vec3> wall_positions(positions.begin(), positions.begin() + std::ptrdiff_t(surfaces.walls));
+    const std::vector<glm::vec3> wall_normals(normals.begin(), normals.begin() + std::ptrdiff_t(surfaces.walls));
+    const TransportQuality quality = TransportQuality::fromEnvironment();
+    walk->samples = layers::chooseTransportSamples(wall_positions, wall_normals, surfaces.enamel_area_mm2, quality.samples);
+    walk->cap_source = surfaces.cap_source;
+    std::vector<glm::vec3> at, facing;
+    for (std::uint32_t v : walk->samples.vertices) at.push_back(wall_positions[v]), facing.push_back(wall_normals[v]);
+    optics::SurfaceTransportSettings settings;
+    settings.paths = quality.paths_per_pass;
+    settings.cancel = cancel;
+    // The key of the whole walk: the passes' settings, with the first pass's seed.
+    optics::SurfaceTransportSettings whole = settings;
+    whole.paths = quality.paths_per_pass * quality.passes;
+    const optics::SurfaceTransportKey key = optics::surfaceTransportKey(surfaces.shape, material, at, facing, whole);
+    auto elapsed = [&] { return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count(); };
+    if (std::optional<optics::SurfaceTransport> kept = optics::readSurfaceTransport(key, at.size())) {
+        walk->transport = std::move(*kept);
+        walk->passes = quality.passes;
+        walk->ms = elapsed();
+        publish(std::shared_ptr<const ToothTransport::Walk>(std::move(walk)));
+        return;
+    }
+    walk->transport = optics::SurfaceTransport(at.size());
+    for (int pass = 0; pass < quality.passes; ++pass) {
+        settings.seed = whole.seed + std::uint64_t(pass);
+        const optics::SurfaceTransport more = optics::walkSurfaceTransport(surfaces.shape, material, at, facing, settings);
+        if (cancel && cancel->load()) return;
+        auto next = std::make_shared<ToothTransport::Walk>(*walk);
+        next->transport.accumulate(more, 1.f / float(pass + 1));
+        next->passes = pass + 1;
+        next->ms = elapsed();
+        walk = next;
+        publish(std::shared_ptr<const ToothTransport::Walk>(walk));
+    }
+    optics::keepSurfaceTransport(key, walk->transport);
+}
+}  // namespace
+
+ToothTransport::~ToothTransport() {
+    if (job_) job_->cancel = true;
+}
+
+void ToothTransport::request(std::shared_ptr<const ToothMesh> enamel, std::shared_ptr<const ToothMesh> dentine, const Material& material,
+                             std::shared_ptr<const Surfaces> surfaces, bool wait) {
+    if (job_) job_->cancel = true;
+    job_.reset();
+    enamel_ = std::move(enamel), dentine_ = std::move(dentine), material_ = material, requested_ = true;
+    if (wait) {
+        walkTooth(*surfaces, material, nullptr, [this](std::shared_ptr<const Walk> walk) { walked_ = std::move(walk); });
+        return;
+    }
+    // A walk again after an edit waits for the edits to pause: a brush stroke asks for one
+    // every dab, and each would take the cores from the frames.
+    const bool after_an_edit = walked_ != nullptr;
+    job_ = std::make_shared<Job>();
+    std::thread([job = job_, surfaces = std::move(surfaces), material, after_an_edit] {
+        if (after_an_edit)
+            for (int i = 0; i < 6 && !job->cancel; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        if (!job->cancel)
+            walkTooth(*surfaces, material, &job->cancel, [&job](std::shared_ptr<const Walk> walk) {
+                std::lock_guard lock(job->guard);
+                job->newest = std::move(walk);
+                job->fresh = true;
+            });
+        job->done.store(true, std::memory_order_release);
+    }).detach();
+}
+
+bool ToothTransport::collect() {
+    if (!job_) return false;
+    const bool done = job_->done.load(std::memory_order_acquire);
+    bool taken = false;
+    {
+        std::lock_guard lock(job_->guard);
+        if (job_->fresh) {
+            walked_ = job_->newest;
+            job_->fresh = false;
+            taken = true;
+        }
+    }
+    if (done) job_.reset();
+    return taken;
+}
+
+std::vector<glm::vec4> ToothTransport::vertexLight(const std::array<glm::dvec3, optics::kHarmonics>& environment) const {
+    std::vector<glm::vec4> out;
+    if (!walked_) return out;
+    const Walk& walk = *walked_;
+    const std::size_t walls = walk.samples.nearest.size();
+    out.resize(3 * (walls + walk.cap_source.size()));
+    for (int part = 0; part < optics::kSurfaceTransportParts; ++part) {
+        // The light, and w = 1: a vertex walked.
+        std::vector<glm::vec3> at_samples(walk.samples.vertices.size());
+        for (std::size_t s = 0; s < at_samples.size(); ++s) at_samples[s] = walk.transport.light(s, optics::SurfaceTransportPart(part), environment);
+        const std::vector<glm::vec3> at_vertices = layers::interpolateSamples(walk.samples, at_samples);
+        for (std::size_t v = 0; v < walls; ++v) out[3 * v + std::size_t(part)] = glm::vec4(at_vertices[v], 1.f);
+        for (std::size_t k = 0; k < walk.cap_source.size(); ++k)
+            out[3 * (walls + k) + std::size_t(part)] = glm::vec4(at_vertices[walk.cap_source[k]], 1.f);
+    }
+    return out;
+}
+
+}  // namespace opal
