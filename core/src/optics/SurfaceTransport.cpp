@@ -166,7 +166,7 @@ public:
 private:
     // The surface's normal interpolated from its corners' at `at` (the smooth surface the
     // triangles stand for, as the path tracer bends light at it), turned to the face's side.
-    glm::dvec3 smoothNormal(int triangle, const glm::dvec3& at, double face_cosine) const {
+    glm::dvec3 smoothNormal(int triangle, const glm::dvec3& at) const {
         const glm::dvec3& face = surfaces_.normals[std::size_t(triangle)];
         if (surfaces_.corner_normals.empty()) return face;
         const TriangleBvh::Triangle& corners = surfaces_.bvh.triangle(triangle);
@@ -179,7 +179,6 @@ private:
         const glm::dvec3 n = (1.0 - v - w) * c[0] + v * c[1] + w * c[2];
         const double length = glm::length(n);
         if (length <= 0.0 || glm::dot(n, face) <= 0.0) return face;
-        (void)face_cosine;
         return n / length;
     }
     // A direction bent at the smooth normal that would land on the wrong side of the face
@@ -219,7 +218,7 @@ private:
                 b.position = at + kOffset * b.direction;
                 continue;
             }
-            const glm::dvec3 n = smoothNormal(hit->triangle, at, face_cosine);
+            const glm::dvec3 n = smoothNormal(hit->triangle, at);
             const double cosine = glm::dot(b.direction, n);
             if (enamel_face) {
                 // Out of the tooth: the share that crosses leaves, the rest is reflected.
@@ -274,7 +273,7 @@ private:
         }
         const glm::dvec3 at = b.position + hit->distance * b.direction;
         const glm::dvec3& face = *n;
-        const glm::dvec3 smooth = smoothNormal(hit->triangle, at, glm::dot(b.direction, face));
+        const glm::dvec3 smooth = smoothNormal(hit->triangle, at);
         const double cos_outside = std::max(0.0, -glm::dot(b.direction, smooth));
         const double entering = frontFaceTransmittance(optics_, cos_outside);
         Branch reflected = b;

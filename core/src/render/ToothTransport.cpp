@@ -74,13 +74,25 @@ void walkTooth(const ToothTransport::Surfaces& surfaces, const Material& materia
 }  // namespace
 
 ToothTransport::~ToothTransport() {
-    if (job_) job_->cancel = true;
+    for (Worker& worker : workers_) {
+        worker.job->cancel = true;
+        if (worker.thread.joinable()) worker.thread.join();
+    }
+}
+
+void ToothTransport::joinFinishedWorkers() {
+    std::erase_if(workers_, [](Worker& worker) {
+        if (!worker.job->done.load(std::memory_order_acquire)) return false;
+        if (worker.thread.joinable()) worker.thread.join();
+        return true;
+    });
 }
 
 void ToothTransport::request(std::shared_ptr<const ToothMesh> enamel, std::shared_ptr<const ToothMesh> dentine, const Material& material,
                              std::shared_ptr<const Surfaces> surfaces, bool wait) {
     if (job_) job_->cancel = true;
     job_.reset();
+    joinFinishedWorkers();
     enamel_ = std::move(enamel), dentine_ = std::move(dentine), material_ = material, requested_ = true;
     if (wait) {
         walkTooth(*surfaces, material, nullptr, [this](std::shared_ptr<const Walk> walk) { walked_ = std::move(walk); });
@@ -90,7 +102,7 @@ void ToothTransport::request(std::shared_ptr<const ToothMesh> enamel, std::share
     // every dab, and each would take the cores from the frames.
     const bool after_an_edit = walked_ != nullptr;
     job_ = std::make_shared<Job>();
-    std::thread([job = job_, surfaces = std::move(surfaces), material, after_an_edit] {
+    std::thread worker([job = job_, surfaces = std::move(surfaces), material, after_an_edit] {
         if (after_an_edit)
             for (int i = 0; i < 6 && !job->cancel; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
         if (!job->cancel)
@@ -100,7 +112,8 @@ void ToothTransport::request(std::shared_ptr<const ToothMesh> enamel, std::share
                 job->fresh = true;
             });
         job->done.store(true, std::memory_order_release);
-    }).detach();
+    });
+    workers_.push_back({job_, std::move(worker)});
 }
 
 bool ToothTransport::collect() {
@@ -116,6 +129,7 @@ bool ToothTransport::collect() {
         }
     }
     if (done) job_.reset();
+    joinFinishedWorkers();
     return taken;
 }
 

@@ -22,6 +22,7 @@
 
 #include <array>
 #include <memory>
+#include <thread>
 #include <vector>
 
 namespace opal {
@@ -51,6 +52,8 @@ public:
     ToothTransport() = default;
     ToothTransport(ToothTransport&&) = default;
     ToothTransport& operator=(ToothTransport&&) = default;
+    // Cancels the walks still running and waits for them (a fraction of a second: they stop
+    // between points).
     ~ToothTransport();
 
     bool requestedFor(const std::shared_ptr<const ToothMesh>& enamel, const std::shared_ptr<const ToothMesh>& dentine,
@@ -87,6 +90,14 @@ private:
     bool requested_ = false;
     std::shared_ptr<Job> job_;
     std::shared_ptr<const Walk> walked_;
+    // The workers of the walks asked for, the last one's first: cancelled ones finish on their
+    // own and are joined as they do.
+    struct Worker {
+        std::shared_ptr<Job> job;
+        std::thread thread;
+    };
+    std::vector<Worker> workers_;
+    void joinFinishedWorkers();
 };
 
 }  // namespace opal
