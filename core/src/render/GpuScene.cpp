@@ -122,9 +122,9 @@ void attribute(QOpenGLFunctions_4_5_Core& gl, unsigned vertex_array, unsigned lo
     gl.glVertexArrayAttribBinding(vertex_array, location, binding);
 }
 
-double surfaceArea(const IndexedTriangles& surface, std::size_t triangles) {
+double surfaceArea(const IndexedTriangles& surface) {
     double area = 0.0;
-    for (std::size_t t = 0; t < triangles; ++t) {
+    for (std::size_t t = 0; t < surface.triangleCount(); ++t) {
         const glm::dvec3 a(surface.positions[surface.indices[3 * t]]), b(surface.positions[surface.indices[3 * t + 1]]),
             c(surface.positions[surface.indices[3 * t + 2]]);
         area += 0.5 * glm::length(glm::cross(b - a, c - a));
@@ -297,9 +297,7 @@ void GpuScene::update(QOpenGLFunctions_4_5_Core& gl, const Scene& scene, int hid
         if (tooth.isTooth()) {
             transport_surfaces = std::make_shared<ToothTransport::Surfaces>();
             transport_surfaces->shape.enamel = positionsOf(vertices, indices);
-            transport_surfaces->walls = mesh.n_vertices();
-            transport_surfaces->enamel_area_mm2 = surfaceArea(transport_surfaces->shape.enamel, mesh.n_faces());
-            transport_surfaces->cap_source = cap_source;
+            transport_surfaces->enamel_area_mm2 = surfaceArea(transport_surfaces->shape.enamel);
             for (const Vertex& v : vertices) transport_surfaces->shape.enamel_normals.emplace_back(v.normal[0], v.normal[1], v.normal[2]);
         }
         if (overBudget(indices.size() / 3, budget)) {

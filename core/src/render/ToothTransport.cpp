@@ -35,13 +35,11 @@ void walkTooth(const ToothTransport::Surfaces& surfaces, const Material& materia
     auto walk = std::make_shared<ToothTransport::Walk>();
     const std::vector<glm::vec3>& positions = surfaces.shape.enamel.positions;
     const std::vector<glm::vec3>& normals = surfaces.shape.enamel_normals;
-    const std::vector<glm::vec3> wall_positions(positions.begin(), positions.begin() + std::ptrdiff_t(surfaces.walls));
-    const std::vector<glm::vec3> wall_normals(normals.begin(), normals.begin() + std::ptrdiff_t(surfaces.walls));
+
     const TransportQuality quality = TransportQuality::fromEnvironment();
-    walk->samples = layers::chooseTransportSamples(wall_positions, wall_normals, surfaces.enamel_area_mm2, quality.samples);
-    walk->cap_source = surfaces.cap_source;
+    walk->samples = layers::chooseTransportSamples(positions, normals, surfaces.enamel_area_mm2, quality.samples);
     std::vector<glm::vec3> at, facing;
-    for (std::uint32_t v : walk->samples.vertices) at.push_back(wall_positions[v]), facing.push_back(wall_normals[v]);
+    for (std::uint32_t v : walk->samples.vertices) at.push_back(positions[v]), facing.push_back(normals[v]);
     optics::SurfaceTransportSettings settings;
     settings.paths = quality.paths_per_pass;
     settings.cancel = cancel;
@@ -137,16 +135,14 @@ std::vector<glm::vec4> ToothTransport::vertexLight(const std::array<glm::dvec3, 
     std::vector<glm::vec4> out;
     if (!walked_) return out;
     const Walk& walk = *walked_;
-    const std::size_t walls = walk.samples.nearest.size();
-    out.resize(3 * (walls + walk.cap_source.size()));
+    const std::size_t vertices = walk.samples.nearest.size();
+    out.resize(3 * vertices);
     for (int part = 0; part < optics::kSurfaceTransportParts; ++part) {
         // The light, and w = 1: a vertex walked.
         std::vector<glm::vec3> at_samples(walk.samples.vertices.size());
         for (std::size_t s = 0; s < at_samples.size(); ++s) at_samples[s] = walk.transport.light(s, optics::SurfaceTransportPart(part), environment);
         const std::vector<glm::vec3> at_vertices = layers::interpolateSamples(walk.samples, at_samples);
-        for (std::size_t v = 0; v < walls; ++v) out[3 * v + std::size_t(part)] = glm::vec4(at_vertices[v], 1.f);
-        for (std::size_t k = 0; k < walk.cap_source.size(); ++k)
-            out[3 * (walls + k) + std::size_t(part)] = glm::vec4(at_vertices[walk.cap_source[k]], 1.f);
+        for (std::size_t v = 0; v < vertices; ++v) out[3 * v + std::size_t(part)] = glm::vec4(at_vertices[v], 1.f);
     }
     return out;
 }

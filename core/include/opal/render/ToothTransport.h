@@ -41,12 +41,12 @@ struct TransportQuality {
 
 class ToothTransport {
 public:
-    // The surfaces as uploaded: the enamel closed, its first `walls` vertices the scan's, then
-    // the caps' corners, each a copy of wall vertex cap_source[k]; the dentine closed (or empty).
+    // The surfaces as uploaded: the enamel closed (the scan's vertices, then the caps' corners,
+    // copies of the scan's with the cap's own normal), the dentine closed (or empty). The samples
+    // are chosen among all of the enamel's vertices, so that a cap over an open margin, whose
+    // corners face the cap's way, reads walks that started on the cap.
     struct Surfaces {
         optics::ToothShape shape;
-        std::size_t walls = 0;
-        std::vector<std::uint32_t> cap_source;
         double enamel_area_mm2 = 0.0;
     };
     ToothTransport() = default;
@@ -66,18 +66,17 @@ public:
     bool collect();
     bool pending() const { return job_ != nullptr; }
 
-    // Per vertex of the uploaded enamel, walls then caps, of the walk last taken: the light of
+    // Per vertex of the uploaded enamel (caps included), of the walk last taken: the light of
     // each part (rgb; w 1). Empty before any walk.
     std::vector<glm::vec4> vertexLight(const std::array<glm::dvec3, optics::kHarmonics>& environment) const;
     // The vertices (walls and caps) of the surface the walk last taken was made on.
-    std::size_t vertexCount() const { return walked_ ? walked_->samples.nearest.size() + walked_->cap_source.size() : 0; }
+    std::size_t vertexCount() const { return walked_ ? walked_->samples.nearest.size() : 0; }
     double walkMs() const { return walked_ ? walked_->ms : 0.0; }
     std::size_t samples() const { return walked_ ? walked_->samples.vertices.size() : 0; }
 
     struct Walk {
         layers::TransportSamples samples;
         optics::SurfaceTransport transport;  // the running mean of the passes done
-        std::vector<std::uint32_t> cap_source;
         int passes = 0;                      // done so far
         double ms = 0.0;                     // since the walk began
     };
