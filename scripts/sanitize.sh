@@ -19,10 +19,10 @@ cmake --build --preset sanitize
 #    the bundled samples (the other DentineGuarantees stay), every brush (one sculpt stroke stays).
 # The light through the teeth's shapes is walked at draft quality (render/ToothTransport.h): its
 # walks are minutes each under the sanitizers, for code the optics tests run there too; the two
-# golden images and the transport report's bounds, which hold the full walk's picture, run in the
-# release pass.
+# golden images, the transport report's bounds and the layered transport's furnace and absorption,
+# which hold the full walk's picture, run in the release pass.
 export OPAL_SURFACE_TRANSPORT=draft
 # Line tables only for debug information (the presets): the stacks are still symbolized, and
 # the build is smaller and faster.
 xvfb-run -a -s "-screen 0 1920x1080x24" ctest --preset sanitize -j2 \
-  -E '^(RenderTest\.EverySharedScanRendersFramedAndNotBlank|DentineGuarantees\.RobustDentineOfTheSharedScansStaysInsideAtTheIntendedThickness|DentineGuarantees\.OnAStoneArchThatCrossesItselfTheDentineLeavesOutWhatCrossesWhereItHasNoInside|DentineGuarantees\.AnEditOfAStoneArchWithFacesLeftOutIsUpdatedWhereItReaches|DentineGuarantees\.StrokesOverAnOpenSheetAreUpdatedWhereTheyReach|LayeredTransportTable\.AViewportGetsItsTableWithoutWaitingAndTheSameTableAsAWaitingRender|SessionTest\.ASaveKilledAtAnyMomentLeavesTheSessionWhole|opal-render\.dentine-mesh|DentineGuarantees\.TheChecksOfAnOpenSheetTellItsOuterSideFromItsInnerSide|DentineGuarantees\.AnEditIsUpdatedWhereItReachesAndKeepsTheGuarantees|EditingTest\.EachBrushDoesWhatItsNameSays|RenderTest\.TheBundledMolarMatchesItsReferenceImage|RenderTest\.TheBundledIncisorMatchesItsReferenceImage|opal-transport-report\.within-bounds)$'
+  -E '^(RenderTest\.EverySharedScanRendersFramedAndNotBlank|DentineGuarantees\.RobustDentineOfTheSharedScansStaysInsideAtTheIntendedThickness|DentineGuarantees\.OnAStoneArchThatCrossesItselfTheDentineLeavesOutWhatCrossesWhereItHasNoInside|DentineGuarantees\.AnEditOfAStoneArchWithFacesLeftOutIsUpdatedWhereItReaches|DentineGuarantees\.StrokesOverAnOpenSheetAreUpdatedWhereTheyReach|LayeredTransportTable\.AViewportGetsItsTableWithoutWaitingAndTheSameTableAsAWaitingRender|SessionTest\.ASaveKilledAtAnyMomentLeavesTheSessionWhole|opal-render\.dentine-mesh|DentineGuarantees\.TheChecksOfAnOpenSheetTellItsOuterSideFromItsInnerSide|DentineGuarantees\.AnEditIsUpdatedWhereItReachesAndKeepsTheGuarantees|EditingTest\.EachBrushDoesWhatItsNameSays|LayeredTransportTest\..*|RenderTest\.TheBundledMolarMatchesItsReferenceImage|RenderTest\.TheBundledIncisorMatchesItsReferenceImage|opal-transport-report\.within-bounds)$'

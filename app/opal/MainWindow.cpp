@@ -105,7 +105,11 @@ MainWindow::MainWindow(const PluginRegistry& plugins, QWidget* parent) : QMainWi
     });
     connect(viewport_, &Viewport::frameRendered, this, [this](double gpu_ms, double wall_ms) {
         sculpt_tool_->frameShown();
-        frame_label_->setText(QString("frame %1 ms (GPU %2 ms)").arg(wall_ms, 0, 'f', 1).arg(gpu_ms, 0, 'f', 1));
+        QString text = QString("frame %1 ms (GPU %2 ms)").arg(wall_ms, 0, 'f', 1).arg(gpu_ms, 0, 'f', 1);
+        // The light through the teeth refines pass by pass (render/ToothTransport.h).
+        if (const auto [done, wanted] = viewport_->lightProgress(); wanted > 0)
+            text += QString(" · refining the light %1/%2").arg(done).arg(wanted);
+        frame_label_->setText(text);
     });
     connect(viewport_, &Viewport::renderError, this, &MainWindow::showError);
     // Shader development: a GLSL file saved in $OPAL_SHADER_PATH rebuilds the pipeline at once.
@@ -998,5 +1002,7 @@ void MainWindow::showAbout() {
                                "Preprocessing</i>, ISVC 2012.</p>")
                            .arg(QApplication::applicationVersion()));
 }
+
+QString MainWindow::frameStatus() const { return frame_label_->text(); }
 
 }  // namespace opal::gui

@@ -33,6 +33,8 @@ namespace opal::gui {
 class MainWindow : public QMainWindow {
     Q_OBJECT
 public:
+    // The status bar's frame time, and how far the light through the teeth has been walked.
+    QString frameStatus() const;
     explicit MainWindow(const PluginRegistry& plugins, QWidget* parent = nullptr);
 
     // Replaces the teeth with those of the files. Returns false (and shows the error) if any

@@ -308,6 +308,10 @@ void Viewport::wheelEvent(QWheelEvent* event) {
 
 void Viewport::mouseDoubleClickEvent(QMouseEvent*) { fitView(); }
 
+std::pair<int, int> Viewport::lightProgress() const {
+    return renderer_ ? renderer_->transportProgress() : std::pair<int, int>{0, 0};
+}
+
 bool Viewport::lightPending() const {
     return renderer_ && scene_.material.enamel_scattering == EnamelScattering::LayeredTransport &&
            (!optics::layeredTransportTableReady(scene_.material) || renderer_->transportPending());

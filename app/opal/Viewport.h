@@ -34,6 +34,9 @@ public:
     // Whether the picture is still on its way: the material's tables or a tooth's light through
     // its shape being walked (each frame meanwhile draws what there is, and another follows).
     bool lightPending() const;
+    // Of the light being walked through the teeth: the passes shown so far and wanted in all
+    // (0 of 0 when none is being walked).
+    std::pair<int, int> lightProgress() const;
     // Builds the pipeline again, its shaders read anew from the override directories. If that
     // fails (a GLSL error, say), the pipeline that was running stays, and the error is returned.
     Status reloadShaders();

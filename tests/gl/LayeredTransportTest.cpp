@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 
 #include <cmath>
+#include <cstdlib>
 
 using namespace opal;
 using namespace opal::test;
@@ -26,7 +27,14 @@ std::shared_ptr<const EnvironmentImage> uniformEnvironment(float radiance) {
 
 class LayeredTransportTest : public RenderFixture {
 protected:
+    void TearDown() override {
+        ::unsetenv("OPAL_SURFACE_TRANSPORT");
+        RenderFixture::TearDown();
+    }
     void SetUp() override {
+        // The light itself: the walk through the molar at the quality the user sees (a draft's
+        // few paths leave a white furnace a few percent off here and there).
+        ::setenv("OPAL_SURFACE_TRANSPORT", "full", 1);
         RenderFixture::SetUp();
         loadSample(sampleMolar());
         scene_.material.saliva = false;

@@ -257,7 +257,13 @@ TEST_F(GuiTest, ASessionSavedAndOpenedAgainShowsTheSameImage) {
     // The same viewport size in both windows (the panels beside it size themselves to what they show).
     window_->viewport().setFixedSize(480, 360);
     window_->viewport().showStandardView(StandardView::Buccal);
+    waitForFrame();
+    // While the light through the tooth is walked, the status bar says how far it has come.
+    if (window_->viewport().lightPending() && window_->viewport().lightProgress().second > 0) {
+        EXPECT_TRUE(window_->frameStatus().contains("refining the light")) << window_->frameStatus().toStdString();
+    }
     waitForSettledFrame();
+    EXPECT_FALSE(window_->frameStatus().contains("refining")) << window_->frameStatus().toStdString();
     const QImage before = window_->viewport().grabFramebuffer();
     const auto file = scratchDir("gui-session") / "crown for Mrs. Ødegård.opal";
     ASSERT_TRUE(window_->saveSessionFile(QString::fromStdString(file.string()))) << window_->lastError().toStdString();

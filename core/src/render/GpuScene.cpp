@@ -379,6 +379,14 @@ void GpuScene::updateTransport(const Scene& scene, bool wait) {
     }
 }
 
+std::pair<int, int> GpuScene::transportProgress() const {
+    std::pair<int, int> progress{0, 0};
+    const int wanted = TransportQuality::fromEnvironment().passes;
+    for (const ToothTransport& t : transports_)
+        if (t.pending()) progress.first += std::min(t.passesOfRequest(), wanted), progress.second += wanted;
+    return progress;
+}
+
 bool GpuScene::transportPending() const {
     return std::any_of(transports_.begin(), transports_.end(), [](const ToothTransport& t) { return t.pending(); });
 }

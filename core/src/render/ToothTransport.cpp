@@ -92,7 +92,9 @@ void ToothTransport::request(std::shared_ptr<const ToothMesh> enamel, std::share
     job_.reset();
     joinFinishedWorkers();
     enamel_ = std::move(enamel), dentine_ = std::move(dentine), material_ = material, requested_ = true;
+    walked_for_request_ = false;
     if (wait) {
+        walked_for_request_ = true;
         walkTooth(*surfaces, material, nullptr, [this](std::shared_ptr<const Walk> walk) { walked_ = std::move(walk); });
         return;
     }
@@ -122,6 +124,7 @@ bool ToothTransport::collect() {
         std::lock_guard lock(job_->guard);
         if (job_->fresh) {
             walked_ = job_->newest;
+            walked_for_request_ = true;
             job_->fresh = false;
             taken = true;
         }

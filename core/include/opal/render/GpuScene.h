@@ -11,6 +11,7 @@
 
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 class QOpenGLFunctions_4_5_Core;
@@ -91,6 +92,8 @@ public:
     // Whether a walk of a tooth's light is still being made: the frames fall back on the tables
     // (or the last walk) meanwhile, and another frame should follow.
     bool transportPending() const;
+    // The walks' passes done and wanted, over the teeth still walking (0 of 0 when none is).
+    std::pair<int, int> transportProgress() const;
 
 private:
     // The walks of each tooth's light (by index) when its surfaces or the material change, and

@@ -64,6 +64,7 @@ public:
     std::optional<GpuScene::ThinnestWall> thinnestWall() const { return gpu_scene_.thinnestWall(); }
     // Whether the light through a tooth's shape is still being walked (another frame will show it).
     bool transportPending() const { return gpu_scene_.transportPending(); }
+    std::pair<int, int> transportProgress() const { return gpu_scene_.transportProgress(); }
     double hiddenLayerClusteringMs() const { return gpu_scene_.clusteringMs(); }
 
     void release();

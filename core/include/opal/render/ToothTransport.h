@@ -81,6 +81,8 @@ public:
         double ms = 0.0;                     // since the walk began
     };
     int passesDone() const { return walked_ ? walked_->passes : 0; }
+    // The passes taken of the walk asked for last (0 while the light shown is an older walk's).
+    int passesOfRequest() const { return walked_ && walked_for_request_ ? walked_->passes : 0; }
     struct Job;
 
 private:
@@ -89,6 +91,7 @@ private:
     bool requested_ = false;
     std::shared_ptr<Job> job_;
     std::shared_ptr<const Walk> walked_;
+    bool walked_for_request_ = false;  // walked_ is of the walk asked for last
     // The workers of the walks asked for, the last one's first: cancelled ones finish on their
     // own and are joined as they do.
     struct Worker {
