@@ -1,5 +1,6 @@
 #include "opal/optics/LayeredTransportTable.h"
 #include "opal/util/Paths.h"
+#include "CacheFile.h"
 
 #include "opal/optics/LayeredSlab.h"
 #include "opal/util/ParallelFor.h"
@@ -251,15 +252,7 @@ bool readTable(const std::filesystem::path& file, const std::vector<double>& key
 }
 
 void writeTable(const std::filesystem::path& file, const std::vector<double>& key, const LayeredTransportTable& table) {
-    std::error_code error;
-    std::filesystem::create_directories(file.parent_path(), error);
-    if (error) return;
-    // Written aside and renamed, so that a reader never sees half a table.
-    std::filesystem::path partial = file;
-    partial += "." + std::to_string(std::random_device{}()) + ".partial";
-    {
-        std::ofstream out(partial, std::ios::binary);
-        if (!out) return;
+    writeCacheFile(file, [&](std::ofstream& out) {
         for (double value : key) put(out, value);
         for (const auto* part : {&table.reflected_enamel, &table.reflected_dentine, &table.transmitted})
             for (const glm::vec3& v : *part) put(out, v);
@@ -271,14 +264,7 @@ void writeTable(const std::filesystem::path& file, const std::vector<double>& ke
         put(out, table.exit_cosine);
         for (double m : table.front_face_moments) put(out, m);
         put(out, table.diffuse_front_transmittance);
-        if (!out) {
-            out.close();
-            std::filesystem::remove(partial, error);
-            return;
-        }
-    }
-    std::filesystem::rename(partial, file, error);
-    if (error) std::filesystem::remove(partial, error);
+    });
 }
 }  // namespace
 

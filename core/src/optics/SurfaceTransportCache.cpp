@@ -4,6 +4,7 @@
 
 #include "opal/optics/SurfaceTransport.h"
 #include "opal/util/Paths.h"
+#include "CacheFile.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -53,26 +54,12 @@ bool readWalk(const std::filesystem::path& file, const SurfaceTransportKey& key,
 }
 
 void writeWalk(const std::filesystem::path& file, const SurfaceTransportKey& key, const SurfaceTransport& transport) {
-    std::error_code error;
-    std::filesystem::create_directories(file.parent_path(), error);
-    if (error) return;
-    // Written aside and renamed, so that a reader never sees half a walk.
-    std::filesystem::path partial = file;
-    partial += "." + std::to_string(std::random_device{}()) + ".partial";
-    {
-        std::ofstream out(partial, std::ios::binary);
+    writeCacheFile(file, [&](std::ofstream& out) {
         const std::uint64_t a = key.a, b = key.b, coefficients = transport.coefficientData().size();
         out.write(kMagic, 8);
         for (std::uint64_t v : {a, b, coefficients}) out.write(reinterpret_cast<const char*>(&v), 8);
         out.write(reinterpret_cast<const char*>(transport.coefficientData().data()), std::streamsize(coefficients * 4));
-        if (!out) {
-            out.close();
-            std::filesystem::remove(partial, error);
-            return;
-        }
-    }
-    std::filesystem::rename(partial, file, error);
-    if (error) std::filesystem::remove(partial, error);
+    });
 }
 }  // namespace
 
