@@ -349,31 +349,32 @@ void GpuScene::updateTransport(const Scene& scene, bool wait) {
         scene.material.enamel_scattering == EnamelScattering::LayeredTransport && TransportQuality::fromEnvironment().on;
     if (transports_.size() > meshes_.size()) transports_.erase(transports_.begin() + std::ptrdiff_t(meshes_.size()), transports_.end());
     while (transports_.size() < meshes_.size()) transports_.emplace_back();
-    bool walked = false;
+    // Which teeth have new light to upload: those whose walk gave a pass, or all of them when
+    // the light, the model or the meshes changed.
+    std::vector<char> relight(meshes_.size(), 0);
     for (std::size_t t = 0; t < meshes_.size(); ++t) {
         if (!transport || t >= transport_surfaces_.size() || !transport_surfaces_[t]) continue;
         const Tooth& tooth = scene.teeth[t];
         if (!transports_[t].requestedFor(tooth.enamelShared(), tooth.dentineShared(), scene.material)) {
             transports_[t].request(tooth.enamelShared(), tooth.dentineShared(), scene.material, transport_surfaces_[t], wait);
-            walked = walked || wait;
-            if (wait) transport_ms_ = transports_[t].walkMs();
+            if (wait) relight[t] = 1, transport_ms_ = transports_[t].walkMs();
         }
-        if (transports_[t].collect()) {
-            walked = true;
-            transport_ms_ = transports_[t].walkMs();
-        }
+        if (transports_[t].collect()) relight[t] = 1, transport_ms_ = transports_[t].walkMs();
     }
     const std::shared_ptr<const EnvironmentImage>& image = scene.environment.image;
-    if (!walked && lit_ && lit_transport_ == transport && image == lit_image_ && scene.environment.rotation_degrees == lit_rotation_) return;
-    lit_ = true, lit_transport_ = transport, lit_image_ = image, lit_rotation_ = scene.environment.rotation_degrees;
-    const std::array<glm::dvec3, optics::kHarmonics> light =
-        image ? optics::projectEnvironment(*image, scene.environment.rotation_degrees) : std::array<glm::dvec3, optics::kHarmonics>{};
+    const bool light_changed = !lit_ || lit_transport_ != transport || image != lit_image_ || scene.environment.rotation_degrees != lit_rotation_;
+    if (light_changed) {
+        lit_ = true, lit_transport_ = transport, lit_image_ = image, lit_rotation_ = scene.environment.rotation_degrees;
+        lit_harmonics_ =
+            image ? optics::projectEnvironment(*image, scene.environment.rotation_degrees) : std::array<glm::dvec3, optics::kHarmonics>{};
+    }
     for (std::size_t t = 0; t < meshes_.size(); ++t) {
+        if (!light_changed && !relight[t]) continue;
         const GpuMesh& mesh = meshes_[t];
         // A walk of a surface with other vertices than the one drawn (before an edit that added
         // some) is not read: the shading falls back on its tables until the new walk is done.
         std::vector<glm::vec4> per_vertex;
-        if (transport && transports_[t].vertexCount() == std::size_t(mesh.light_vertices)) per_vertex = transports_[t].vertexLight(light);
+        if (transport && transports_[t].vertexCount() == std::size_t(mesh.light_vertices)) per_vertex = transports_[t].vertexLight(lit_harmonics_);
         per_vertex.resize(3 * std::size_t(mesh.light_vertices), glm::vec4(0.f));
         gl_->glNamedBufferSubData(mesh.light_buffer, 0, static_cast<GLsizeiptr>(per_vertex.size() * sizeof(glm::vec4)), per_vertex.data());
     }

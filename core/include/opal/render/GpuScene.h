@@ -9,6 +9,7 @@
 
 #include <glm/vec3.hpp>
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <utility>
@@ -104,6 +105,7 @@ private:
     bool lit_ = false, lit_transport_ = false;
     std::shared_ptr<const EnvironmentImage> lit_image_;
     double lit_rotation_ = 0.0, transport_ms_ = 0.0;
+    std::array<glm::dvec3, optics::kHarmonics> lit_harmonics_{};  // the environment's light as last projected
     // The inward chords of each tooth's enamel, by index, kept from one upload to the next
     // (an edit casts again only the rays of the vertices it moved).
     std::vector<layers::InwardChordCache> chord_caches_;

@@ -72,7 +72,6 @@ public:
     // The vertices (walls and caps) of the surface the walk last taken was made on.
     std::size_t vertexCount() const { return walked_ ? walked_->samples.nearest.size() : 0; }
     double walkMs() const { return walked_ ? walked_->ms : 0.0; }
-    std::size_t samples() const { return walked_ ? walked_->samples.vertices.size() : 0; }
 
     struct Walk {
         layers::TransportSamples samples;
@@ -80,7 +79,6 @@ public:
         int passes = 0;                      // done so far
         double ms = 0.0;                     // since the walk began
     };
-    int passesDone() const { return walked_ ? walked_->passes : 0; }
     // The passes taken of the walk asked for last (0 while the light shown is an older walk's).
     int passesOfRequest() const { return walked_ && walked_for_request_ ? walked_->passes : 0; }
     struct Job;
