@@ -32,6 +32,7 @@ add_library(opal-core SHARED
   src/layers/DentineMap.cpp
   src/layers/InwardChord.cpp
   src/layers/TransportSamples.cpp
+  src/layers/SkyCone.cpp
   src/optics/Fresnel.cpp
   src/optics/PlainSurface.cpp
   src/optics/PhaseFunction.cpp

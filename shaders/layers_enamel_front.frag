@@ -1,13 +1,14 @@
 // The nearest enamel: its normal, the enamel-to-dentine map, the scan's colour or label and the
 // tooth's chord along the inward normal, and the light through the tooth's own shape where it
-// has been walked. Its position comes from depth.
+// has been walked, with the sky each point sees. Its position comes from depth.
 #include "include/layers_surface.glsl"
+#include "include/sky_cone.glsl"
 
 in vec3 worldNormal;
 in vec4 mapped;  // dentine position, enamel thickness
 in vec4 surfaceColour;
 in float chord;
-in vec4 transportEnamel, transportDentine, transportFar;
+in vec4 transportEnamel, transportDentine, transportFar, sky;
 
 uniform float toothIndex;
 
@@ -24,7 +25,10 @@ void main() {
     outMap = mapped;
     outColour = surfaceColour;
     outChord = chord;
-    outTransportEnamel = transportEnamel;
-    outTransportDentine = transportDentine;
-    outTransportFar = transportFar;
+    // The cone in the w channels (include/sky_cone.glsl).
+    bool walked = transportEnamel.w > 0.5;
+    vec2 axis = opalOctahedral(length(sky.xyz) > 1e-6 ? sky.xyz : worldNormal);
+    outTransportEnamel = vec4(transportEnamel.rgb, walked ? 1.0 + clamp(sky.w, 0.0, 1.0) : 0.0);
+    outTransportDentine = vec4(transportDentine.rgb, axis.x);
+    outTransportFar = vec4(transportFar.rgb, axis.y);
 }

@@ -22,6 +22,7 @@
 // dentine_single are in those and stay dark.
 #include "include/environment.glsl"
 #include "include/optics.glsl"
+#include "include/sky_cone.glsl"
 #include "include/plain_surface.glsl"
 
 in vec2 uv;
@@ -237,13 +238,24 @@ void main() {
     vec3 bitangent = cross(n, tangent);
     vec4 walkedEnamel = texelFetch(transportEnamel, pixel, 0);
     if (layeredTransport && walkedEnamel.w > 0.5) {
-        // The light walked through the tooth's own surfaces, leaving through the front face
-        // towards the eye, spread over the directions as the walk of a ball sees it leave (less
-        // along the normal, more at a slant: forward-scattering enamel).
+        // The light walked through the tooth's own surfaces, as it leaves towards the eye (the
+        // layers pass has turned it that way), through the front face and spread over the exit
+        // angles as the walk of a ball sees it leave (less along the normal, more at a slant:
+        // forward-scattering enamel).
         float exitShape = frontFaceTransmittance(cosV) * exitSpread(exitCosine, cosV);
-        writeTerms(salivaReflection, enamelReflection, vec3(0.0), walkedEnamel.rgb * exitShape,
-                   texelFetch(transportDentine, pixel, 0).rgb * exitShape, texelFetch(transportFar, pixel, 0).rgb * exitShape,
-                   vec3(0.0));
+        vec4 walkedDentine = texelFetch(transportDentine, pixel, 0), walkedFar = texelFetch(transportFar, pixel, 0);
+        vec3 enamelScattered = walkedEnamel.rgb * exitShape, dentineScattered = walkedDentine.rgb * exitShape;
+        vec3 transmitted = walkedFar.rgb * exitShape;
+        // The mirror sees the environment where the reflected direction leaves the tooth, and the
+        // tooth where it meets it again: there, the tooth's light as it leaves this point (its
+        // neighbour's across a hollow is much the same), what comes through its surface and what
+        // its surface mirrors of the environment in turn (a white tooth in a white world is as
+        // white in its hollows as anywhere).
+        float sky = opalSkyVisibility(r, opalFromOctahedral(vec2(walkedDentine.w, walkedFar.w)), walkedEnamel.w - 1.0);
+        float reflectance = view.salivaReflectance + coat * coat * view.enamelReflectance;
+        vec3 seen = mix(enamelScattered + dentineScattered + transmitted + reflectance * mirrored, mirrored, sky);
+        writeTerms(view.salivaReflectance * seen, coat * coat * view.enamelReflectance * seen, vec3(0.0), enamelScattered,
+                   dentineScattered, transmitted, vec3(0.0));
         return;
     }
     if (layeredTransport) {

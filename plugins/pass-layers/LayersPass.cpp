@@ -71,6 +71,7 @@ void LayersPass::doExecute(FrameContext& frame) {
         gl.glDepthFunc(farthest ? GL_GREATER : GL_LESS);
         gl.glUseProgram(program);
         gl.glUniformMatrix4fv(gl.glGetUniformLocation(program, "viewProjection"), 1, GL_FALSE, &view_projection[0][0]);
+        if (const int eye = gl.glGetUniformLocation(program, "eye"); eye >= 0) gl.glUniform3fv(eye, 1, &frame.eye().x);
         const int tooth_index = gl.glGetUniformLocation(program, "toothIndex");
         gl.glEnable(GL_CULL_FACE);
         gl.glCullFace(farthest ? GL_FRONT : GL_BACK);

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <filesystem>
 #include <numbers>
+#include <optional>
 #include <string>
 
 #include <unistd.h>
@@ -170,4 +171,68 @@ TEST(SurfaceTransport, AWalkIsReadBackFromTheCacheAsItWasWritten) {
     EXPECT_LT(darker.light(0, SurfaceTransportPart::Dentine, uniformWorld()).g, walked.light(0, SurfaceTransportPart::Dentine, uniformWorld()).g);
     ::unsetenv("OPAL_CACHE_DIR");
     std::filesystem::remove_all(cache);
+}
+
+TEST(SurfaceTransport, LightFromOneSideLeavesTowardsTheOtherThroughForwardScatteringEnamel) {
+    // The pole of the 6 mm ball, lit from +x (radiance 1 + x): the light it sends out came in,
+    // through enamel of g 0.96, mostly heading to -x, so it leaves more towards -x than +x; the
+    // slope s = 4 E[G x] / E[G] (SurfaceTransport.h) says so in the scene's frame. Under uniform
+    // light there is no side to favour.
+    const Material m = Material::paperDefaults();
+    const IndexedTriangles enamel = test::icosphere(5, 6.f), dentine = test::icosphere(5, 4.7f);
+    SurfaceTransportSettings settings;
+    settings.paths = 6000;
+    const glm::vec3 pole(0.f, 0.f, 6.f), up(0.f, 0.f, 1.f);
+    const SurfaceTransport t = walkSurfaceTransport(shapeOf(enamel, dentine), m, {pole}, {up}, settings);
+    const PointFrame frame = pointFrame(glm::dvec3(up));
+    // The slope of one part's light, or (no part) of the three together.
+    auto slope = [&](const std::array<glm::dvec3, kHarmonics>& light, std::optional<SurfaceTransportPart> part, int channel) {
+        glm::dvec3 moments(0.0);
+        for (int p = 0; p < kSurfaceTransportParts; ++p) {
+            if (part && SurfaceTransportPart(p) != *part) continue;
+            const std::array<glm::vec3, 3> part_moments = t.exitMoments(0, SurfaceTransportPart(p), light);
+            moments += glm::dvec3(part_moments[0][channel], part_moments[1][channel], part_moments[2][channel]);
+        }
+        return 4.0 * (moments.y * frame.tangent + moments.z * frame.bitangent) / moments.x;
+    };
+    const auto uniform = uniformWorld();
+    std::array<glm::dvec3, kHarmonics> from_plus_x = uniform;
+    from_plus_x[3] = glm::dvec3(4.0 * std::numbers::pi / 3.0 * 0.488602511902920);
+    double sideways[3] = {};
+    for (int channel = 0; channel < 3; ++channel) {
+        // Both from the same paths, whose own noise (several hundredths in one part's s at these
+        // paths) is in both alike.
+        const glm::dvec3 even = slope(uniform, SurfaceTransportPart::Enamel, channel);
+        const glm::dvec3 lit = slope(from_plus_x, SurfaceTransportPart::Enamel, channel) - even;
+        EXPECT_LT(lit.x, -0.08) << "channel " << channel;  // measured -0.29, -0.21, -0.14
+        EXPECT_LT(std::abs(lit.y), 0.3 * std::abs(lit.x)) << "channel " << channel;
+        EXPECT_NEAR(lit.z, 0.0, 1e-9);  // across the surface only
+        EXPECT_LT(glm::length(even), 0.2) << "channel " << channel;
+        // The light of all three parts, from every path: the spread of each path's light round
+        // its mean is all that is left of the noise of the starts (measured 0.022-0.027).
+        EXPECT_LT(glm::length(slope(uniform, std::nullopt, channel)), 0.05) << "channel " << channel;
+        sideways[channel] = lit.x;
+    }
+    // Red scatters least (sigma_s 6 against 18.6 for blue): it keeps the direction it came in
+    // best.
+    EXPECT_LT(sideways[0], sideways[2] - 0.05);
+    // Nothing absorbed, every path's light is the world's, whichever way it started: the light of
+    // the three parts has no slope, rather than the noise of where the paths started (which the
+    // walk takes off with the paths' own mean of x, SurfaceTransport.cpp).
+    Material white = m;
+    white.enamel.sigma_a = glm::dvec3(0.0);
+    white.dentine.sigma_a = glm::dvec3(0.0);
+    const SurfaceTransport furnace = walkSurfaceTransport(shapeOf(enamel, dentine), white, {pole}, {up}, settings);
+    for (int channel = 0; channel < 3; ++channel) {
+        glm::dvec3 moments(0.0);
+        for (int p = 0; p < kSurfaceTransportParts; ++p) {
+            const std::array<glm::vec3, 3> part = furnace.exitMoments(0, SurfaceTransportPart(p), uniform);
+            moments += glm::dvec3(part[0][channel], part[1][channel], part[2][channel]);
+        }
+        EXPECT_LT(4.0 * std::hypot(moments.y, moments.z) / moments.x, 0.01) << "channel " << channel;  // measured 0.001-0.004
+    }
+    // E[G] over the cosine-weighted exit directions is the light before the front face's
+    // transmittance: at least the transmitted row, which takes T <= 1 of it.
+    const std::array<glm::vec3, 3> moments = t.exitMoments(0, SurfaceTransportPart::Enamel, uniform);
+    EXPECT_GT(moments[0].g, t.light(0, SurfaceTransportPart::Enamel, uniform).g);
 }

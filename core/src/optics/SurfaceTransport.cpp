@@ -15,13 +15,29 @@
 
 namespace opal::optics {
 
-glm::vec3 SurfaceTransport::light(std::size_t point, SurfaceTransportPart part, const std::array<glm::dvec3, kHarmonics>& environment) const {
+PointFrame pointFrame(const glm::dvec3& n) {
+    const glm::dvec3 helper = std::abs(n.y) < 0.9 ? glm::dvec3(0.0, 1.0, 0.0) : glm::dvec3(1.0, 0.0, 0.0);
+    const glm::dvec3 tangent = glm::normalize(glm::cross(n, helper));
+    return {tangent, glm::cross(n, tangent), n};
+}
+
+glm::vec3 SurfaceTransport::row(std::size_t point, SurfaceTransportPart part, int row,
+                                const std::array<glm::dvec3, kHarmonics>& environment) const {
     glm::dvec3 sum(0.0);
     for (int c = 0; c < 3; ++c) {
-        const float* t = at(point, part, c);
+        const float* t = at(point, part, c) + row * kHarmonics;
         for (int k = 0; k < kHarmonics; ++k) sum[c] += double(t[k]) * environment[std::size_t(k)][c];
     }
     return glm::vec3(sum);
+}
+
+glm::vec3 SurfaceTransport::light(std::size_t point, SurfaceTransportPart part, const std::array<glm::dvec3, kHarmonics>& environment) const {
+    return row(point, part, 0, environment);
+}
+
+std::array<glm::vec3, 3> SurfaceTransport::exitMoments(std::size_t point, SurfaceTransportPart part,
+                                                       const std::array<glm::dvec3, kHarmonics>& environment) const {
+    return {row(point, part, 1, environment), row(point, part, 2, environment), row(point, part, 3, environment)};
 }
 
 namespace {
@@ -140,19 +156,26 @@ public:
           dentine_(medium(optics.dentine_sigma_a, optics.dentine_sigma_s, optics.dentine_g, optics.dentine_eta,
                           settings.dentine_similarity_g)) {}
 
-    // Adds every path's weight, by part and harmonic, into tally[part][k] (not yet divided by the paths).
+    // Adds every path's weight, by part, row and harmonic, into tally[part][row][k] (not yet
+    // divided by the paths): the weight times T(cos w), 1, x, y of the path's exit direction w.
     void walkFrom(const glm::dvec3& position, const glm::dvec3& normal, std::uint64_t first_path,
-                  double tally[kSurfaceTransportParts][kHarmonics]) {
-        const glm::dvec3 helper = std::abs(normal.y) < 0.9 ? glm::dvec3(0.0, 1.0, 0.0) : glm::dvec3(1.0, 0.0, 0.0);
-        const glm::dvec3 tangent = glm::normalize(glm::cross(normal, helper)), bitangent = glm::cross(normal, tangent);
+                  double tally[kSurfaceTransportParts][kExitRows][kHarmonics]) {
+        const PointFrame frame = pointFrame(normal);
+        double start_x = 0.0, start_y = 0.0;  // summed over the paths
         for (int path = 0; path < settings_.paths; ++path) {
             PathRandom random(settings_.seed, first_path + static_cast<std::uint64_t>(path));
             double crossing = 0.0;
             const glm::dvec3 local = enteringDirection(optics_, random, crossing);
+            // The outside direction the light this path stands for leaves in is the refraction of
+            // the path's start, reversed: across the surface the other way, and eta times as far.
+            const double eta = optics_.enamel_eta;
+            rows_ = {crossing, 1.0, -eta * local.x, -eta * local.y};
+            start_x += rows_[2], start_y += rows_[3];
             Branch start;
             start.position = position - kOffset * normal;
-            start.direction = glm::normalize(local.x * tangent + local.y * bitangent - local.z * normal);
-            start.weight = crossing;
+            start.direction = glm::normalize(local.x * frame.tangent + local.y * frame.bitangent - local.z * normal);
+            // G, the radiance under the front face; row 0 takes T G.
+            start.weight = 1.0;
             pending_.assign(1, start);
             while (!pending_.empty()) {
                 Branch branch = pending_.back();
@@ -161,6 +184,15 @@ public:
                 else followInside(branch, random);
             }
         }
+        // E[G x] = E[(G - E[G]) x], since E[x] = 0 over the starts: the paths' own mean of x,
+        // times their G, taken off. Where G hardly changes from path to path (a uniform world,
+        // light that has scattered long) the moment is then near nothing, as it should be,
+        // rather than the noise of the starts (a few percent of the light, turned with the view).
+        for (int part = 0; part < kSurfaceTransportParts; ++part)
+            for (int k = 0; k < kHarmonics; ++k) {
+                tally[part][2][k] -= tally[part][1][k] * start_x / settings_.paths;
+                tally[part][3][k] -= tally[part][1][k] * start_y / settings_.paths;
+            }
     }
 
 private:
@@ -259,7 +291,7 @@ private:
     // Outside: into the open (the light it stands for arrives from there), or onto the tooth
     // again, where part of it enters and the rest is reflected.
     void followOutside(const Branch& b, const glm::dvec3& point_normal, PathRandom& random,
-                       double tally[kSurfaceTransportParts][kHarmonics]) {
+                       double tally[kSurfaceTransportParts][kExitRows][kHarmonics]) {
         const std::optional<TriangleBvh::Hit> hit =
             b.bounces < settings_.outside_bounces ? surfaces_.bvh.firstHitTriangle(b.position, b.direction) : std::nullopt;
         const glm::dvec3* n = hit ? &surfaces_.normals[std::size_t(hit->triangle)] : nullptr;
@@ -268,7 +300,8 @@ private:
                                               : b.visited_dentine                        ? SurfaceTransportPart::Dentine
                                                                                          : SurfaceTransportPart::Enamel;
             const std::array<double, kHarmonics> y = sphericalHarmonics(b.direction);
-            for (int k = 0; k < kHarmonics; ++k) tally[int(part)][k] += b.weight * y[std::size_t(k)];
+            for (int j = 0; j < kExitRows; ++j)
+                for (int k = 0; k < kHarmonics; ++k) tally[int(part)][j][k] += b.weight * rows_[std::size_t(j)] * y[std::size_t(k)];
             return;
         }
         const glm::dvec3 at = b.position + hit->distance * b.direction;
@@ -299,6 +332,7 @@ private:
     const SurfaceTransportSettings& settings_;
     Medium enamel_, dentine_;
     std::vector<Branch> pending_;
+    std::array<double, kExitRows> rows_{};  // of the path being walked: T, 1, x, y of its exit direction
 };
 
 }  // namespace
@@ -330,14 +364,15 @@ SurfaceTransport walkSurfaceTransport(const ToothShape& shape, const Material& m
             if (settings.cancel && settings.cancel->load(std::memory_order_relaxed)) return;
             const glm::dvec3 n = glm::length(normals[point]) > 0.f ? glm::normalize(glm::dvec3(normals[point])) : glm::dvec3(0.0, 0.0, 1.0);
             for (int c = 0; c < 3; ++c) {
-                double tally[kSurfaceTransportParts][kHarmonics] = {};
+                double tally[kSurfaceTransportParts][kExitRows][kHarmonics] = {};
                 // Each point its own paths (the same for its three channels): the same paths from
                 // every point would make their error one error, the whole tooth a few percent off
                 // together; errors of their own average out over the samples a pixel reads.
                 walkers[std::size_t(c)].walkFrom(glm::dvec3(positions[point]), n, std::uint64_t(point) * std::uint64_t(settings.paths), tally);
                 for (int part = 0; part < kSurfaceTransportParts; ++part) {
                     float* out = transport.at(point, SurfaceTransportPart(part), c);
-                    for (int k = 0; k < kHarmonics; ++k) out[k] = float(tally[part][k] / settings.paths);
+                    for (int j = 0; j < kExitRows; ++j)
+                        for (int k = 0; k < kHarmonics; ++k) out[j * kHarmonics + k] = float(tally[part][j][k] / settings.paths);
                 }
             }
         }

@@ -41,7 +41,7 @@ private:
     std::uint64_t a_ = 1469598103934665603ull, b_ = 0x84222325cbf29ce4ull;
 };
 
-constexpr char kMagic[8] = {'O', 'P', 'A', 'L', 'S', 'T', '2', 0};
+constexpr char kMagic[8] = {'O', 'P', 'A', 'L', 'S', 'T', '5', 0};
 
 bool readWalk(const std::filesystem::path& file, const SurfaceTransportKey& key, SurfaceTransport& transport) {
     std::ifstream in(file, std::ios::binary);

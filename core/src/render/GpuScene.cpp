@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <glm/gtc/packing.hpp>
 
 namespace opal {
 
@@ -281,18 +282,20 @@ void GpuScene::update(QOpenGLFunctions_4_5_Core& gl, const Scene& scene, int hid
         attribute(gl, gpu.vertex_array, 3, 3, GL_FLOAT, false, offsetof(Vertex, dentine_position));
         attribute(gl, gpu.vertex_array, 4, 1, GL_FLOAT, false, offsetof(Vertex, thickness_mm));
         attribute(gl, gpu.vertex_array, 5, 1, GL_FLOAT, false, offsetof(Vertex, inward_chord_mm));
-        // The light through the tooth's shape, per part, written when it has been walked and the
-        // environment is known (w = 0 until then: the shading pass falls back on its tables).
+        // The light through the tooth's shape, per part, and the sky each vertex sees, written when
+        // it has been walked and the environment is known (w = 0 until then: the shading pass falls
+        // back on its tables).
         gpu.light_vertices = static_cast<int>(vertices.size());
         gl.glCreateBuffers(1, &gpu.light_buffer);
         {
-            const std::vector<glm::vec4> unlit(3 * vertices.size(), glm::vec4(0.f));
-            gl.glNamedBufferStorage(gpu.light_buffer, static_cast<GLsizeiptr>(unlit.size() * sizeof(glm::vec4)), unlit.data(),
+            // In half floats: four numbers in eight bytes.
+            const std::vector<std::uint64_t> unlit(ToothTransport::kVertexLight * vertices.size(), 0);
+            gl.glNamedBufferStorage(gpu.light_buffer, static_cast<GLsizeiptr>(unlit.size() * sizeof(std::uint64_t)), unlit.data(),
                                     GL_DYNAMIC_STORAGE_BIT);
         }
-        gl.glVertexArrayVertexBuffer(gpu.vertex_array, 1, gpu.light_buffer, 0, 3 * sizeof(glm::vec4));
-        for (unsigned part = 0; part < 3; ++part)
-            attribute(gl, gpu.vertex_array, 6 + part, 4, GL_FLOAT, false, part * sizeof(glm::vec4), 1);
+        gl.glVertexArrayVertexBuffer(gpu.vertex_array, 1, gpu.light_buffer, 0, ToothTransport::kVertexLight * sizeof(std::uint64_t));
+        for (unsigned k = 0; k < ToothTransport::kVertexLight; ++k)
+            attribute(gl, gpu.vertex_array, 6 + k, 4, GL_HALF_FLOAT, false, k * sizeof(std::uint64_t), 1);
         std::shared_ptr<ToothTransport::Surfaces> transport_surfaces;
         if (tooth.isTooth()) {
             transport_surfaces = std::make_shared<ToothTransport::Surfaces>();
@@ -375,8 +378,10 @@ void GpuScene::updateTransport(const Scene& scene, bool wait) {
         // some) is not read: the shading falls back on its tables until the new walk is done.
         std::vector<glm::vec4> per_vertex;
         if (transport && transports_[t].vertexCount() == std::size_t(mesh.light_vertices)) per_vertex = transports_[t].vertexLight(lit_harmonics_);
-        per_vertex.resize(3 * std::size_t(mesh.light_vertices), glm::vec4(0.f));
-        gl_->glNamedBufferSubData(mesh.light_buffer, 0, static_cast<GLsizeiptr>(per_vertex.size() * sizeof(glm::vec4)), per_vertex.data());
+        per_vertex.resize(ToothTransport::kVertexLight * std::size_t(mesh.light_vertices), glm::vec4(0.f));
+        std::vector<std::uint64_t> halves(per_vertex.size());
+        for (std::size_t i = 0; i < halves.size(); ++i) halves[i] = glm::packHalf4x16(per_vertex[i]);
+        gl_->glNamedBufferSubData(mesh.light_buffer, 0, static_cast<GLsizeiptr>(halves.size() * sizeof(std::uint64_t)), halves.data());
     }
 }
 

@@ -1,5 +1,9 @@
 #include "opal/render/ToothTransport.h"
 
+#include "opal/layers/InwardChord.h"
+
+#include <glm/geometric.hpp>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -40,6 +44,9 @@ void walkTooth(const ToothTransport::Surfaces& surfaces, const Material& materia
     walk->samples = layers::chooseTransportSamples(positions, normals, surfaces.enamel_area_mm2, quality.samples);
     std::vector<glm::vec3> at, facing;
     for (std::uint32_t v : walk->samples.vertices) at.push_back(positions[v]), facing.push_back(normals[v]);
+    walk->normals = facing;
+    // What each sample sees of the sky: a few milliseconds, so never kept.
+    walk->sky = layers::skyCones(*layers::chordSurface(surfaces.shape.enamel), at, facing);
     optics::SurfaceTransportSettings settings;
     settings.paths = quality.paths_per_pass;
     settings.cancel = cancel;
@@ -138,15 +145,39 @@ std::vector<glm::vec4> ToothTransport::vertexLight(const std::array<glm::dvec3, 
     std::vector<glm::vec4> out;
     if (!walked_) return out;
     const Walk& walk = *walked_;
-    const std::size_t vertices = walk.samples.nearest.size();
-    out.resize(3 * vertices);
+    const std::size_t vertices = walk.samples.nearest.size(), samples = walk.samples.vertices.size();
+    out.resize(kVertexLight * vertices);
+    std::vector<optics::PointFrame> frames(samples);
+    for (std::size_t s = 0; s < samples; ++s)
+        frames[s] = optics::pointFrame(glm::length(walk.normals[s]) > 0.f ? glm::normalize(glm::dvec3(walk.normals[s])) : glm::dvec3(0.0, 0.0, 1.0));
+    // G's moments summed over the parts and channels, the first in the scene's frame: both
+    // interpolate linearly, their ratio does not. One slope for the whole light: each part's
+    // own is the noise of the paths that reached it (several times the slope, where few did),
+    // and it would mottle the tooth in the parts' colours.
+    std::vector<glm::vec3> across(samples, glm::vec3(0.f));
+    std::vector<float> mean(samples, 0.f);
+    auto sum = [](const glm::vec3& c) { return double(c.r) + double(c.g) + double(c.b); };
     for (int part = 0; part < optics::kSurfaceTransportParts; ++part) {
-        // The light, and w = 1: a vertex walked.
-        std::vector<glm::vec3> at_samples(walk.samples.vertices.size());
-        for (std::size_t s = 0; s < at_samples.size(); ++s) at_samples[s] = walk.transport.light(s, optics::SurfaceTransportPart(part), environment);
-        const std::vector<glm::vec3> at_vertices = layers::interpolateSamples(walk.samples, at_samples);
-        for (std::size_t v = 0; v < vertices; ++v) out[3 * v + std::size_t(part)] = glm::vec4(at_vertices[v], 1.f);
+        std::vector<glm::vec3> light(samples);
+        for (std::size_t s = 0; s < samples; ++s) {
+            light[s] = walk.transport.light(s, optics::SurfaceTransportPart(part), environment);
+            const std::array<glm::vec3, 3> m = walk.transport.exitMoments(s, optics::SurfaceTransportPart(part), environment);
+            mean[s] += float(sum(m[0]));
+            across[s] += glm::vec3(sum(m[1]) * frames[s].tangent + sum(m[2]) * frames[s].bitangent);
+        }
+        // The walked light, w = 1: a vertex walked.
+        const std::vector<glm::vec3> light_at = layers::interpolateSamples(walk.samples, light);
+        for (std::size_t v = 0; v < vertices; ++v) out[kVertexLight * v + std::size_t(part)] = glm::vec4(light_at[v], 1.f);
     }
+    // s = 4 E[G (x, y)] / E[G].
+    const std::vector<glm::vec3> across_at = layers::interpolateSamples(walk.samples, across);
+    const std::vector<float> mean_at = layers::interpolateSamples(walk.samples, mean);
+    for (std::size_t v = 0; v < vertices; ++v)
+        out[kVertexLight * v + 3] = glm::vec4(mean_at[v] > 1e-6f ? 4.f * across_at[v] / mean_at[v] : glm::vec3(0.f), 0.f);
+    std::vector<glm::vec4> sky(samples);
+    for (std::size_t s = 0; s < samples; ++s) sky[s] = walk.sky[s].packed();
+    const std::vector<glm::vec4> sky_at_vertices = layers::interpolateSamples(walk.samples, sky);
+    for (std::size_t v = 0; v < vertices; ++v) out[kVertexLight * v + 4] = sky_at_vertices[v];
     return out;
 }
 

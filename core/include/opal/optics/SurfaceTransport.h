@@ -15,14 +15,21 @@
 // tooth into the open, its weight goes to the direction it leaves in, which is where the light
 // it stands for arrives from.
 //
-// For a point of normal n, the radiance it sends towards the eye at cosine cos v is
-//     T(cos v) / T_diffuse * sum_k coefficient_k L_k
+// For a point of normal n, the radiance it sends towards the eye at cosine cos v is about
+//     T(cos v) / T_diffuse * S(cos v) * (1 + s . v) * sum_k coefficient_k L_k
 // with L_k the environment's projection (projectEnvironment), T the front face's transmittance
-// and T_diffuse its mean over diffuse light: under a uniform world of radiance 1 the sum is the
-// share of the light that comes back out, as LayeredSlab's shares are. (Light leaving forward-
-// scattering enamel is a few percent less along the normal and more at a slant than T spreads
-// it; a spread from each point's walked mean exit cosine was tried, and its noise cost more, in
-// a white furnace, than it mended.)
+// and T_diffuse its mean over diffuse light (under a uniform world of radiance 1 the sum is the
+// share of the light that comes back out, as LayeredSlab's shares are), S the spread over the
+// exit angles that a ball's walk measures (LayeredSlab.h, exitSpread), and s the slope of the
+// light over the direction v it leaves in, across the surface. That slope is the walk's too:
+// enamel scatters forward (g 0.96; its transport mean free path, 2.4 mm in green, is longer than
+// it is thick), so the light that leaves towards one side came in, for the most part, from the
+// other. Each part keeps, beside the light (row 0), the moments of G = the radiance under the
+// front face over the cosine-distributed exit directions w: E[G], E[G x], E[G y] (rows 1-3; x, y
+// across the surface in the point's frame, pointFrame), from which s = 4 (E[G x], E[G y]) / E[G]
+// (E[x^2] = 1/4 over those directions). (A walk from the refracted view alone, at one camera,
+// agreed with the path tracer on the bundled molar lit from one side, 1.51 against 1.51 between
+// its lit and its unlit half; without the slope the walk gave 1.43.)
 
 #include "opal/mesh/VertexClustering.h"
 #include "opal/optics/SphericalHarmonics.h"
@@ -43,6 +50,16 @@ namespace opal::optics {
 // the surface faces away from the point: the back-lit light).
 enum class SurfaceTransportPart { Enamel = 0, Dentine = 1, FarSide = 2 };
 inline constexpr int kSurfaceTransportParts = 3;
+
+// What each part keeps per harmonic: the light, then the moments of G (E[G], E[G x], E[G y]).
+inline constexpr int kExitRows = 4;
+
+// A point's frame: two directions across the surface, then its unit normal. The walk and whoever
+// reads its moments take the same one.
+struct PointFrame {
+    glm::dvec3 tangent, bitangent, normal;
+};
+PointFrame pointFrame(const glm::dvec3& unit_normal);
 
 struct SurfaceTransportSettings {
     int paths = 256;        // per point and channel
@@ -69,12 +86,12 @@ public:
     SurfaceTransport() = default;
     explicit SurfaceTransport(std::size_t points) : coefficients_(points * kStride, 0.f) {}
     std::size_t points() const { return coefficients_.size() / kStride; }
-    // The nine coefficients of one point's part in one channel.
+    // One point's part in one channel: kExitRows rows of kHarmonics (the light, then the moments).
     float* at(std::size_t point, SurfaceTransportPart part, int channel) {
-        return coefficients_.data() + point * kStride + (std::size_t(part) * 3 + std::size_t(channel)) * kHarmonics;
+        return coefficients_.data() + point * kStride + (std::size_t(part) * 3 + std::size_t(channel)) * kExitRows * kHarmonics;
     }
     const float* at(std::size_t point, SurfaceTransportPart part, int channel) const {
-        return coefficients_.data() + point * kStride + (std::size_t(part) * 3 + std::size_t(channel)) * kHarmonics;
+        return coefficients_.data() + point * kStride + (std::size_t(part) * 3 + std::size_t(channel)) * kExitRows * kHarmonics;
     }
     // Adds another walk of the same points (of other paths) to this one, weighted: running means.
     void accumulate(const SurfaceTransport& other, float weight) {
@@ -86,9 +103,13 @@ public:
     const std::vector<float>& coefficientData() const { return coefficients_; }
     // The part's light, sum_k coefficient_k L_k per channel, for an environment's projection.
     glm::vec3 light(std::size_t point, SurfaceTransportPart part, const std::array<glm::dvec3, kHarmonics>& environment) const;
+    // The moments of G (E[G], E[G x], E[G y]) per channel, for an environment's projection.
+    std::array<glm::vec3, 3> exitMoments(std::size_t point, SurfaceTransportPart part,
+                                         const std::array<glm::dvec3, kHarmonics>& environment) const;
 
 private:
-    static constexpr std::size_t kStride = std::size_t(kSurfaceTransportParts) * 3 * kHarmonics;
+    static constexpr std::size_t kStride = std::size_t(kSurfaceTransportParts) * 3 * kExitRows * kHarmonics;
+    glm::vec3 row(std::size_t point, SurfaceTransportPart part, int row, const std::array<glm::dvec3, kHarmonics>& environment) const;
     std::vector<float> coefficients_;
 };
 

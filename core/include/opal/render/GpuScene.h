@@ -52,8 +52,9 @@ struct GpuMesh {
     unsigned far_enamel_index_buffer = 0;
     int dentine_source_triangles = 0;       // the dentine's own, caps included, that its arrays stand for
     // The light through the tooth's own shape (render/ToothTransport.h), per enamel vertex (caps
-    // included): attributes 6, 7, 8 from binding 1, the enamel, dentine and far-side parts (w 1
-    // where walked, 0 where the shading falls back on its tables).
+    // included), in half floats: attributes 6, 7, 8 from binding 1, the enamel, dentine and
+    // far-side parts (w 1 where walked, 0 where the shading falls back on its tables), 9 the
+    // light's slope over the direction it leaves in, 10 the sky cone (ToothTransport::vertexLight).
     unsigned light_buffer = 0;
     int light_vertices = 0;
 };

@@ -13,6 +13,7 @@
 // (what a written image does). A finished walk is kept on disk (SurfaceTransport.h): a scan
 // opened again shows its light at once.
 
+#include "opal/layers/SkyCone.h"
 #include "opal/layers/TransportSamples.h"
 #include "opal/mesh/ToothMesh.h"
 #include "opal/optics/SurfaceTransport.h"
@@ -66,8 +67,12 @@ public:
     bool collect();
     bool pending() const { return job_ != nullptr; }
 
-    // Per vertex of the uploaded enamel (caps included), of the walk last taken: the light of
-    // each part (rgb; w 1). Empty before any walk.
+    // Per vertex of the uploaded enamel (caps included), of the walk last taken, kVertexLight
+    // vec4s: the light of each part (rgb; w 1), then the slope of the whole light over the
+    // direction it leaves in (optics/SurfaceTransport.h: s, in the scene's frame, one for the
+    // parts and channels together), then the sky cone (layers/SkyCone.h: axis, not quite unit
+    // where samples of different axes meet, and openness). Empty before any walk.
+    static constexpr std::size_t kVertexLight = 5;
     std::vector<glm::vec4> vertexLight(const std::array<glm::dvec3, optics::kHarmonics>& environment) const;
     // The vertices (walls and caps) of the surface the walk last taken was made on.
     std::size_t vertexCount() const { return walked_ ? walked_->samples.nearest.size() : 0; }
@@ -76,6 +81,8 @@ public:
     struct Walk {
         layers::TransportSamples samples;
         optics::SurfaceTransport transport;  // the running mean of the passes done
+        std::vector<glm::vec3> normals;      // per sample: its frame's (optics::pointFrame)
+        std::vector<layers::SkyCone> sky;    // per sample
         int passes = 0;                      // done so far
         double ms = 0.0;                     // since the walk began
     };
