@@ -41,6 +41,11 @@ opal_add_test(opal-gui-tests GL ENVIRONMENT "OPAL_SURFACE_TRANSPORT=draft" SOURC
 add_dependencies(opal-gui-tests opal)  # the crash-recovery tests start the real opal
 
 # The command-line tools, as a user runs them.
+# The command-line tests below that check what the tools say and write, not the light through
+# the tooth, walk it at draft quality (render/ToothTransport.h): a full walk of a new scan or
+# material is a minute of the suite on two cores. opal-render.sample, the golden images and the
+# transport report walk in full.
+set(opal_cli_draft "OPAL_SURFACE_TRANSPORT=draft")
 add_test(NAME opal-render.list-plugins COMMAND opal-render --list-plugins)
 set_tests_properties(opal-render.list-plugins PROPERTIES
   PASS_REGULAR_EXPRESSION "loaded  scan-importer  org.opal.importer.openmesh 1.0.0 \\(api 1.0\\)")
@@ -63,20 +68,20 @@ set_tests_properties(opal-render.sample PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=
 # names the --scale that fits; the bundled samples themselves are in millimetres (no warning).
 add_test(NAME opal-render.wrong-unit COMMAND opal-render ${CMAKE_SOURCE_DIR}/resources/samples/incisor_upper_central_lowpoly.obj
   --scale 10 --dentine scaling --size 64x48 -o ${CMAKE_BINARY_DIR}/tests/wrong-unit.png)
-set_tests_properties(opal-render.wrong-unit PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb" LABELS gl
+set_tests_properties(opal-render.wrong-unit PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb;${opal_cli_draft}" LABELS gl
   PASS_REGULAR_EXPRESSION "warning: .*incisor_upper_central_lowpoly.obj: 73.1 x 86.7 mm, larger than any tooth .*\\(--scale 1\\)")
 add_test(NAME opal-render.samples-in-millimetres COMMAND opal-render ${CMAKE_SOURCE_DIR}/resources/samples/incisor_upper_central_lowpoly.obj
   ${CMAKE_SOURCE_DIR}/resources/samples/molar_lower_with_roots.ply --dentine scaling --size 64x48 -o ${CMAKE_BINARY_DIR}/tests/samples-mm.png)
-set_tests_properties(opal-render.samples-in-millimetres PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb" LABELS gl
+set_tests_properties(opal-render.samples-in-millimetres PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb;${opal_cli_draft}" LABELS gl
   FAIL_REGULAR_EXPRESSION "warning")
 add_test(NAME opal.version COMMAND opal --version)
 set_tests_properties(opal.version PROPERTIES PASS_REGULAR_EXPRESSION "^opal ${PROJECT_VERSION}")
 add_test(NAME opal.screenshot COMMAND opal ${CMAKE_SOURCE_DIR}/resources/samples/incisor_upper_central_lowpoly.obj
   --screenshot ${CMAKE_BINARY_DIR}/tests/opal-window.png)
-set_tests_properties(opal.screenshot PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb" LABELS gl
+set_tests_properties(opal.screenshot PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb;${opal_cli_draft}" LABELS gl
   PASS_REGULAR_EXPRESSION "opal-window.png")
 add_test(NAME opal.software-gl COMMAND opal --software-gl --screenshot ${CMAKE_BINARY_DIR}/tests/opal-software-gl.png)
-set_tests_properties(opal.software-gl PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb" LABELS gl
+set_tests_properties(opal.software-gl PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb;${opal_cli_draft}" LABELS gl
   PASS_REGULAR_EXPRESSION "opal: drawing with software OpenGL\n(.*\n)*.*opal-software-gl.png")
 # A machine whose OpenGL is older than 4.5 (Mesa told to offer 3.3): a clear message naming what
 # was found, and a clean exit; the window says the same, with the way out (--software-gl).
@@ -93,16 +98,16 @@ add_test(NAME opal-render.set-refuses-unknown-names COMMAND opal-render --set en
 set_tests_properties(opal-render.set-refuses-unknown-names PROPERTIES
   PASS_REGULAR_EXPRESSION "opal-render: --set: unknown parameter \"enamel.sigma_q\"")
 add_test(NAME opal-render.set-reports-values-outside-table-1 COMMAND opal-render --set enamel.g=0.5 -o ${CMAKE_BINARY_DIR}/tests/g05.png --size 64x48)
-set_tests_properties(opal-render.set-reports-values-outside-table-1 PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb" LABELS gl
+set_tests_properties(opal-render.set-reports-values-outside-table-1 PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb;${opal_cli_draft}" LABELS gl
   PASS_REGULAR_EXPRESSION "note: enamel.g = 0.5 is outside the measured 0.94 .. 0.98 \\(Table 1\\)")
 add_test(NAME opal-render.display-p3-filmic COMMAND opal-render --display "Display P3" --display-view Filmic -o ${CMAKE_BINARY_DIR}/tests/p3.png --size 64x48)
-set_tests_properties(opal-render.display-p3-filmic PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb" LABELS gl PASS_REGULAR_EXPRESSION "p3.png")
+set_tests_properties(opal-render.display-p3-filmic PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb;${opal_cli_draft}" LABELS gl PASS_REGULAR_EXPRESSION "p3.png")
 add_test(NAME opal-render.unknown-display-view COMMAND opal-render --display-view Punchy -o ${CMAKE_BINARY_DIR}/tests/never.png)
 set_tests_properties(opal-render.unknown-display-view PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb" LABELS gl
   PASS_REGULAR_EXPRESSION "the display \"sRGB\" has no view \"Punchy\" \\(views: Standard, Filmic\\)")
 add_test(NAME opal-render.dentine-mesh COMMAND opal-render --dentine-mesh ${CMAKE_SOURCE_DIR}/resources/samples/incisor_upper_central_lowpoly.obj
   -o ${CMAKE_BINARY_DIR}/tests/dentine-mesh.png --size 64x48)
-set_tests_properties(opal-render.dentine-mesh PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb" LABELS gl PASS_REGULAR_EXPRESSION "dentine-mesh.png")
+set_tests_properties(opal-render.dentine-mesh PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb;${opal_cli_draft}" LABELS gl PASS_REGULAR_EXPRESSION "dentine-mesh.png")
 add_test(NAME opal-render.zero-height-axis COMMAND opal-render --height-axis 0,0,0 -o ${CMAKE_BINARY_DIR}/tests/never.png)
 set_tests_properties(opal-render.zero-height-axis PROPERTIES PASS_REGULAR_EXPRESSION "--height-axis: the axis must not be zero")
 add_test(NAME opal-render.dentine-mesh-missing COMMAND opal-render --dentine-mesh /nonexistent/dentine.ply -o ${CMAKE_BINARY_DIR}/tests/never.png)
