@@ -131,10 +131,9 @@ add_library(opal-dentine-checks STATIC dentine/DentineChecks.cpp dentine/Dentine
 target_link_libraries(opal-dentine-checks PUBLIC opal::core PRIVATE CGAL::CGAL)
 target_include_directories(opal-dentine-checks PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/dentine)
 opal_set_warnings(opal-dentine-checks)
+# The repair's crossing test (the plugin's own library), against CGAL's own, with no plugin host.
 opal_add_test(opal-dentine-tests SOURCES dentine/DentineGuaranteesTest.cpp dentine/MeshIntersectionsTest.cpp dentine/EnamelQueriesTest.cpp
-  ${CMAKE_SOURCE_DIR}/plugins/dentine-robust/MeshIntersections.cpp ${CMAKE_SOURCE_DIR}/plugins/dentine-robust/EnamelQueries.cpp LIBRARIES GTest::gtest_main CGAL::CGAL opal-dentine-checks)
-# The repair's crossing test, against CGAL's own, with no plugin host.
-target_include_directories(opal-dentine-tests PRIVATE ${CMAKE_SOURCE_DIR}/plugins/dentine-robust)
+  LIBRARIES GTest::gtest_main CGAL::CGAL opal-dentine-checks opal-dentine-crossings)
 add_test(NAME opal-render.export-dentine COMMAND opal-render --dentine robust --export-dentine ${CMAKE_BINARY_DIR}/tests/dentine
   -o ${CMAKE_BINARY_DIR}/tests/robust.png --size 64x48)
 set_tests_properties(opal-render.export-dentine PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb" LABELS gl
