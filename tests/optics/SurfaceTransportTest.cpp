@@ -37,6 +37,15 @@ ToothShape shapeOf(const IndexedTriangles& enamel, const IndexedTriangles& denti
     return shape;
 }
 
+// The pole of the 6 mm ball with 1.3 mm of enamel, as triangles, walked with 6,000 paths.
+const glm::vec3 kPole(0.f, 0.f, 6.f), kUp(0.f, 0.f, 1.f);
+SurfaceTransport walkBallPole(const Material& m) {
+    const IndexedTriangles enamel = test::icosphere(5, 6.f), dentine = test::icosphere(5, 4.7f);
+    SurfaceTransportSettings settings;
+    settings.paths = 6000;
+    return walkSurfaceTransport(shapeOf(enamel, dentine), m, {kPole}, {kUp}, settings);
+}
+
 double total(const SurfaceTransport& t, std::size_t point, int channel, const std::array<glm::dvec3, kHarmonics>& light) {
     double sum = 0.0;
     for (int part = 0; part < kSurfaceTransportParts; ++part) sum += t.light(point, SurfaceTransportPart(part), light)[channel];
@@ -88,11 +97,7 @@ TEST(SurfaceTransport, ABallOfTheToothsSurfacesSendsOutWhatTheBallWalkDoes) {
     // another geometry (a hierarchy of triangles rather than spheres) and walked the other way
     // (from the point out, rather than from the light in). Green, Table 1.
     const Material m = Material::paperDefaults();
-    const IndexedTriangles enamel = test::icosphere(5, 6.f), dentine = test::icosphere(5, 4.7f);
-    SurfaceTransportSettings settings;
-    settings.paths = 6000;
-    const glm::vec3 pole(0.f, 0.f, 6.f), up(0.f, 0.f, 1.f);
-    const SurfaceTransport t = walkSurfaceTransport(shapeOf(enamel, dentine), m, {pole}, {up}, settings);
+    const SurfaceTransport t = walkBallPole(m);
     const BallResponse ball = simulateBall(slabChannel(m, 1), 1.3, 6.0, tableWalkSettings(6000, 1.3));
     const auto light = uniformWorld();
     const double ball_total = ball.near_enamel.share + ball.near_dentine.share + ball.far.share;
@@ -179,12 +184,8 @@ TEST(SurfaceTransport, LightFromOneSideLeavesTowardsTheOtherThroughForwardScatte
     // slope s = 4 E[G x] / E[G] (SurfaceTransport.h) says so in the scene's frame. Under uniform
     // light there is no side to favour.
     const Material m = Material::paperDefaults();
-    const IndexedTriangles enamel = test::icosphere(5, 6.f), dentine = test::icosphere(5, 4.7f);
-    SurfaceTransportSettings settings;
-    settings.paths = 6000;
-    const glm::vec3 pole(0.f, 0.f, 6.f), up(0.f, 0.f, 1.f);
-    const SurfaceTransport t = walkSurfaceTransport(shapeOf(enamel, dentine), m, {pole}, {up}, settings);
-    const PointFrame frame = pointFrame(glm::dvec3(up));
+    const SurfaceTransport t = walkBallPole(m);
+    const PointFrame frame = pointFrame(glm::dvec3(kUp));
     // The slope of one part's light, or (no part) of the three together.
     auto slope = [&](const std::array<glm::dvec3, kHarmonics>& light, std::optional<SurfaceTransportPart> part, int channel) {
         glm::dvec3 moments(0.0);
@@ -222,7 +223,7 @@ TEST(SurfaceTransport, LightFromOneSideLeavesTowardsTheOtherThroughForwardScatte
     Material white = m;
     white.enamel.sigma_a = glm::dvec3(0.0);
     white.dentine.sigma_a = glm::dvec3(0.0);
-    const SurfaceTransport furnace = walkSurfaceTransport(shapeOf(enamel, dentine), white, {pole}, {up}, settings);
+    const SurfaceTransport furnace = walkBallPole(white);
     for (int channel = 0; channel < 3; ++channel) {
         glm::dvec3 moments(0.0);
         for (int p = 0; p < kSurfaceTransportParts; ++p) {
