@@ -58,6 +58,7 @@ void walkTooth(const ToothTransport::Surfaces& surfaces, const Material& materia
     if (std::optional<optics::SurfaceTransport> kept = optics::readSurfaceTransport(key, at.size())) {
         walk->transport = std::move(*kept);
         walk->passes = quality.passes;
+        walk->paths = whole.paths;
         walk->ms = elapsed();
         publish(std::shared_ptr<const ToothTransport::Walk>(std::move(walk)));
         return;
@@ -70,6 +71,7 @@ void walkTooth(const ToothTransport::Surfaces& surfaces, const Material& materia
         auto next = std::make_shared<ToothTransport::Walk>(*walk);
         next->transport.accumulate(more, 1.f / float(pass + 1));
         next->passes = pass + 1;
+        next->paths = (pass + 1) * quality.paths_per_pass;
         next->ms = elapsed();
         walk = next;
         publish(std::shared_ptr<const ToothTransport::Walk>(walk));
@@ -169,11 +171,15 @@ std::vector<glm::vec4> ToothTransport::vertexLight(const std::array<glm::dvec3, 
         const std::vector<glm::vec3> light_at = layers::interpolateSamples(walk.samples, light);
         for (std::size_t v = 0; v < vertices; ++v) out[kVertexLight * v + std::size_t(part)] = glm::vec4(light_at[v], 1.f);
     }
-    // s = 4 E[G (x, y)] / E[G].
+    // s = 4 E[G (x, y)] / E[G], taken in full from a full walk's paths on. Its noise falls as one
+    // over the root of the paths, so a slope weighted by paths / full never carries more noise
+    // than a full walk's: a draft (16 paths) or a first pass is all but flat, rather than turned
+    // this way and that by a noise larger than the slope itself.
+    const float weight = std::min(1.f, float(walk.paths) / float(kFullSlopePaths));
     const std::vector<glm::vec3> across_at = layers::interpolateSamples(walk.samples, across);
     const std::vector<float> mean_at = layers::interpolateSamples(walk.samples, mean);
     for (std::size_t v = 0; v < vertices; ++v)
-        out[kVertexLight * v + 3] = glm::vec4(mean_at[v] > 1e-6f ? 4.f * across_at[v] / mean_at[v] : glm::vec3(0.f), 0.f);
+        out[kVertexLight * v + 3] = glm::vec4(mean_at[v] > 1e-6f ? weight * 4.f * across_at[v] / mean_at[v] : glm::vec3(0.f), 0.f);
     std::vector<glm::vec4> sky(samples);
     for (std::size_t s = 0; s < samples; ++s) sky[s] = walk.sky[s].packed();
     const std::vector<glm::vec4> sky_at_vertices = layers::interpolateSamples(walk.samples, sky);

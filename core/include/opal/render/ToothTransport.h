@@ -73,6 +73,8 @@ public:
     // parts and channels together), then the sky cone (layers/SkyCone.h: axis, not quite unit
     // where samples of different axes meet, and openness). Empty before any walk.
     static constexpr std::size_t kVertexLight = 5;
+    // The paths a sample from which the slope is taken in full (the full walk's, TransportQuality).
+    static constexpr int kFullSlopePaths = 256;
     std::vector<glm::vec4> vertexLight(const std::array<glm::dvec3, optics::kHarmonics>& environment) const;
     // The vertices (walls and caps) of the surface the walk last taken was made on.
     std::size_t vertexCount() const { return walked_ ? walked_->samples.nearest.size() : 0; }
@@ -84,6 +86,7 @@ public:
         std::vector<glm::vec3> normals;      // per sample: its frame's (optics::pointFrame)
         std::vector<layers::SkyCone> sky;    // per sample
         int passes = 0;                      // done so far
+        int paths = 0;                       // per sample and channel, in the passes done
         double ms = 0.0;                     // since the walk began
     };
     // The passes taken of the walk asked for last (0 while the light shown is an older walk's).
